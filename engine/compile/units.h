@@ -1,0 +1,45 @@
+// Quantities at the scene-file boundary: "150 t", "45 deg", "0.5 m/s", or a plain number in SI.
+// Everything inside liftplan is SI (m, kg, s, N, rad); units exist only here and in reports.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace liftplan {
+
+// The physical dimension a scene value must have.
+enum class Dimension {
+  kDimensionless,
+  kLength,         // m
+  kMass,           // kg
+  kForce,          // N
+  kMoment,         // N*m
+  kAngle,          // rad
+  kTime,           // s
+  kSpeed,          // m/s
+  kAngularSpeed,   // rad/s
+  kAcceleration,   // m/s^2
+  kLinearDensity,  // kg/m
+  kInertia,        // kg*m^2
+  kStiffness,      // N/m
+};
+
+// A word for messages: "a length", "a mass".
+std::string_view DimensionNoun(Dimension dimension);
+// An example value for messages: "12 m", "75 t".
+std::string_view DimensionExample(Dimension dimension);
+// The units the scene file accepts for a dimension, in the order the reference lists them.
+std::vector<std::string_view> KnownUnits(Dimension dimension);
+
+struct QuantityResult {
+  bool ok = false;
+  double si_value = 0.0;  // the value in SI units when ok
+  std::string error;      // "expected a mass such as '75 t', got '5 m' (a length)" when not ok
+};
+
+// Parses "150 t", "150t", "-3.5e2 kN*m" or "12" (SI). Rejects NaN, infinities, unknown units and
+// units of another dimension. The message does not include a location: the caller adds it.
+QuantityResult ParseQuantity(std::string_view text, Dimension dimension);
+
+}  // namespace liftplan

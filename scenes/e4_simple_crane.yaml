@@ -1,0 +1,95 @@
+# The E4 simple crane (Vorhoelter et al., OMAE2014-23499, Annex A): a revolving jib crane
+# crane with a single hook, 160 t at 45 deg luff, vessel heeled 5 deg to port and trimmed 5 deg
+# by the bow. The crane base is the vessel-frame origin, where the base reactions are reported.
+# The paper luffs the jib by a rope; here a joint drive at the jib heel holds the luff angle,
+# which leaves the loads on the crane base unchanged (the luffing rope is internal to the crane).
+liftplan: 1
+name: E4 simple crane, 160 t at 45 deg luff
+
+vessel:
+  name: e4_vessel
+  heel: 5 deg          # port side down
+  trim: 5 deg          # bow down
+  deck_height: 0 m
+  hull: {length: 90 m, beam: 20 m, depth: 8 m}
+
+cranes:
+  crane:
+    base: [0 m, 0 m, 0 m]
+    bodies:
+      column:                          # 10 m, 50 t, COG 5 m
+        mass: 50 t
+        cog: [0 m, 0 m, 5 m]
+        shape: {cylinder: {radius: 1.5 m, length: 10 m, axis: z}, center: [0 m, 0 m, 5 m]}
+        vertices: {top: [0 m, 0 m, 10 m]}
+      house:                           # 20 m, 150 t, COG 10 m; slews on the column top
+        parent: column
+        at: top
+        joint: {rz: slew_gear}
+        mass: 150 t
+        cog: [0 m, 0 m, 10 m]
+        shape: {box: [6 m, 6 m, 20 m], center: [0 m, 0 m, 10 m]}
+        vertices:
+          jib_heel: [0 m, 0 m, 0 m]
+          drum: [-2 m, 0 m, 1 m]
+      jib:                             # 20 m, 75 t, COG 10 m; luffs about its heel
+        parent: house
+        at: jib_heel
+        rotation: [0 deg, -45 deg, 0 deg]
+        joint: {ry: luff_drive}
+        mass: 75 t
+        cog: [10 m, 0 m, 0 m]
+        shape: {box: [20 m, 1.5 m, 1.5 m], center: [10 m, 0 m, 0 m]}
+        vertices: {tip: [20 m, 0 m, 0 m]}
+        sheaves:
+          tip: {position: [20 m, 0 m, 0 m], axis: [0, 1, 0], diameter: 0.5 m}
+    hooks:
+      main_hook:                       # 5 t, hangs 20 m below the jib tip
+        parent: jib
+        at: tip
+        offset: [0.25 m, 0 m, -20 m]
+        rotation: [0 deg, 45 deg, 0 deg]
+        mass: 5 t
+        shape: {box: [1 m, 1 m, 1.5 m]}
+        vertices:
+          top: [0 m, 0 m, 0 m]
+          eye: [0 m, 0 m, 0 m]
+    actuators:
+      slew_gear: {type: slewing_gear, speed: 0.5 deg/s}
+      luff_drive: {type: joint_drive, range: [0 deg, 82 deg], speed: 0.3 deg/s}
+      hoist_winch: {type: winch, body: house, vertex: drum, diameter: 1.2 m, speed: 0.3 m/s}
+    ropes:
+      hoist:
+        path:
+          - {winch: hoist_winch}
+          - {sheave: tip, on: jib}
+          - {thimble: top, on: main_hook}
+        parts: 1
+        ea: 5e8 N
+        weight: 0 kg/m
+        mbl: 8 MN
+        diameter: 60 mm
+    controllers:
+      slew: {type: slew_angle, actuator: slew_gear}
+      luff: {type: luff_angle, body: jib, actuator: luff_drive}
+      hook_below_tip:
+        type: hook_below_tip
+        hook: main_hook
+        sheave: {sheave: tip, on: jib}
+        actuator: hoist_winch
+
+loads:
+  payload:                             # 160 t, pinned in the hook
+    parent: crane.main_hook
+    at: eye
+    joint: pinned
+    mass: 160 t
+    cog: [0 m, 0 m, -4 m]
+    shape: {box: [6 m, 6 m, 5 m], center: [0 m, 0 m, -4 m]}
+
+plan:
+  - name: lift
+    set:
+      crane.luff: 45 deg
+      crane.hook_below_tip: 20 m
+      crane.slew: 0 deg
