@@ -120,6 +120,11 @@ bool IsAngle(const SceneModel& m, const Controller& c) {
   }
 }
 
+// "1 hook", "2 hooks"
+std::string Count(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string Padded(std::string s, size_t width) {
   if (s.size() < width) s.append(width - s.size(), ' ');
   return s;
@@ -179,8 +184,9 @@ std::string CheckSummaryText(const SceneModel& m) {
   }
   o << "\n\n";
 
-  o << "bodies " << c.bodies << " (" << c.crane_parts << " crane parts, " << c.hooks << " hooks, "
-    << c.loads << " loads, " << c.rigging << " rigging)\n";
+  o << "bodies " << c.bodies << " (" << Count(c.crane_parts, "crane part") << ", "
+    << Count(c.hooks, "hook") << ", " << Count(c.loads, "load") << ", " << c.rigging
+    << " rigging)\n";
   size_t width = 4;
   for (const Body& b : m.bodies) width = std::max(width, b.name.size());
   for (const Body& b : m.bodies) {

@@ -1,5 +1,5 @@
-# The E4 simple crane (Vorhoelter et al., OMAE2014-23499, Annex A): a revolving jib crane
-# crane with a single hook, 160 t at 45 deg luff, vessel heeled 5 deg to port and trimmed 5 deg
+# The E4 simple crane (Vorhoelter et al., OMAE2014-23499, Annex A): a revolving jib crane with
+# a single hook, 160 t at 45 deg luff, vessel heeled 5 deg to port and trimmed 5 deg
 # by the bow. The crane base is the vessel-frame origin, where the base reactions are reported.
 # The paper luffs the jib by a rope; here a joint drive at the jib heel holds the luff angle,
 # which leaves the loads on the crane base unchanged (the luffing rope is internal to the crane).

@@ -1,1 +1,25 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program; every test case is registered with CTest by gtest_discover_tests.
+add_executable(liftplan_tests
+  cli_test.cpp
+  document_test.cpp
+  malformed_test.cpp
+  scenes_test.cpp
+  units_test.cpp
+)
+target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main
+                      liftplan_options)
+target_compile_definitions(liftplan_tests PRIVATE
+  LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The installed command itself, as a user runs it.
+add_test(NAME cli.check_e4_scene
+         COMMAND liftplan check scenes/e4_simple_crane.yaml
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.bad_scene_exits_2
+         COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed_bad_yaml.yaml; test $? -eq 2"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

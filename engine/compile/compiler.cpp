@@ -27,26 +27,29 @@ using Eigen::Vector3d;
 bool IsIdentifier(const std::string& s) {
   if (s.empty()) return false;
   const auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
-  if (!alpha(s[0]) && s[0] != '_') return false;
+  if (!alpha(s[0])) return false;
   for (char c : s) {
     if (!alpha(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') return false;
   }
   return true;
 }
 
+// Optimal-string-alignment distance: insertions, deletions, substitutions and swaps of two
+// neighbouring letters ("hele" for "heel") each cost one.
 int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  std::iota(row.begin(), row.end(), 0);
+  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
   for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
-      const int up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                          d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 // "; did you mean 'mass'?" when a candidate is close, else "".
@@ -73,6 +76,16 @@ std::string PositiveNoun(Dimension d) {
 }
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+std::string ActuatorNoun(Actuator::Kind kind) {
+  switch (kind) {
+    case Actuator::Kind::kWinch: return "winch";
+    case Actuator::Kind::kCylinder: return "cylinder";
+    case Actuator::Kind::kSlewingGear: return "slewing gear";
+    case Actuator::Kind::kJointDrive: return "joint drive";
+  }
+  return "actuator";
+}
 
 std::string RoleNoun(BodyRole role) {
   switch (role) {
@@ -137,6 +150,11 @@ class Compiler {
 
   std::optional<SceneModel> Run(const DocNode& root) {
     model_.file = root.loc.file;
+    if (root.IsNull()) {
+      Error(root.loc, "scene: expected a mapping of keys starting with 'liftplan: " +
+                          std::to_string(kSceneFormatVersion) + "', found an empty file");
+      return std::nullopt;
+    }
     MapReader scene(*this, &root, "scene");
     if (!scene.valid()) return std::nullopt;
     ReadVersion(scene);
@@ -216,7 +234,7 @@ class Compiler {
       Error(n->loc, what + ": " + q.error);
       return false;
     }
-    out = q.si_value;
+    out = q.value;
     return true;
   }
 
@@ -355,7 +373,11 @@ class Compiler {
     if (allow_vessel) candidates.push_back("vessel");
     const int i = LookUp(model_.bodies, body_decls_, crane, name, candidates);
     if (i < 0) {
-      Error(n->loc, what + ": unknown body " + Quote(name) + Suggest(name, candidates));
+      // A body whose bad name was reported where it is declared is not "unknown" again.
+      if (std::find(rejected_bodies_.begin(), rejected_bodies_.end(), name) ==
+          rejected_bodies_.end()) {
+        Error(n->loc, what + ": unknown body " + Quote(name) + Suggest(name, candidates));
+      }
       return false;
     }
     out = i;
@@ -451,11 +473,13 @@ class Compiler {
 
   void ReadVersion(MapReader& scene) {
     const DocNode* n = scene.Need("liftplan", "the scene format version, 'liftplan: 1'");
-    int version = 0;
-    if (n != nullptr &&
-        ReadInt(n, scene.What("liftplan"), 1, 1 << 20, version) && version != kSceneFormatVersion) {
+    if (n == nullptr) return;
+    const std::string& s = n->scalar;
+    const bool digits = n->IsScalar() && !s.empty() && s.size() < 10 &&
+                        s.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stol(s) != kSceneFormatVersion) {
       Error(n->loc, "scene: liftplan: expected format version " +
-                        std::to_string(kSceneFormatVersion) + ", got " + Quote(n->scalar));
+                        std::to_string(kSceneFormatVersion) + ", got " + n->Describe());
     }
   }
 
@@ -616,7 +640,7 @@ class Compiler {
                                                                    q.error);
               return;
             }
-            scale[i] = q.si_value;
+            scale[i] = q.value;
           }
         }
         have_header = true;
@@ -632,7 +656,7 @@ class Compiler {
                     Quote(cells[i].first));
           return;
         }
-        (i == 0 ? t : q[i - 1]) = v.si_value * scale[i];
+        (i == 0 ? t : q[i - 1]) = v.value * scale[i];
       }
       if (!m.time.empty() && !(t > m.time.back())) {
         Error(SourceLoc{file, line_no, cells[0].second},
@@ -643,8 +667,11 @@ class Compiler {
       m.q.push_back(q);
     }
     if (m.time.size() < 2) {
-      Error(SourceLoc{file, 0, 0}, "expected a header and at least two rows of motion, found " +
-                                       std::to_string(m.time.size()) + " rows");
+      Error(SourceLoc{file, std::max(line_no, 1), 1},
+            "expected a header and at least two rows of motion, found " +
+                (have_header ? std::to_string(m.time.size()) +
+                                   (m.time.size() == 1 ? " row" : " rows")
+                             : std::string("no header")));
       m.time.clear();
       m.q.clear();
     }
@@ -655,6 +682,8 @@ class Compiler {
     if (!IsIdentifier(short_name)) {
       Error(key_loc, context + ": expected a name (letters, digits, '_' or '-'), got " +
                          Quote(short_name));
+      rejected_bodies_.push_back(short_name);
+      rejected_bodies_.push_back(name);
       return -1;
     }
     if (model_.FindBody(name) >= 0 || name == "vessel") {
@@ -917,7 +946,8 @@ class Compiler {
       ok = ReadPositive(r.Need("diameter", "a positive length such as '0.5 m'"),
                         Dimension::kLength, r.What("diameter"), s.diameter) && ok;
       r.Finish();
-      if (ok) b.sheaves.push_back(s);
+      (void)ok;  // kept even when invalid (already reported), so that rope paths find it
+      b.sheaves.push_back(s);
     }
   }
 
@@ -1585,6 +1615,7 @@ class Compiler {
       if (ok) ok = ReadControllerTargets(c, r, body, hook, sheave);
       r.Finish();
       if (ok) model_.controllers.push_back(c);
+      else rejected_controllers_.push_back(c.name);  // already reported: no "unknown" later
     }
   }
 
@@ -1600,9 +1631,19 @@ class Compiler {
     };
     const auto need_one_actuator = [&](std::initializer_list<Actuator::Kind> kinds,
                                        const std::string& noun) {
-      if (c.actuators.size() != 1 ||
-          std::find(kinds.begin(), kinds.end(), kind_of(c.actuators[0])) == kinds.end()) {
-        Error(r.node().loc, r.context() + ": expected one " + noun + " to drive");
+      if (c.actuators.size() != 1) {
+        const DocNode* many = r.node().Find("actuators");
+        Error(many != nullptr ? many->loc : r.node().loc,
+              r.context() + ": expected one " + noun + " to drive, found " +
+                  std::to_string(c.actuators.size()));
+        return false;
+      }
+      if (std::find(kinds.begin(), kinds.end(), kind_of(c.actuators[0])) == kinds.end()) {
+        const DocNode* one = r.node().Find("actuator");
+        if (one == nullptr) one = &r.node().Find("actuators")->items[0];
+        Error(one->loc, r.context() + ": expected one " + noun + " to drive, " +
+                            Quote(model_.actuators[c.actuators[0]].name) + " is a " +
+                            ActuatorNoun(kind_of(c.actuators[0])));
         return false;
       }
       return true;
@@ -1842,7 +1883,10 @@ class Compiler {
         names.push_back(model_.controllers[c].name);
       }
       if (found < 0) {
-        Error(e.key_loc, what + ": unknown controller " + Quote(e.key) + Suggest(e.key, names));
+        if (std::find(rejected_controllers_.begin(), rejected_controllers_.end(), e.key) ==
+            rejected_controllers_.end()) {
+          Error(e.key_loc, what + ": unknown controller " + Quote(e.key) + Suggest(e.key, names));
+        }
         continue;
       }
       PlanStep::Setting s;
@@ -1883,7 +1927,10 @@ class Compiler {
       int rope = -1;
       if (!ResolveRope(&key_node, -1, what, rope)) continue;
       if (model_.ropes[rope].kind != Rope::Kind::kTugger) {
-        Error(e.key_loc, what + ": expected a tugger, " + Quote(e.key) + " is not one");
+        Error(e.key_loc, what + ": expected a tugger, " + Quote(e.key) + " is a " +
+                             (model_.ropes[rope].kind == Rope::Kind::kRope ? "crane rope"
+                              : model_.ropes[rope].kind == Rope::Kind::kSling ? "sling"
+                                                                              : "grommet"));
         continue;
       }
       PlanStep::TuggerTension t;
@@ -1958,7 +2005,7 @@ class Compiler {
         parts += ", " + std::to_string(c.SuppressedCount()) + " to " + Quote(BodyName(c.parent));
       }
       if (total > 6) {
-        Error(body_decls_[i].node->loc,
+        Error(b.loc,
               body_decls_[i].context + ": over-determined: its couplings suppress " +
                   std::to_string(total) + " DOF (" + parts + "), a body can take at most 6; free "
                   "the rotations of one coupling ('joint: pinned') or remove a coupling");
@@ -2004,7 +2051,7 @@ class Compiler {
       for (int d = 0; d < 6; ++d) {
         if (!c.dofs[d].Suppressed()) free += (free.empty() ? "" : ", ") + std::string(kDofNames[d]);
       }
-      Error(body_decls_[first].node->loc,
+      Error(model_.bodies[first].loc,
             body_decls_[first].context + ": under-determined: nothing holds " +
                 (members.size() == 1 ? "it" : "the bodies " + names) + " (free DOF " + free +
                 "); expected a coupling that fixes its translations, a rope, a sling or a "
@@ -2021,6 +2068,9 @@ class Compiler {
   std::vector<std::unique_ptr<MapReader>> crane_readers_;
   std::vector<std::unique_ptr<MapReader>> body_readers_;
   std::vector<DofUse> dof_users_;
+  // Declared, but with an error already reported: not "unknown" when named later.
+  std::vector<std::string> rejected_controllers_;
+  std::vector<std::string> rejected_bodies_;
 };
 
 MapReader::MapReader(Compiler& compiler, const DocNode* node, std::string context)

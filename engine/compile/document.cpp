@@ -21,6 +21,44 @@ SourceLoc LocOf(const YAML::Mark& mark, const std::string& file) {
   return loc;
 }
 
+// The YAML merge key, which yaml-cpp leaves as a plain key: `<<: *anchor` (or a list of
+// anchors) supplies keys that the mapping itself does not give. Earlier anchors in a list win.
+bool ApplyMergeKey(DocNode& map, Diagnostics& diag) {
+  DocNode* merge = map.Find("<<");
+  if (merge == nullptr) return true;
+  std::vector<const DocNode*> sources;
+  if (merge->IsMap()) {
+    sources.push_back(merge);
+  } else if (merge->IsSequence()) {
+    for (const DocNode& item : merge->items) sources.push_back(&item);
+  }
+  for (const DocNode* source : sources) {
+    if (!source->IsMap()) {
+      diag.Error(source->loc, "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
+                                  source->Describe());
+      return false;
+    }
+  }
+  if (sources.empty()) {
+    diag.Error(merge->loc, "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
+                               merge->Describe());
+    return false;
+  }
+  DocNode merged;
+  merged.kind = DocNode::Kind::kMap;
+  merged.loc = map.loc;
+  for (DocNode::Entry& e : map.entries) {
+    if (e.key != "<<") merged.entries.push_back(e);
+  }
+  for (const DocNode* source : sources) {
+    for (const DocNode::Entry& e : source->entries) {
+      if (merged.Find(e.key) == nullptr) merged.entries.push_back(e);
+    }
+  }
+  map = std::move(merged);
+  return true;
+}
+
 bool Convert(const YAML::Node& node, const std::string& file, DocNode& out, Diagnostics& diag) {
   out.loc = LocOf(node.Mark(), file);
   switch (node.Type()) {
@@ -66,7 +104,73 @@ bool Convert(const YAML::Node& node, const std::string& file, DocNode& out, Diag
         if (entry.value.IsNull()) entry.value.loc = key_loc;
         out.entries.push_back(std::move(entry));
       }
-      return ok;
+      return ApplyMergeKey(out, diag) && ok;
+    }
+  }
+  return false;
+}
+
+// A tab in the indentation of a line up to `last_line` (1-based), where YAML takes only spaces.
+bool FindIndentTab(const std::string& text, int last_line, int& line, int& column) {
+  std::istringstream in(text);
+  std::string l;
+  for (line = 1; line <= last_line && std::getline(in, l); ++line) {
+    const size_t content = l.find_first_not_of(" \t");
+    if (content == std::string::npos || l[content] == '#') continue;
+    const size_t tab = l.find('\t');
+    if (tab < content) {
+      column = static_cast<int>(tab) + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+// The '[' or '{' still open where the parser gave up at (0-based) `stop_line`, `stop_column`:
+// a scan that skips quoted text and comments and takes a bracket as an opener only where a flow
+// collection can start.
+bool FindUnclosedFlow(const std::string& text, int stop_line, int stop_column, char opener,
+                      int& line, int& column) {
+  struct Open {
+    char c;
+    int line, column;
+  };
+  std::vector<Open> stack;
+  int ln = 0, col = 0;
+  char quote = 0;
+  bool comment = false;
+  char previous = '\n';  // the last character that was not a space
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (ln > stop_line || (ln == stop_line && col >= stop_column)) break;
+    const char c = text[i];
+    if (c == '\n') {
+      ++ln;
+      col = 0;
+      comment = false;
+      previous = '\n';
+      continue;
+    }
+    const bool node_start = std::string("\n:,-[{").find(previous) != std::string::npos;
+    if (comment) {
+    } else if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '#' && (col == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') && node_start) {
+      quote = c;
+    } else if ((c == '[' || c == '{') && node_start) {
+      stack.push_back(Open{c, ln, col});
+    } else if ((c == ']' || c == '}') && !stack.empty()) {
+      stack.pop_back();
+    }
+    if (c != ' ' && c != '\t') previous = c;
+    ++col;
+  }
+  for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+    if (it->c == opener) {
+      line = it->line + 1;
+      column = it->column + 1;
+      return true;
     }
   }
   return false;
@@ -78,7 +182,31 @@ std::optional<DocNode> ParseText(const std::string& text, const std::string& fil
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    diag.Error(LocOf(e.mark, file), "invalid YAML: " + e.msg);
+    const SourceLoc at = LocOf(e.mark, file);
+    int line = 0, column = 0;
+    if (FindIndentTab(text, at.line > 0 ? at.line : 1 << 30, line, column)) {
+      diag.Error(SourceLoc{file, line, column},
+                 "invalid YAML: expected spaces for indentation, found a tab");
+      return std::nullopt;
+    }
+    const bool seq_flow = e.msg == YAML::ErrorMsg::END_OF_SEQ_FLOW;
+    const bool map_flow = e.msg == YAML::ErrorMsg::END_OF_MAP_FLOW;
+    if ((seq_flow || map_flow) && at.line > 0 &&
+        FindUnclosedFlow(text, e.mark.line, e.mark.column, seq_flow ? '[' : '{', line, column)) {
+      diag.Error(SourceLoc{file, line, column},
+                 std::string("invalid YAML: expected '") + (seq_flow ? "]" : "}") +
+                     "' to close the " + (seq_flow ? "list" : "mapping") +
+                     " opened here, found none before line " + std::to_string(at.line) +
+                     ", column " + std::to_string(at.column));
+      return std::nullopt;
+    }
+    std::string hint;
+    if (e.msg == YAML::ErrorMsg::END_OF_MAP || e.msg == YAML::ErrorMsg::END_OF_SEQ ||
+        e.msg == YAML::ErrorMsg::MAP_VALUE || e.msg == YAML::ErrorMsg::BLOCK_ENTRY) {
+      hint = "; check the indentation: the keys of one mapping, and the '-' items of one list, "
+             "must start in the same column";
+    }
+    diag.Error(at, "invalid YAML: " + e.msg + hint);
     return std::nullopt;
   }
   DocNode out;
@@ -111,15 +239,23 @@ class IncludeResolver {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
     const std::string key = ec ? path : canonical.string();
-    for (const std::string& open : stack_) {
-      if (open == key) {
-        diag_.Error(from, "include cycle: '" + path + "' includes itself");
+    for (size_t i = 0; i < stack_.size(); ++i) {
+      if (stack_[i] == key) {
+        std::string chain;
+        for (size_t k = i; k < stack_.size(); ++k) {
+          chain += fs::path(stack_[k]).filename().string() + " -> ";
+        }
+        chain += fs::path(key).filename().string();
+        diag_.Error(from, "include cycle: '" + path + "' is already being read (" + chain +
+                              "); expected each file at most once along a chain of includes");
         return false;
       }
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-      diag_.Error(from, "cannot read scene file '" + path + "'");
+      const bool include = from.line > 0;
+      diag_.Error(from, std::string(include ? "include: " : "") + "cannot read scene file '" +
+                            path + "'" + (fs::exists(path, ec) ? "" : ": no such file"));
       return false;
     }
     std::stringstream buffer;
@@ -267,7 +403,8 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
       if (!ParseIndex(parts[i], index) || index >= node->items.size()) {
         diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "<root>" : walked) +
                             "' is a list of " + std::to_string(node->items.size()) +
-                            " items; expected an index below " +
+                            (node->items.size() == 1 ? " item" : " items") +
+                            "; expected an index below " +
                             std::to_string(node->items.size()) + ", got '" + parts[i] + "'");
         return false;
       }
@@ -297,11 +434,17 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
     // A missing last key of an existing mapping is added: the compiler then checks it is a
     // known key. A missing key higher up names nothing.
     if (i + 1 == parts.size()) {
-      node->entries.push_back(DocNode::Entry{parts[i], value_loc, std::move(*value)});
+      // The new key is reported, if unknown, where it stands in the path.
+      const SourceLoc key_loc{"--set", ordinal, static_cast<int>(eq - parts[i].size()) + 1};
+      node->entries.push_back(DocNode::Entry{parts[i], key_loc, std::move(*value)});
       return true;
     }
+    std::string keys;
+    for (const DocNode::Entry& e : node->entries) keys += (keys.empty() ? "" : ", ") + e.key;
     diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "" : walked + ".") + parts[i] +
-                        "' names nothing in the scene");
+                        "' names nothing in the scene; expected one of the keys of '" +
+                        (walked.empty() ? "<root>" : walked) + "': " +
+                        (keys.empty() ? "none" : keys));
     return false;
   }
   *node = std::move(*value);

@@ -150,7 +150,7 @@ QuantityResult ParseQuantity(std::string_view text, Dimension dimension) {
   const std::string_view unit = Trim(std::string_view(end));
   if (unit.empty()) {
     result.ok = true;
-    result.si_value = number;
+    result.value = number;
     return result;
   }
   const UnitDef* def = FindUnit(unit);
@@ -167,8 +167,8 @@ QuantityResult ParseQuantity(std::string_view text, Dimension dimension) {
                     std::string(DimensionNoun(dimension)) + ": " +
                     (known.empty() ? std::string("none, give a plain number") : known));
   }
-  result.si_value = number * def->to_si;
-  if (!std::isfinite(result.si_value)) return expected(" (out of range)");
+  result.value = number * def->to_si;
+  if (!std::isfinite(result.value)) return expected(" (out of range)");
   result.ok = true;
   return result;
 }

@@ -34,7 +34,7 @@ std::vector<std::string_view> KnownUnits(Dimension dimension);
 
 struct QuantityResult {
   bool ok = false;
-  double si_value = 0.0;  // the value in SI units when ok
+  double value = 0.0;  // the value in SI units when ok
   std::string error;      // "expected a mass such as '75 t', got '5 m' (a length)" when not ok
 };
 
