@@ -94,8 +94,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
         o.overrides.push_back(Override{a.substr(6)});
       }
     } else if (!a.empty() && a[0] == '-') {
-      err << "liftplan: error: " << o.command << ": unknown option '" << a
-          << "' (see 'liftplan " << o.command << " --help')\n";
+      err << "liftplan: error: " << o.command << ": unknown option '" << a << "' (see 'liftplan "
+          << o.command << " --help')\n";
       return kExitBadInput;
     } else if (o.scene.empty()) {
       o.scene = a;

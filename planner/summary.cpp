@@ -14,12 +14,18 @@ std::string BodyName(const SceneModel& m, int body) {
 
 std::string RoleName(BodyRole role) {
   switch (role) {
-    case BodyRole::kCranePart: return "crane part";
-    case BodyRole::kHook: return "hook";
-    case BodyRole::kLoad: return "load";
-    case BodyRole::kSpreaderBar: return "spreader bar";
-    case BodyRole::kShackle: return "shackle";
-    case BodyRole::kRigging: return "rigging";
+    case BodyRole::kCranePart:
+      return "crane part";
+    case BodyRole::kHook:
+      return "hook";
+    case BodyRole::kLoad:
+      return "load";
+    case BodyRole::kSpreaderBar:
+      return "spreader bar";
+    case BodyRole::kShackle:
+      return "shackle";
+    case BodyRole::kRigging:
+      return "rigging";
   }
   return "body";
 }
@@ -29,8 +35,12 @@ std::string JointText(const SceneModel& m, const Coupling& c) {
   std::string actuated;
   for (int d = 0; d < 6; ++d) {
     switch (c.dofs[d].kind) {
-      case DofMode::Kind::kFixed: ++fixed; break;
-      case DofMode::Kind::kFree: ++free; break;
+      case DofMode::Kind::kFixed:
+        ++fixed;
+        break;
+      case DofMode::Kind::kFree:
+        ++free;
+        break;
       case DofMode::Kind::kActuated:
         actuated += (actuated.empty() ? "" : ", ") + std::string(kDofNames[d]) + " by " +
                     m.actuators[c.dofs[d].actuator].name;
@@ -60,7 +70,8 @@ std::string JointText(const SceneModel& m, const Coupling& c) {
 
 std::string PointText(const SceneModel& m, const RopePoint& p) {
   switch (p.kind) {
-    case RopePoint::Kind::kWinch: return "winch " + m.actuators[p.index].name;
+    case RopePoint::Kind::kWinch:
+      return "winch " + m.actuators[p.index].name;
     case RopePoint::Kind::kSheave:
       return "sheave " + m.bodies[p.body].name + "." + m.bodies[p.body].sheaves[p.index].name;
     case RopePoint::Kind::kThimble: {
@@ -74,33 +85,48 @@ std::string PointText(const SceneModel& m, const RopePoint& p) {
 
 std::string RopeKindName(Rope::Kind kind) {
   switch (kind) {
-    case Rope::Kind::kRope: return "rope";
-    case Rope::Kind::kSling: return "sling";
-    case Rope::Kind::kGrommet: return "grommet";
-    case Rope::Kind::kTugger: return "tugger";
+    case Rope::Kind::kRope:
+      return "rope";
+    case Rope::Kind::kSling:
+      return "sling";
+    case Rope::Kind::kGrommet:
+      return "grommet";
+    case Rope::Kind::kTugger:
+      return "tugger";
   }
   return "rope";
 }
 
 std::string ActuatorKindName(Actuator::Kind kind) {
   switch (kind) {
-    case Actuator::Kind::kWinch: return "winch";
-    case Actuator::Kind::kCylinder: return "cylinder";
-    case Actuator::Kind::kSlewingGear: return "slewing gear";
-    case Actuator::Kind::kJointDrive: return "joint drive";
+    case Actuator::Kind::kWinch:
+      return "winch";
+    case Actuator::Kind::kCylinder:
+      return "cylinder";
+    case Actuator::Kind::kSlewingGear:
+      return "slewing gear";
+    case Actuator::Kind::kJointDrive:
+      return "joint drive";
   }
   return "actuator";
 }
 
 std::string ControllerKindName(Controller::Kind kind) {
   switch (kind) {
-    case Controller::Kind::kSlewAngle: return "slew angle";
-    case Controller::Kind::kLuffAngle: return "luff angle";
-    case Controller::Kind::kOutreach: return "outreach";
-    case Controller::Kind::kHookHeight: return "hook height above deck";
-    case Controller::Kind::kHookBelowTip: return "hook below tip";
-    case Controller::Kind::kSpreaderYaw: return "spreader-bar yaw";
-    case Controller::Kind::kActuator: return "actuator value";
+    case Controller::Kind::kSlewAngle:
+      return "slew angle";
+    case Controller::Kind::kLuffAngle:
+      return "luff angle";
+    case Controller::Kind::kOutreach:
+      return "outreach";
+    case Controller::Kind::kHookHeight:
+      return "hook height above deck";
+    case Controller::Kind::kHookBelowTip:
+      return "hook below tip";
+    case Controller::Kind::kSpreaderYaw:
+      return "spreader-bar yaw";
+    case Controller::Kind::kActuator:
+      return "actuator value";
   }
   return "controller";
 }
@@ -138,10 +164,18 @@ SceneCounts CountScene(const SceneModel& m) {
   c.bodies = static_cast<int>(m.bodies.size());
   for (const Body& b : m.bodies) {
     switch (b.role) {
-      case BodyRole::kCranePart: ++c.crane_parts; break;
-      case BodyRole::kHook: ++c.hooks; break;
-      case BodyRole::kLoad: ++c.loads; break;
-      default: ++c.rigging; break;
+      case BodyRole::kCranePart:
+        ++c.crane_parts;
+        break;
+      case BodyRole::kHook:
+        ++c.hooks;
+        break;
+      case BodyRole::kLoad:
+        ++c.loads;
+        break;
+      default:
+        ++c.rigging;
+        break;
     }
     ++c.primary_couplings;
     c.extra_couplings += static_cast<int>(b.extra.size());
@@ -260,12 +294,15 @@ std::string CheckSummaryText(const SceneModel& m) {
       what += (what.empty() ? "" : ", ") + k.name + " = " +
               (IsAngle(m, k) ? FormatAngle(set.value) : FormatLength(set.value));
     }
-    for (int r : s.attach) what += (what.empty() ? "" : ", ") + std::string("attach ") + m.ropes[r].name;
-    for (int r : s.detach) what += (what.empty() ? "" : ", ") + std::string("detach ") + m.ropes[r].name;
+    for (int r : s.attach)
+      what += (what.empty() ? "" : ", ") + std::string("attach ") + m.ropes[r].name;
+    for (int r : s.detach)
+      what += (what.empty() ? "" : ", ") + std::string("detach ") + m.ropes[r].name;
     for (const PlanStep::TuggerTension& t : s.tuggers) {
       what += (what.empty() ? "" : ", ") + m.ropes[t.rope].name + " " + FormatForce(t.tension);
     }
-    if (s.wait > 0.0) what += (what.empty() ? "" : ", ") + std::string("wait ") + FormatFixed(s.wait, 1) + " s";
+    if (s.wait > 0.0)
+      what += (what.empty() ? "" : ", ") + std::string("wait ") + FormatFixed(s.wait, 1) + " s";
     if (!what.empty()) o << ": " << what;
     o << "\n";
   }

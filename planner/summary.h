@@ -12,10 +12,10 @@ struct SceneCounts {
   int crane_parts = 0;
   int hooks = 0;
   int loads = 0;
-  int rigging = 0;          // spreader bars and shackles
+  int rigging = 0;  // spreader bars and shackles
   int primary_couplings = 0;
   int extra_couplings = 0;
-  int dof_fixed = 0;        // over all couplings
+  int dof_fixed = 0;  // over all couplings
   int dof_actuated = 0;
   int dof_free = 0;         // free DOF of the primary couplings
   int dof_constrained = 0;  // suppressed by extra couplings (kinematic constraints)

@@ -50,7 +50,7 @@ TEST(Include, LaterIncludesAndOwnKeysOverrideEarlierOnes) {
   EXPECT_DOUBLE_EQ(BodyNamed(*m, "aft.column").mass, 50000.0);
   EXPECT_DOUBLE_EQ(BodyNamed(*m, "fwd.column").mass, 80000.0);  // doc_crane_heavy.yaml
   EXPECT_DOUBLE_EQ(BodyNamed(*m, "aft.hook").mass, 5000.0);
-  EXPECT_DOUBLE_EQ(BodyNamed(*m, "fwd.hook").mass, 7000.0);     // the scene's own key
+  EXPECT_DOUBLE_EQ(BodyNamed(*m, "fwd.hook").mass, 7000.0);  // the scene's own key
   // Keys the override leaves alone survive the merge.
   EXPECT_EQ(BodyNamed(*m, "fwd.column").vertices.size(), 2u);
   EXPECT_EQ(BodyNamed(*m, "fwd.hook").shape.kind, Shape::Kind::kSphere);
@@ -66,7 +66,8 @@ TEST(Include, LocationsPointIntoTheFileThatHoldsTheValue) {
   EXPECT_EQ(mass->loc.file, kData + "/doc_crane.yaml");
   EXPECT_EQ(mass->loc.line, 5);
   EXPECT_EQ(mass->loc.column, 11);
-  const DocNode* fwd_mass = doc->Find("cranes")->Find("fwd")->Find("bodies")->Find("column")->Find("mass");
+  const DocNode* fwd_mass =
+      doc->Find("cranes")->Find("fwd")->Find("bodies")->Find("column")->Find("mass");
   EXPECT_EQ(fwd_mass->loc.file, kData + "/doc_crane_heavy.yaml");
   EXPECT_EQ(fwd_mass->loc.line, 4);
   const DocNode* base = aft->Find("base");
@@ -76,8 +77,8 @@ TEST(Include, LocationsPointIntoTheFileThatHoldsTheValue) {
 
 TEST(Set, OverridesAValueByItsDottedPath) {
   Diagnostics diag;
-  std::optional<SceneModel> m = Compile({"vessel.heel=3deg", "cranes.fwd.bodies.column.mass=100t"},
-                                        diag);
+  std::optional<SceneModel> m =
+      Compile({"vessel.heel=3deg", "cranes.fwd.bodies.column.mass=100t"}, diag);
   ASSERT_TRUE(m) << diag.Format();
   EXPECT_NEAR(m->vessel.heel, 3.0 * 3.14159265358979323846 / 180.0, 1e-15);
   EXPECT_DOUBLE_EQ(BodyNamed(*m, "fwd.column").mass, 100000.0);
@@ -86,7 +87,8 @@ TEST(Set, OverridesAValueByItsDottedPath) {
 
 TEST(Set, ReachesListItemsByIndexAndKeysThatHoldDots) {
   Diagnostics diag;
-  std::optional<SceneModel> m = Compile({"plan.0.name=lift-off", "plan.0.set.aft.payout=15 m"}, diag);
+  std::optional<SceneModel> m =
+      Compile({"plan.0.name=lift-off", "plan.0.set.aft.payout=15 m"}, diag);
   ASSERT_TRUE(m) << diag.Format();
   ASSERT_EQ(m->plan.size(), 1u);
   EXPECT_EQ(m->plan[0].name, "lift-off");
@@ -113,16 +115,20 @@ TEST(Set, AnUnknownNewKeyIsRefusedWhereItWasTyped) {
   std::optional<SceneModel> m = Compile({"vessel.heel=1deg", "vessel.hele=3deg"}, diag);
   ASSERT_FALSE(m);
   ASSERT_EQ(diag.errors().size(), 1u);
-  EXPECT_EQ(FormatDiagnostic(diag.errors()[0]).rfind("--set:2:8: error: vessel: unknown key 'hele'; "
-                                                     "did you mean 'heel'?", 0), 0u)
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[0])
+                .rfind("--set:2:8: error: vessel: unknown key 'hele'; "
+                       "did you mean 'heel'?",
+                       0),
+            0u)
       << diag.Format();
 }
 
 TEST(Set, APathThatNamesNothingIsAnError) {
   Diagnostics diag;
   EXPECT_FALSE(Compile({"cranes.mid.base=[0, 0, 0]"}, diag));
-  EXPECT_EQ(diag.Format(), "--set:1:1: error: --set cranes.mid.base: 'cranes.mid' names nothing "
-                           "in the scene; expected one of the keys of 'cranes': aft, fwd\n");
+  EXPECT_EQ(diag.Format(),
+            "--set:1:1: error: --set cranes.mid.base: 'cranes.mid' names nothing "
+            "in the scene; expected one of the keys of 'cranes': aft, fwd\n");
 }
 
 TEST(Set, AWrongValueIsReportedAtTheCommandLine) {
@@ -163,6 +169,33 @@ TEST(Document, AMergeKeyMustNameAMapping) {
   EXPECT_NE(diag.Format().find("merge.yaml:1:4: error: <<: expected an alias of a mapping"),
             std::string::npos)
       << diag.Format();
+}
+
+TEST(Compiler, ReportsSeveralErrorsAtOnceInFileOrder) {
+  Diagnostics diag;
+  EXPECT_FALSE(CompileScene(kData + "/doc_three_errors.yaml", {}, diag));
+  const std::string f = kData + "/doc_three_errors.yaml";
+  ASSERT_EQ(diag.errors().size(), 3u) << diag.Format();
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[0]).rfind(f + ":4:9: error: vessel: heel: expected an angle", 0), 0u);
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[1]).rfind(f + ":7:11: error: crane 'crane': base: expected a list of three", 0), 0u);
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[2]), f + ":10:15: error: crane 'crane', body 'column': mass: expected a positive mass such as '75 t', got '-50 t'");
+}
+
+TEST(Compiler, ReadsAVesselMotionFileWithUnitsInTheHeader) {
+  Diagnostics diag;
+  std::optional<SceneModel> m =
+      Compile({"vessel.motion={file: doc_motion.csv}"}, diag);
+  // A --set value's relative path resolves against the working directory, so name it fully.
+  ASSERT_FALSE(m);
+  diag = Diagnostics();
+  m = Compile({"vessel.motion={file: " + kData + "/doc_motion.csv}"}, diag);
+  ASSERT_TRUE(m) << diag.Format();
+  ASSERT_TRUE(m->vessel.has_motion);
+  ASSERT_EQ(m->vessel.motion.time.size(), 5u);
+  EXPECT_DOUBLE_EQ(m->vessel.motion.time[1], 2.5);
+  EXPECT_DOUBLE_EQ(m->vessel.motion.q[1][2], 1.0);                                  // heave, m
+  EXPECT_DOUBLE_EQ(m->vessel.motion.q[1][3], 2.0 * 3.14159265358979323846 / 180.0);  // roll
+  EXPECT_DOUBLE_EQ(m->vessel.motion.q[3][3], -2.0 * 3.14159265358979323846 / 180.0);
 }
 
 }  // namespace

@@ -62,11 +62,13 @@ TEST(Units, UnknownUnitListsTheKnownOnes) {
 TEST(Units, WrongDimensionSaysWhatItIs) {
   const QuantityResult q = ParseQuantity("5 m", Dimension::kMass);
   ASSERT_FALSE(q.ok);
-  EXPECT_EQ(q.error, "expected a mass such as '75 t', got '5 m' (a length); units for a mass: kg, t");
+  EXPECT_EQ(q.error,
+            "expected a mass such as '75 t', got '5 m' (a length); units for a mass: kg, t");
 }
 
 TEST(Units, RejectsWhatIsNotANumber) {
-  for (const char* bad : {"", "t", "abc", "nan", "inf", "-inf", "0x10", "1e999 m", "5 5 m", "NaN t"}) {
+  for (const char* bad :
+       {"", "t", "abc", "nan", "inf", "-inf", "0x10", "1e999 m", "5 5 m", "NaN t"}) {
     const QuantityResult q = ParseQuantity(bad, Dimension::kLength);
     EXPECT_FALSE(q.ok) << "'" << bad << "' was accepted as " << q.value;
     EXPECT_FALSE(q.error.empty());
@@ -76,8 +78,8 @@ TEST(Units, RejectsWhatIsNotANumber) {
 TEST(Units, KnownUnitsCoverEveryDimension) {
   for (Dimension d : {Dimension::kLength, Dimension::kMass, Dimension::kForce, Dimension::kMoment,
                       Dimension::kAngle, Dimension::kTime, Dimension::kSpeed,
-                      Dimension::kAngularSpeed, Dimension::kAcceleration,
-                      Dimension::kLinearDensity, Dimension::kInertia, Dimension::kStiffness}) {
+                      Dimension::kAngularSpeed, Dimension::kAcceleration, Dimension::kLinearDensity,
+                      Dimension::kInertia, Dimension::kStiffness}) {
     EXPECT_FALSE(KnownUnits(d).empty()) << DimensionNoun(d);
     // The example in messages parses in its own dimension.
     EXPECT_TRUE(ParseQuantity(DimensionExample(d), d).ok) << DimensionExample(d);

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <memory>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -42,8 +42,8 @@ int EditDistance(const std::string& a, const std::string& b) {
   for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
   for (size_t i = 1; i <= a.size(); ++i) {
     for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
       }
@@ -70,8 +70,10 @@ std::string Suggest(const std::string& name, const std::vector<std::string>& can
 
 std::string PositiveNoun(Dimension d) {
   std::string noun(DimensionNoun(d));
-  if (noun.rfind("an ", 0) == 0) noun = noun.substr(3);
-  else if (noun.rfind("a ", 0) == 0) noun = noun.substr(2);
+  if (noun.rfind("an ", 0) == 0)
+    noun = noun.substr(3);
+  else if (noun.rfind("a ", 0) == 0)
+    noun = noun.substr(2);
   return "a positive " + noun;
 }
 
@@ -79,22 +81,32 @@ std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 std::string ActuatorNoun(Actuator::Kind kind) {
   switch (kind) {
-    case Actuator::Kind::kWinch: return "winch";
-    case Actuator::Kind::kCylinder: return "cylinder";
-    case Actuator::Kind::kSlewingGear: return "slewing gear";
-    case Actuator::Kind::kJointDrive: return "joint drive";
+    case Actuator::Kind::kWinch:
+      return "winch";
+    case Actuator::Kind::kCylinder:
+      return "cylinder";
+    case Actuator::Kind::kSlewingGear:
+      return "slewing gear";
+    case Actuator::Kind::kJointDrive:
+      return "joint drive";
   }
   return "actuator";
 }
 
 std::string RoleNoun(BodyRole role) {
   switch (role) {
-    case BodyRole::kCranePart: return "body";
-    case BodyRole::kHook: return "hook";
-    case BodyRole::kLoad: return "load";
-    case BodyRole::kSpreaderBar: return "spreader bar";
-    case BodyRole::kShackle: return "shackle";
-    case BodyRole::kRigging: return "rigging";
+    case BodyRole::kCranePart:
+      return "body";
+    case BodyRole::kHook:
+      return "hook";
+    case BodyRole::kLoad:
+      return "load";
+    case BodyRole::kSpreaderBar:
+      return "spreader bar";
+    case BodyRole::kShackle:
+      return "shackle";
+    case BodyRole::kRigging:
+      return "rigging";
   }
   return "body";
 }
@@ -215,8 +227,10 @@ class Compiler {
   bool ReadName(const DocNode* n, const std::string& what, std::string& out) {
     if (!ReadString(n, what, out)) return false;
     if (!IsIdentifier(out)) {
-      Error(n->loc, what + ": expected a name (letters, digits, '_' or '-', starting with a "
-                           "letter), got " + Quote(out));
+      Error(n->loc, what +
+                        ": expected a name (letters, digits, '_' or '-', starting with a "
+                        "letter), got " +
+                        Quote(out));
       return false;
     }
     return true;
@@ -264,8 +278,8 @@ class Compiler {
 
   bool ReadInt(const DocNode* n, const std::string& what, int min, int max, int& out) {
     if (n == nullptr) return false;
-    const std::string range = "a whole number from " + std::to_string(min) + " to " +
-                              std::to_string(max);
+    const std::string range =
+        "a whole number from " + std::to_string(min) + " to " + std::to_string(max);
     if (!n->IsScalar()) {
       Error(n->loc, what + ": expected " + range + ", found " + n->Describe());
       return false;
@@ -284,10 +298,10 @@ class Compiler {
   bool ReadVector3(const DocNode* n, Dimension d, const std::string& what, Vector3d& out) {
     if (n == nullptr) return false;
     if (!n->IsSequence() || n->items.size() != 3) {
-      Error(n->loc, what + ": expected a list of three values [x, y, z] such as [0 m, 0 m, " +
-                        std::string(d == Dimension::kLength ? "10 m" : "1") + "], found " +
-                        (n->IsSequence() ? "a list of " + std::to_string(n->items.size())
-                                         : n->Describe()));
+      Error(n->loc,
+            what + ": expected a list of three values [x, y, z] such as [0 m, 0 m, " +
+                std::string(d == Dimension::kLength ? "10 m" : "1") + "], found " +
+                (n->IsSequence() ? "a list of " + std::to_string(n->items.size()) : n->Describe()));
       return false;
     }
     bool ok = true;
@@ -334,7 +348,8 @@ class Compiler {
     std::vector<std::string> out{"vessel"};
     for (const Body& b : model_.bodies) {
       out.push_back(b.name);
-      if (crane >= 0 && b.crane == crane) out.push_back(body_decls_[&b - model_.bodies.data()].short_name);
+      if (crane >= 0 && b.crane == crane)
+        out.push_back(body_decls_[&b - model_.bodies.data()].short_name);
     }
     return out;
   }
@@ -403,8 +418,8 @@ class Compiler {
     std::vector<std::string> candidates;
     const int i = LookUp(model_.ropes, rope_decls_, crane, name, candidates);
     if (i < 0) {
-      Error(n->loc, what + ": unknown rope, sling or tugger " + Quote(name) +
-                        Suggest(name, candidates));
+      Error(n->loc,
+            what + ": unknown rope, sling or tugger " + Quote(name) + Suggest(name, candidates));
       return false;
     }
     out = i;
@@ -461,8 +476,8 @@ class Compiler {
                       int& body, int& vertex) {
     MapReader r(*this, n, what);
     if (!r.valid()) return false;
-    bool ok = ResolveBody(r.Need("body", "the body name"), crane, r.What("body"), allow_vessel,
-                          body);
+    bool ok =
+        ResolveBody(r.Need("body", "the body name"), crane, r.What("body"), allow_vessel, body);
     const DocNode* v = r.Need("vertex", "a vertex of that body");
     r.Finish();
     if (!ok || v == nullptr) return false;
@@ -486,8 +501,8 @@ class Compiler {
   void ReadVertices(const DocNode* n, const std::string& what, std::vector<Vertex>& out) {
     if (n == nullptr) return;
     if (!n->IsMap()) {
-      Error(n->loc, what + ": expected a mapping of vertex names to [x, y, z], found " +
-                        n->Describe());
+      Error(n->loc,
+            what + ": expected a mapping of vertex names to [x, y, z], found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -564,8 +579,9 @@ class Compiler {
   void ReadMotion(const DocNode* n) {
     MapReader r(*this, n, "vessel: motion");
     if (!r.valid()) return;
-    const DocNode* file = r.Need("file", "a CSV time series of t, surge, sway, heave, roll, "
-                                         "pitch, yaw");
+    const DocNode* file = r.Need("file",
+                                 "a CSV time series of t, surge, sway, heave, roll, "
+                                 "pitch, yaw");
     r.Finish();
     std::string name;
     if (!ReadString(file, r.What("file"), name)) return;
@@ -585,8 +601,8 @@ class Compiler {
   // ("roll[deg]"); without one the column is SI (s, m, rad).
   void ReadMotionCsv(std::istream& in, const std::string& file) {
     static const char* kColumns[7] = {"t", "surge", "sway", "heave", "roll", "pitch", "yaw"};
-    static const Dimension kDims[7] = {Dimension::kTime,  Dimension::kLength, Dimension::kLength,
-                                       Dimension::kLength, Dimension::kAngle, Dimension::kAngle,
+    static const Dimension kDims[7] = {Dimension::kTime,   Dimension::kLength, Dimension::kLength,
+                                       Dimension::kLength, Dimension::kAngle,  Dimension::kAngle,
                                        Dimension::kAngle};
     std::string line;
     int line_no = 0;
@@ -601,8 +617,8 @@ class Compiler {
       size_t start = 0;
       while (true) {
         const size_t comma = line.find(',', start);
-        std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos
-                                                                         : comma - start);
+        std::string cell =
+            line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         size_t lead = cell.find_first_not_of(" \t");
         size_t trail = cell.find_last_not_of(" \t");
         const int col = static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1;
@@ -612,9 +628,10 @@ class Compiler {
         start = comma + 1;
       }
       if (cells.size() != 7) {
-        Error(SourceLoc{file, line_no, 1}, "expected 7 comma-separated columns (t, surge, sway, "
-                                           "heave, roll, pitch, yaw), found " +
-                                               std::to_string(cells.size()));
+        Error(SourceLoc{file, line_no, 1},
+              "expected 7 comma-separated columns (t, surge, sway, "
+              "heave, roll, pitch, yaw), found " +
+                  std::to_string(cells.size()));
         return;
       }
       if (!have_header) {
@@ -636,8 +653,8 @@ class Compiler {
           if (!unit.empty()) {
             const QuantityResult q = ParseQuantity("1 " + unit, kDims[i]);
             if (!q.ok) {
-              Error(SourceLoc{file, line_no, cells[i].second}, std::string(kColumns[i]) + ": " +
-                                                                   q.error);
+              Error(SourceLoc{file, line_no, cells[i].second},
+                    std::string(kColumns[i]) + ": " + q.error);
               return;
             }
             scale[i] = q.value;
@@ -651,9 +668,9 @@ class Compiler {
       for (int i = 0; i < 7; ++i) {
         const QuantityResult v = ParseQuantity(cells[i].first, Dimension::kDimensionless);
         if (!v.ok || cells[i].first.find_first_of("%") != std::string::npos) {
-          Error(SourceLoc{file, line_no, cells[i].second},
-                std::string(kColumns[i]) + ": expected a plain number, got " +
-                    Quote(cells[i].first));
+          Error(
+              SourceLoc{file, line_no, cells[i].second},
+              std::string(kColumns[i]) + ": expected a plain number, got " + Quote(cells[i].first));
           return;
         }
         (i == 0 ? t : q[i - 1]) = v.value * scale[i];
@@ -667,11 +684,11 @@ class Compiler {
       m.q.push_back(q);
     }
     if (m.time.size() < 2) {
-      Error(SourceLoc{file, std::max(line_no, 1), 1},
-            "expected a header and at least two rows of motion, found " +
-                (have_header ? std::to_string(m.time.size()) +
-                                   (m.time.size() == 1 ? " row" : " rows")
-                             : std::string("no header")));
+      Error(
+          SourceLoc{file, std::max(line_no, 1), 1},
+          "expected a header and at least two rows of motion, found " +
+              (have_header ? std::to_string(m.time.size()) + (m.time.size() == 1 ? " row" : " rows")
+                           : std::string("no header")));
       m.time.clear();
       m.q.clear();
     }
@@ -680,8 +697,8 @@ class Compiler {
   int AddBody(const DocNode& node, const std::string& name, const std::string& short_name,
               int crane, BodyRole role, const std::string& context, const SourceLoc& key_loc) {
     if (!IsIdentifier(short_name)) {
-      Error(key_loc, context + ": expected a name (letters, digits, '_' or '-'), got " +
-                         Quote(short_name));
+      Error(key_loc,
+            context + ": expected a name (letters, digits, '_' or '-'), got " + Quote(short_name));
       rejected_bodies_.push_back(short_name);
       rejected_bodies_.push_back(name);
       return -1;
@@ -703,8 +720,8 @@ class Compiler {
   void DeclareCranes(const DocNode* n) {
     if (n == nullptr) return;
     if (!n->IsMap()) {
-      Error(n->loc, "scene: cranes: expected a mapping of crane names to cranes, found " +
-                        n->Describe());
+      Error(n->loc,
+            "scene: cranes: expected a mapping of crane names to cranes, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -739,8 +756,8 @@ class Compiler {
                      const std::string& noun) {
     if (n == nullptr) return;
     if (!n->IsMap()) {
-      Error(n->loc, crane_context + ": expected a mapping of " + noun + " names, found " +
-                        n->Describe());
+      Error(n->loc,
+            crane_context + ": expected a mapping of " + noun + " names, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -767,16 +784,16 @@ class Compiler {
   void DeclareRigging(const DocNode* n) {
     if (n == nullptr) return;
     if (!n->IsMap()) {
-      Error(n->loc, "scene: rigging: expected a mapping of rigging names, found " +
-                        n->Describe());
+      Error(n->loc, "scene: rigging: expected a mapping of rigging names, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
       const std::string context = "rigging " + Quote(e.key);
       const DocNode* type = e.value.IsMap() ? e.value.Find("type") : nullptr;
       if (type == nullptr) {
-        Error(e.value.loc, context + ": missing key 'type' (expected one of spreader_bar, "
-                                     "shackle, sling, grommet)");
+        Error(e.value.loc, context +
+                               ": missing key 'type' (expected one of spreader_bar, "
+                               "shackle, sling, grommet)");
         continue;
       }
       const std::string t = type->IsScalar() ? type->scalar : std::string();
@@ -791,8 +808,10 @@ class Compiler {
                 t + " " + Quote(e.key), e.key_loc);
       } else {
         const std::vector<std::string> kinds{"spreader_bar", "shackle", "sling", "grommet"};
-        Error(type->loc, context + ": type: expected one of spreader_bar, shackle, sling, "
-                                   "grommet, got " + type->Describe() + Suggest(t, kinds));
+        Error(type->loc, context +
+                             ": type: expected one of spreader_bar, shackle, sling, "
+                             "grommet, got " +
+                             type->Describe() + Suggest(t, kinds));
       }
     }
   }
@@ -857,8 +876,8 @@ class Compiler {
   void DeclareRopes(const DocNode* n, int crane, const std::string& crane_context) {
     if (n == nullptr) return;
     if (!n->IsMap()) {
-      Error(n->loc, crane_context + ": ropes: expected a mapping of rope names, found " +
-                        n->Describe());
+      Error(n->loc,
+            crane_context + ": ropes: expected a mapping of rope names, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -877,8 +896,8 @@ class Compiler {
     body_readers_.push_back(std::move(reader));
     if (!r.valid()) return;
     if (b.role == BodyRole::kSpreaderBar || b.role == BodyRole::kShackle) r.Get("type");
-    ReadPositive(r.Need("mass", "a positive mass such as '75 t'"), Dimension::kMass,
-                 r.What("mass"), b.mass);
+    ReadPositive(r.Need("mass", "a positive mass such as '75 t'"), Dimension::kMass, r.What("mass"),
+                 b.mass);
     if (const DocNode* n = r.Get("cog")) ReadVector3(n, Dimension::kLength, r.What("cog"), b.cog_B);
     ReadVertices(r.Get("vertices"), r.What("vertices"), b.vertices);
     ReadSheaves(r.Get("sheaves"), r.What("sheaves"), b);
@@ -899,8 +918,9 @@ class Compiler {
     } else if (b.shape.kind != Shape::Kind::kNone && b.mass > 0.0) {
       b.inertia_B = ShapeInertia(b.shape, b.mass, b.cog_B);
     } else if (b.mass > 0.0) {
-      Error(decl.node->loc, decl.context + ": expected 'inertia' or a 'shape' to derive the "
-                                           "inertia from, found neither");
+      Error(decl.node->loc, decl.context +
+                                ": expected 'inertia' or a 'shape' to derive the "
+                                "inertia from, found neither");
     }
     // Couplings are read after every actuator is known.
     r.Get("parent");
@@ -932,10 +952,12 @@ class Compiler {
       bool ok = ReadVector3(r.Need("position", "the sheave centre [x, y, z] in the body frame"),
                             Dimension::kLength, r.What("position"), s.p_B);
       const DocNode* axis = r.Need("axis", "the sheave axis such as [0, 1, 0]");
-      if (axis != nullptr && ReadVector3(axis, Dimension::kDimensionless, r.What("axis"), s.axis_B)) {
+      if (axis != nullptr &&
+          ReadVector3(axis, Dimension::kDimensionless, r.What("axis"), s.axis_B)) {
         if (s.axis_B.norm() < 1e-9) {
-          Error(axis->loc, r.What("axis") + ": expected a non-zero direction such as [0, 1, 0], "
-                                            "got [0, 0, 0]");
+          Error(axis->loc, r.What("axis") +
+                               ": expected a non-zero direction such as [0, 1, 0], "
+                               "got [0, 0, 0]");
           ok = false;
         } else {
           s.axis_B.normalize();
@@ -943,8 +965,9 @@ class Compiler {
       } else {
         ok = false;
       }
-      ok = ReadPositive(r.Need("diameter", "a positive length such as '0.5 m'"),
-                        Dimension::kLength, r.What("diameter"), s.diameter) && ok;
+      ok = ReadPositive(r.Need("diameter", "a positive length such as '0.5 m'"), Dimension::kLength,
+                        r.What("diameter"), s.diameter) &&
+           ok;
       r.Finish();
       (void)ok;  // kept even when invalid (already reported), so that rope paths find it
       b.sheaves.push_back(s);
@@ -957,7 +980,8 @@ class Compiler {
     const DocNode* box = r.Get("box");
     const DocNode* cylinder = r.Get("cylinder");
     const DocNode* sphere = r.Get("sphere");
-    if (const DocNode* c = r.Get("center")) ReadVector3(c, Dimension::kLength, r.What("center"), s.center);
+    if (const DocNode* c = r.Get("center"))
+      ReadVector3(c, Dimension::kLength, r.What("center"), s.center);
     const int count = (box ? 1 : 0) + (cylinder ? 1 : 0) + (sphere ? 1 : 0);
     if (count != 1) {
       Error(n->loc, what + ": expected exactly one of 'box', 'cylinder' or 'sphere', found " +
@@ -969,8 +993,9 @@ class Compiler {
       Vector3d size;
       if (ReadVector3(box, Dimension::kLength, r.What("box"), size)) {
         if (size.minCoeff() <= 0.0) {
-          Error(box->loc, r.What("box") + ": expected three positive edge lengths, got a zero or "
-                                          "negative one");
+          Error(box->loc, r.What("box") +
+                              ": expected three positive edge lengths, got a zero or "
+                              "negative one");
         } else {
           s.kind = Shape::Kind::kBox;
           s.size = size;
@@ -986,13 +1011,17 @@ class Compiler {
         bool ok = ReadPositive(c.Need("radius", "a positive length"), Dimension::kLength,
                                c.What("radius"), s.radius);
         ok = ReadPositive(c.Need("length", "a positive length"), Dimension::kLength,
-                          c.What("length"), s.length) && ok;
+                          c.What("length"), s.length) &&
+             ok;
         if (const DocNode* axis = c.Get("axis")) {
           std::string a;
           if (ReadString(axis, c.What("axis"), a)) {
-            if (a == "x") s.axis = 0;
-            else if (a == "y") s.axis = 1;
-            else if (a == "z") s.axis = 2;
+            if (a == "x")
+              s.axis = 0;
+            else if (a == "y")
+              s.axis = 1;
+            else if (a == "z")
+              s.axis = 2;
             else {
               Error(axis->loc, c.What("axis") + ": expected x, y or z, got " + Quote(a));
               ok = false;
@@ -1048,19 +1077,23 @@ class Compiler {
       static const int kCol[6] = {0, 1, 2, 1, 2, 2};
       bool ok = true;
       for (int k = 0; k < 6; ++k) {
-        const DocNode* v = k < 3 ? r.Need(kKeys[k], "a moment of inertia such as '2000 t*m^2'")
-                                 : r.Get(kKeys[k]);
+        const DocNode* v =
+            k < 3 ? r.Need(kKeys[k], "a moment of inertia such as '2000 t*m^2'") : r.Get(kKeys[k]);
         double x = 0.0;
-        if (v != nullptr) ok = ReadQuantity(v, Dimension::kInertia, r.What(kKeys[k]), x) && ok;
-        else if (k < 3) ok = false;
+        if (v != nullptr)
+          ok = ReadQuantity(v, Dimension::kInertia, r.What(kKeys[k]), x) && ok;
+        else if (k < 3)
+          ok = false;
         I(kRow[k], kCol[k]) = x;
         I(kCol[k], kRow[k]) = x;
       }
       r.Finish();
       if (!ok) return;
     } else {
-      Error(n->loc, what + ": expected [Ixx, Iyy, Izz] or {xx, yy, zz, xy, xz, yz} about the COG, "
-                           "found " + n->Describe());
+      Error(n->loc, what +
+                        ": expected [Ixx, Iyy, Izz] or {xx, yy, zz, xy, xz, yz} about the COG, "
+                        "found " +
+                        n->Describe());
       return;
     }
     Eigen::SelfAdjointEigenSolver<Matrix3d> eig(I);
@@ -1074,8 +1107,10 @@ class Compiler {
       return;
     }
     if (e[2] > (e[0] + e[1]) * (1.0 + 1e-9)) {
-      Error(n->loc, what + ": expected principal moments that a real body can have (each at most "
-                           "the sum of the other two), got " + values.str() + " kg*m^2");
+      Error(n->loc, what +
+                        ": expected principal moments that a real body can have (each at most "
+                        "the sum of the other two), got " +
+                        values.str() + " kg*m^2");
       return;
     }
     out = I;
@@ -1100,9 +1135,10 @@ class Compiler {
         }
         return true;
       }
-      Error(n->loc, what + ": expected fixed, free, pinned or a mapping of x, y, z, rx, ry, rz, "
-                           "got " + Quote(n->scalar) +
-                           Suggest(n->scalar, {"fixed", "free", "pinned"}));
+      Error(n->loc, what +
+                        ": expected fixed, free, pinned or a mapping of x, y, z, rx, ry, rz, "
+                        "got " +
+                        Quote(n->scalar) + Suggest(n->scalar, {"fixed", "free", "pinned"}));
       return false;
     }
     MapReader r(*this, n, what);
@@ -1171,8 +1207,9 @@ class Compiler {
       if (crane_part) {
         c.parent = kVessel;  // stands on the vessel at the crane base
       } else {
-        Error(decl.node->loc, decl.context + ": missing key 'parent' (expected the body it hangs "
-                                             "from or sits on, for the initial pose)");
+        Error(decl.node->loc, decl.context +
+                                  ": missing key 'parent' (expected the body it hangs "
+                                  "from or sits on, for the initial pose)");
         return;
       }
     } else {
@@ -1194,7 +1231,8 @@ class Compiler {
     const bool pinned_default = b.role == BodyRole::kShackle || b.role == BodyRole::kSpreaderBar;
     ok = ReadJoint(r.Get("joint"), b.crane, r.What("joint"), default_kind, c.dofs) && ok;
     if (pinned_default && decl.node->Find("joint") == nullptr) {
-      for (int i = 0; i < 6; ++i) c.dofs[i].kind = i < 3 ? DofMode::Kind::kFixed : DofMode::Kind::kFree;
+      for (int i = 0; i < 6; ++i)
+        c.dofs[i].kind = i < 3 ? DofMode::Kind::kFixed : DofMode::Kind::kFree;
     }
     if (const DocNode* couplings = r.Get("couplings")) ReadExtraCouplings(couplings, index, r);
     (void)ok;
@@ -1219,8 +1257,10 @@ class Compiler {
     Body& b = model_.bodies[index];
     const std::string what = body_reader.What("couplings");
     if (!n->IsMap()) {
-      Error(n->loc, what + ": expected a mapping of coupling names to {to, at, vertex, joint}, "
-                           "found " + n->Describe());
+      Error(n->loc, what +
+                        ": expected a mapping of coupling names to {to, at, vertex, joint}, "
+                        "found " +
+                        n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -1239,7 +1279,8 @@ class Compiler {
       std::array<DofMode, 6> dofs;
       ok = ReadJoint(r.Get("joint"), b.crane, r.What("joint"), DofMode::Kind::kFree, dofs) && ok;
       if (e.value.Find("joint") == nullptr) {
-        for (int i = 0; i < 6; ++i) dofs[i].kind = i < 3 ? DofMode::Kind::kFixed : DofMode::Kind::kFree;
+        for (int i = 0; i < 6; ++i)
+          dofs[i].kind = i < 3 ? DofMode::Kind::kFixed : DofMode::Kind::kFree;
       }
       c.dofs = dofs;
       r.Finish();
@@ -1262,9 +1303,9 @@ class Compiler {
     }
     MapReader r(*this, n, what);
     if (!r.valid()) return;
-    const DocNode* load = r.Need("load", "a list of loads such as [0 " +
-                                             std::string(load_dim == Dimension::kForce ? "kN" : "kN*m") +
-                                             ", ...]");
+    const DocNode* load =
+        r.Need("load", "a list of loads such as [0 " +
+                           std::string(load_dim == Dimension::kForce ? "kN" : "kN*m") + ", ...]");
     const DocNode* speed = r.Need("speed", "a list of speeds, one per load");
     r.Finish();
     std::vector<double> loads, speeds;
@@ -1278,8 +1319,8 @@ class Compiler {
     }
     for (size_t i = 0; i < speeds.size(); ++i) {
       if (!(speeds[i] > 0.0)) {
-        Error(speed->items[i].loc, r.What("speed") + ": expected positive speeds, got " +
-                                       Quote(speed->items[i].scalar));
+        Error(speed->items[i].loc,
+              r.What("speed") + ": expected positive speeds, got " + Quote(speed->items[i].scalar));
         return;
       }
     }
@@ -1308,15 +1349,20 @@ class Compiler {
     const DocNode* type = r.Need("type", "winch, cylinder, slewing_gear or joint_drive");
     std::string t;
     if (type != nullptr && ReadString(type, r.What("type"), t)) {
-      if (t == "winch") a.kind = Actuator::Kind::kWinch;
-      else if (t == "cylinder") a.kind = Actuator::Kind::kCylinder;
-      else if (t == "slewing_gear") a.kind = Actuator::Kind::kSlewingGear;
-      else if (t == "joint_drive") a.kind = Actuator::Kind::kJointDrive;
+      if (t == "winch")
+        a.kind = Actuator::Kind::kWinch;
+      else if (t == "cylinder")
+        a.kind = Actuator::Kind::kCylinder;
+      else if (t == "slewing_gear")
+        a.kind = Actuator::Kind::kSlewingGear;
+      else if (t == "joint_drive")
+        a.kind = Actuator::Kind::kJointDrive;
       else {
-        Error(type->loc, r.What("type") + ": expected winch, cylinder, slewing_gear or "
-                                          "joint_drive, got " + Quote(t) +
-                                          Suggest(t, {"winch", "cylinder", "slewing_gear",
-                                                      "joint_drive"}));
+        Error(type->loc, r.What("type") +
+                             ": expected winch, cylinder, slewing_gear or "
+                             "joint_drive, got " +
+                             Quote(t) +
+                             Suggest(t, {"winch", "cylinder", "slewing_gear", "joint_drive"}));
         r.Finish();
         return;
       }
@@ -1345,8 +1391,10 @@ class Compiler {
         ReadBodyVertex(r.Need("to", "{body, vertex} of the rod end"), a.crane, r.What("to"), true,
                        a.to_body, a.to_vertex);
         if (a.body == a.to_body && a.body != kVessel) {
-          Error(decl.node->loc, decl.context + ": expected a cylinder between two bodies, both "
-                                               "ends are on " + Quote(BodyName(a.body)));
+          Error(decl.node->loc, decl.context +
+                                    ": expected a cylinder between two bodies, both "
+                                    "ends are on " +
+                                    Quote(BodyName(a.body)));
         }
         const DocNode* stroke = r.Need("stroke", "[min, max] cylinder length");
         if (stroke != nullptr) {
@@ -1435,8 +1483,8 @@ class Compiler {
           bool ok = true;
           for (size_t i = 0; i < path->items.size(); ++i) {
             RopePoint p;
-            if (ReadRopePoint(&path->items[i], rope.crane, r.What("path") + "[" +
-                                                               std::to_string(i) + "]", p)) {
+            if (ReadRopePoint(&path->items[i], rope.crane,
+                              r.What("path") + "[" + std::to_string(i) + "]", p)) {
               rope.path.push_back(p);
             } else {
               ok = false;
@@ -1485,7 +1533,8 @@ class Compiler {
     if (const DocNode* n = r.Get("weight")) {
       ReadNonNegative(n, Dimension::kLinearDensity, r.What("weight"), rope.weight);
     }
-    if (const DocNode* n = r.Get("mbl")) ReadPositive(n, Dimension::kForce, r.What("mbl"), rope.mbl);
+    if (const DocNode* n = r.Get("mbl"))
+      ReadPositive(n, Dimension::kForce, r.What("mbl"), rope.mbl);
     if (const DocNode* n = r.Get("diameter")) {
       ReadPositive(n, Dimension::kLength, r.What("diameter"), rope.diameter);
     }
@@ -1493,8 +1542,10 @@ class Compiler {
       double d = 0.0;
       if (ReadNonNegative(n, Dimension::kDimensionless, r.What("damping"), d)) {
         if (d >= 1.0) {
-          Error(n->loc, r.What("damping") + ": expected a fraction of critical damping below 1 "
-                                            "such as '2 %', got " + Quote(n->scalar));
+          Error(n->loc, r.What("damping") +
+                            ": expected a fraction of critical damping below 1 "
+                            "such as '2 %', got " +
+                            Quote(n->scalar));
         } else {
           rope.damping = d;
         }
@@ -1507,26 +1558,31 @@ class Compiler {
     const size_t n = rope.path.size();
     const auto is_end = [](const RopePoint& p) { return p.kind != RopePoint::Kind::kSheave; };
     if (!is_end(rope.path.front())) {
-      Error(path.items.front().loc, what + "[0]: expected the rope to start at a winch or a "
-                                           "thimble, found a sheave");
+      Error(path.items.front().loc, what +
+                                        "[0]: expected the rope to start at a winch or a "
+                                        "thimble, found a sheave");
     }
     if (!is_end(rope.path.back())) {
-      Error(path.items.back().loc, what + "[" + std::to_string(n - 1) + "]: expected the rope to "
-                                   "end at a winch or a thimble, found a sheave");
+      Error(path.items.back().loc, what + "[" + std::to_string(n - 1) +
+                                       "]: expected the rope to "
+                                       "end at a winch or a thimble, found a sheave");
     }
     for (size_t i = 1; i + 1 < n; ++i) {
       if (is_end(rope.path[i])) {
-        Error(path.items[i].loc, what + "[" + std::to_string(i) + "]: expected a sheave between "
-                                 "the ends of the rope, found a " +
-                                 (rope.path[i].kind == RopePoint::Kind::kWinch ? "winch" : "thimble"));
+        Error(path.items[i].loc,
+              what + "[" + std::to_string(i) +
+                  "]: expected a sheave between "
+                  "the ends of the rope, found a " +
+                  (rope.path[i].kind == RopePoint::Kind::kWinch ? "winch" : "thimble"));
       }
     }
     for (size_t i = 1; i < n; ++i) {
       const RopePoint& a = rope.path[i - 1];
       const RopePoint& b = rope.path[i];
       if (a.kind == b.kind && a.body == b.body && a.index == b.index) {
-        Error(path.items[i].loc, what + "[" + std::to_string(i) + "]: the same point twice in a "
-                                 "row; a rope runs from one point to another");
+        Error(path.items[i].loc, what + "[" + std::to_string(i) +
+                                     "]: the same point twice in a "
+                                     "row; a rope runs from one point to another");
       }
     }
   }
@@ -1534,13 +1590,15 @@ class Compiler {
   // --- Controllers and load charts
 
   void ReadControllers(int crane) {
-    const DocNode* node = crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("controllers")
-                                                       : nullptr;
+    const DocNode* node =
+        crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("controllers") : nullptr;
     if (node == nullptr) return;
     const std::string crane_context = "crane " + Quote(model_.cranes[crane].name);
     if (!node->IsMap()) {
-      Error(node->loc, crane_context + ": controllers: expected a mapping of controller names, "
-                                       "found " + node->Describe());
+      Error(node->loc, crane_context +
+                           ": controllers: expected a mapping of controller names, "
+                           "found " +
+                           node->Describe());
       return;
     }
     static const std::vector<std::pair<std::string, Controller::Kind>> kKinds = {
@@ -1592,11 +1650,15 @@ class Compiler {
         ok = false;
       } else if (one != nullptr) {
         int a = -1;
-        if (ResolveActuator(one, crane, r.What("actuator"), a)) c.actuators.push_back(a);
-        else ok = false;
+        if (ResolveActuator(one, crane, r.What("actuator"), a))
+          c.actuators.push_back(a);
+        else
+          ok = false;
       } else if (!many->IsSequence() || many->items.empty()) {
-        Error(many->loc, r.What("actuators") + ": expected a non-empty list of actuator names, "
-                                               "found " + many->Describe());
+        Error(many->loc, r.What("actuators") +
+                             ": expected a non-empty list of actuator names, "
+                             "found " +
+                             many->Describe());
         ok = false;
       } else {
         for (size_t i = 0; i < many->items.size(); ++i) {
@@ -1614,8 +1676,10 @@ class Compiler {
       const DocNode* sheave = r.Get("sheave");
       if (ok) ok = ReadControllerTargets(c, r, body, hook, sheave);
       r.Finish();
-      if (ok) model_.controllers.push_back(c);
-      else rejected_controllers_.push_back(c.name);  // already reported: no "unknown" later
+      if (ok)
+        model_.controllers.push_back(c);
+      else
+        rejected_controllers_.push_back(c.name);  // already reported: no "unknown" later
     }
   }
 
@@ -1633,9 +1697,9 @@ class Compiler {
                                        const std::string& noun) {
       if (c.actuators.size() != 1) {
         const DocNode* many = r.node().Find("actuators");
-        Error(many != nullptr ? many->loc : r.node().loc,
-              r.context() + ": expected one " + noun + " to drive, found " +
-                  std::to_string(c.actuators.size()));
+        Error(many != nullptr ? many->loc : r.node().loc, r.context() + ": expected one " + noun +
+                                                              " to drive, found " +
+                                                              std::to_string(c.actuators.size()));
         return false;
       }
       if (std::find(kinds.begin(), kinds.end(), kind_of(c.actuators[0])) == kinds.end()) {
@@ -1662,8 +1726,9 @@ class Compiler {
       case Controller::Kind::kSpreaderYaw: {
         if (!refuse(hook, "hook") || !refuse(sheave, "sheave")) return false;
         if (body == nullptr) {
-          Error(r.node().loc, r.context() + ": missing key 'body' (the body whose angle is "
-                                            "controlled)");
+          Error(r.node().loc, r.context() +
+                                  ": missing key 'body' (the body whose angle is "
+                                  "controlled)");
           return false;
         }
         if (!ResolveBody(body, c.crane, r.What("body"), false, c.body)) return false;
@@ -1702,8 +1767,9 @@ class Compiler {
         }
         if (c.kind == Controller::Kind::kHookBelowTip) {
           if (sheave == nullptr) {
-            Error(r.node().loc, r.context() + ": missing key 'sheave' ({sheave, on} of the upper "
-                                              "block or jib tip)");
+            Error(r.node().loc, r.context() +
+                                    ": missing key 'sheave' ({sheave, on} of the upper "
+                                    "block or jib tip)");
             return false;
           }
           MapReader s(*this, sheave, r.What("sheave"));
@@ -1722,13 +1788,15 @@ class Compiler {
   }
 
   void ReadLoadCharts(int crane) {
-    const DocNode* node = crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("load_charts")
-                                                       : nullptr;
+    const DocNode* node =
+        crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("load_charts") : nullptr;
     if (node == nullptr) return;
     const std::string crane_context = "crane " + Quote(model_.cranes[crane].name);
     if (!node->IsMap()) {
-      Error(node->loc, crane_context + ": load_charts: expected a mapping of hook names to "
-                                       "charts, found " + node->Describe());
+      Error(node->loc, crane_context +
+                           ": load_charts: expected a mapping of hook names to "
+                           "charts, found " +
+                           node->Describe());
       return;
     }
     for (const DocNode::Entry& e : node->entries) {
@@ -1742,8 +1810,8 @@ class Compiler {
       if (!ResolveBody(&key_node, crane, context, false, chart.hook)) continue;
       if (model_.bodies[chart.hook].role != BodyRole::kHook ||
           model_.bodies[chart.hook].crane != crane) {
-        Error(e.key_loc, context + ": expected a hook of this crane, " + Quote(e.key) +
-                             " is not one");
+        Error(e.key_loc,
+              context + ": expected a hook of this crane, " + Quote(e.key) + " is not one");
         continue;
       }
       MapReader r(*this, &e.value, context);
@@ -1791,8 +1859,8 @@ class Compiler {
     }
     for (size_t i = 0; i < row.size(); ++i) {
       if (!(row[i] > 0.0)) {
-        Error(n->items[i].loc, what + ": expected positive safe working loads, got " +
-                                   Quote(n->items[i].scalar));
+        Error(n->items[i].loc,
+              what + ": expected positive safe working loads, got " + Quote(n->items[i].scalar));
         return false;
       }
     }
@@ -1846,7 +1914,8 @@ class Compiler {
       if (const DocNode* a = r.Get("attach")) ReadStepRopes(a, r.What("attach"), step.attach);
       if (const DocNode* d = r.Get("detach")) ReadStepRopes(d, r.What("detach"), step.detach);
       if (const DocNode* t = r.Get("tuggers")) ReadStepTuggers(t, r.What("tuggers"), step);
-      if (const DocNode* w = r.Get("wait")) ReadNonNegative(w, Dimension::kTime, r.What("wait"), step.wait);
+      if (const DocNode* w = r.Get("wait"))
+        ReadNonNegative(w, Dimension::kTime, r.What("wait"), step.wait);
       r.Finish();
       for (size_t k = 0; k < step.attach.size(); ++k) {
         const int rope = step.attach[k];
@@ -1871,8 +1940,8 @@ class Compiler {
 
   void ReadStepSettings(const DocNode* n, const std::string& what, PlanStep& step) {
     if (!n->IsMap()) {
-      Error(n->loc, what + ": expected a mapping of controller names to values, found " +
-                        n->Describe());
+      Error(n->loc,
+            what + ": expected a mapping of controller names to values, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -1901,8 +1970,8 @@ class Compiler {
 
   void ReadStepRopes(const DocNode* n, const std::string& what, std::vector<int>& out) {
     if (!n->IsSequence()) {
-      Error(n->loc, what + ": expected a list of sling, grommet or tugger names, found " +
-                        n->Describe());
+      Error(n->loc,
+            what + ": expected a list of sling, grommet or tugger names, found " + n->Describe());
       return;
     }
     for (size_t i = 0; i < n->items.size(); ++i) {
@@ -1915,8 +1984,8 @@ class Compiler {
 
   void ReadStepTuggers(const DocNode* n, const std::string& what, PlanStep& step) {
     if (!n->IsMap()) {
-      Error(n->loc, what + ": expected a mapping of tugger names to tensions, found " +
-                        n->Describe());
+      Error(n->loc,
+            what + ": expected a mapping of tugger names to tensions, found " + n->Describe());
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
@@ -1928,7 +1997,7 @@ class Compiler {
       if (!ResolveRope(&key_node, -1, what, rope)) continue;
       if (model_.ropes[rope].kind != Rope::Kind::kTugger) {
         Error(e.key_loc, what + ": expected a tugger, " + Quote(e.key) + " is a " +
-                             (model_.ropes[rope].kind == Rope::Kind::kRope ? "crane rope"
+                             (model_.ropes[rope].kind == Rope::Kind::kRope    ? "crane rope"
                               : model_.ropes[rope].kind == Rope::Kind::kSling ? "sling"
                                                                               : "grommet"));
         continue;
@@ -1961,11 +2030,14 @@ class Compiler {
                          ", which drives through its rope or its two vertices; leave this DOF "
                          "free");
       } else if (a.kind == Actuator::Kind::kSlewingGear && u.dof < 3) {
-        Error(u.loc, u.what + ": slewing gear " + Quote(a.name) + " turns a rotational DOF "
-                              "(rx, ry or rz), not " + kDofNames[u.dof]);
+        Error(u.loc, u.what + ": slewing gear " + Quote(a.name) +
+                         " turns a rotational DOF "
+                         "(rx, ry or rz), not " +
+                         kDofNames[u.dof]);
       } else if (uses[u.actuator] == 2) {
-        Error(u.loc, u.what + ": " + Quote(a.name) + " already drives another DOF; give each "
-                              "DOF its own actuator");
+        Error(u.loc, u.what + ": " + Quote(a.name) +
+                         " already drives another DOF; give each "
+                         "DOF its own actuator");
       }
     }
     std::vector<bool> winch_used(model_.actuators.size(), false);
@@ -1976,11 +2048,12 @@ class Compiler {
     }
     for (size_t i = 0; i < model_.actuators.size(); ++i) {
       const Actuator& a = model_.actuators[i];
-      const bool joint_kind = a.kind == Actuator::Kind::kSlewingGear ||
-                              a.kind == Actuator::Kind::kJointDrive;
+      const bool joint_kind =
+          a.kind == Actuator::Kind::kSlewingGear || a.kind == Actuator::Kind::kJointDrive;
       if (joint_kind && uses[i] == 0) {
-        Error(a.loc, actuator_decls_[i].context + ": drives no DOF; name it in a body's joint, "
-                                                  "such as 'joint: {rz: " +
+        Error(a.loc, actuator_decls_[i].context +
+                         ": drives no DOF; name it in a body's joint, "
+                         "such as 'joint: {rz: " +
                          actuator_decls_[i].short_name + "}'");
       }
       if (a.kind == Actuator::Kind::kWinch && !winch_used[i]) {
@@ -1998,24 +2071,26 @@ class Compiler {
     for (int i = 0; i < n; ++i) {
       const Body& b = model_.bodies[i];
       int total = b.primary.SuppressedCount();
-      std::string parts = std::to_string(b.primary.SuppressedCount()) + " to " +
-                          Quote(BodyName(b.primary.parent));
+      std::string parts =
+          std::to_string(b.primary.SuppressedCount()) + " to " + Quote(BodyName(b.primary.parent));
       for (const Coupling& c : b.extra) {
         total += c.SuppressedCount();
         parts += ", " + std::to_string(c.SuppressedCount()) + " to " + Quote(BodyName(c.parent));
       }
       if (total > 6) {
-        Error(b.loc,
-              body_decls_[i].context + ": over-determined: its couplings suppress " +
-                  std::to_string(total) + " DOF (" + parts + "), a body can take at most 6; free "
-                  "the rotations of one coupling ('joint: pinned') or remove a coupling");
+        Error(b.loc, body_decls_[i].context + ": over-determined: its couplings suppress " +
+                         std::to_string(total) + " DOF (" + parts +
+                         "), a body can take at most 6; free "
+                         "the rotations of one coupling ('joint: pinned') or remove a coupling");
       }
     }
 
     // Union-find over bodies and the vessel (index n).
     std::vector<int> root(n + 1);
     std::iota(root.begin(), root.end(), 0);
-    std::function<int(int)> find = [&](int x) { return root[x] == x ? x : root[x] = find(root[x]); };
+    std::function<int(int)> find = [&](int x) {
+      return root[x] == x ? x : root[x] = find(root[x]);
+    };
     const auto id = [&](int body) { return body == kVessel ? n : body; };
     const auto unite = [&](int a, int b) { root[find(id(a))] = find(id(b)); };
     const auto holds_translation = [](const Coupling& c) {
@@ -2077,8 +2152,8 @@ MapReader::MapReader(Compiler& compiler, const DocNode* node, std::string contex
     : compiler_(compiler), node_(node), context_(std::move(context)) {
   if (node_ == nullptr) return;
   if (!node_->IsMap()) {
-    compiler_.Error(node_->loc, context_ + ": expected a mapping of keys, found " +
-                                    node_->Describe());
+    compiler_.Error(node_->loc,
+                    context_ + ": expected a mapping of keys, found " + node_->Describe());
     return;
   }
   valid_ = true;
@@ -2093,8 +2168,8 @@ const DocNode* MapReader::Get(const std::string& key) {
 const DocNode* MapReader::Need(const std::string& key, const std::string& expected) {
   const DocNode* n = Get(key);
   if (n == nullptr && valid_) {
-    compiler_.Error(node_->loc, context_ + ": missing key '" + key + "' (expected " + expected +
-                                    ")");
+    compiler_.Error(node_->loc,
+                    context_ + ": missing key '" + key + "' (expected " + expected + ")");
   }
   return n;
 }

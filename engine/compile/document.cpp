@@ -34,8 +34,9 @@ bool ApplyMergeKey(DocNode& map, Diagnostics& diag) {
   }
   for (const DocNode* source : sources) {
     if (!source->IsMap()) {
-      diag.Error(source->loc, "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
-                                  source->Describe());
+      diag.Error(source->loc,
+                 "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
+                     source->Describe());
       return false;
     }
   }
@@ -203,8 +204,9 @@ std::optional<DocNode> ParseText(const std::string& text, const std::string& fil
     std::string hint;
     if (e.msg == YAML::ErrorMsg::END_OF_MAP || e.msg == YAML::ErrorMsg::END_OF_SEQ ||
         e.msg == YAML::ErrorMsg::MAP_VALUE || e.msg == YAML::ErrorMsg::BLOCK_ENTRY) {
-      hint = "; check the indentation: the keys of one mapping, and the '-' items of one list, "
-             "must start in the same column";
+      hint =
+          "; check the indentation: the keys of one mapping, and the '-' items of one list, "
+          "must start in the same column";
     }
     diag.Error(at, "invalid YAML: " + e.msg + hint);
     return std::nullopt;
@@ -404,8 +406,8 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
         diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "<root>" : walked) +
                             "' is a list of " + std::to_string(node->items.size()) +
                             (node->items.size() == 1 ? " item" : " items") +
-                            "; expected an index below " +
-                            std::to_string(node->items.size()) + ", got '" + parts[i] + "'");
+                            "; expected an index below " + std::to_string(node->items.size()) +
+                            ", got '" + parts[i] + "'");
         return false;
       }
       node = &node->items[index];
@@ -443,8 +445,8 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
     for (const DocNode::Entry& e : node->entries) keys += (keys.empty() ? "" : ", ") + e.key;
     diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "" : walked + ".") + parts[i] +
                         "' names nothing in the scene; expected one of the keys of '" +
-                        (walked.empty() ? "<root>" : walked) + "': " +
-                        (keys.empty() ? "none" : keys));
+                        (walked.empty() ? "<root>" : walked) +
+                        "': " + (keys.empty() ? "none" : keys));
     return false;
   }
   *node = std::move(*value);
@@ -456,8 +458,7 @@ std::optional<DocNode> Finish(std::optional<DocNode> doc, bool ok,
   if (!ok || !doc) return std::nullopt;
   bool overrides_ok = true;
   for (size_t i = 0; i < overrides.size(); ++i) {
-    overrides_ok = ApplyOverride(*doc, overrides[i], static_cast<int>(i) + 1, diag) &&
-                   overrides_ok;
+    overrides_ok = ApplyOverride(*doc, overrides[i], static_cast<int>(i) + 1, diag) && overrides_ok;
   }
   if (!overrides_ok) return std::nullopt;
   return doc;
@@ -481,10 +482,14 @@ DocNode* DocNode::Find(const std::string& key) {
 
 std::string DocNode::Describe() const {
   switch (kind) {
-    case Kind::kNull: return "nothing";
-    case Kind::kScalar: return "'" + scalar + "'";
-    case Kind::kSequence: return "a list";
-    case Kind::kMap: return "a mapping";
+    case Kind::kNull:
+      return "nothing";
+    case Kind::kScalar:
+      return "'" + scalar + "'";
+    case Kind::kSequence:
+      return "a list";
+    case Kind::kMap:
+      return "a mapping";
   }
   return "a value";
 }

@@ -16,10 +16,10 @@ class DocNode {
   struct Entry;
 
   Kind kind = Kind::kNull;
-  std::string scalar;           // kScalar
-  std::vector<DocNode> items;   // kSequence
-  std::vector<Entry> entries;   // kMap, in document order
-  SourceLoc loc;                // where the value starts
+  std::string scalar;          // kScalar
+  std::vector<DocNode> items;  // kSequence
+  std::vector<Entry> entries;  // kMap, in document order
+  SourceLoc loc;               // where the value starts
 
   bool IsMap() const { return kind == Kind::kMap; }
   bool IsSequence() const { return kind == Kind::kSequence; }

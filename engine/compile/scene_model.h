@@ -28,10 +28,10 @@ struct DofMode {
 // with the parent vertex frame V parallel to the parent body frame. For a free or actuated DOF
 // the offset is the initial value.
 struct Coupling {
-  std::string name;                      // extra couplings are named: "<body>.<name>"
-  int parent = kVessel;                  // body index, or kVessel
-  int parent_vertex = -1;                // index into the parent's vertices; -1: parent origin
-  int child_vertex = -1;                 // the child's vertex that sits there; -1: child origin
+  std::string name;        // extra couplings are named: "<body>.<name>"
+  int parent = kVessel;    // body index, or kVessel
+  int parent_vertex = -1;  // index into the parent's vertices; -1: parent origin
+  int child_vertex = -1;   // the child's vertex that sits there; -1: child origin
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // m, parent axes
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // rad about x, y, z (applied z-y-x)
   std::array<DofMode, 6> dofs;
@@ -50,9 +50,9 @@ struct Vertex {
 
 struct Sheave {
   std::string name;
-  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();     // centre, m, body frame
-  Eigen::Vector3d axis_B = Eigen::Vector3d::UnitY(); // unit; the rope wraps right-handed about it
-  double diameter = 0.0;                             // m, at the rope centre line
+  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();      // centre, m, body frame
+  Eigen::Vector3d axis_B = Eigen::Vector3d::UnitY();  // unit; the rope wraps right-handed about it
+  double diameter = 0.0;                              // m, at the rope centre line
 };
 
 struct Shape {
@@ -68,18 +68,18 @@ struct Shape {
 enum class BodyRole { kCranePart, kHook, kLoad, kSpreaderBar, kShackle, kRigging };
 
 struct Body {
-  std::string name;           // qualified: "crane.jib", "payload", "spreader_main"
-  int crane = -1;             // index into SceneModel::cranes, or -1
+  std::string name;  // qualified: "crane.jib", "payload", "spreader_main"
+  int crane = -1;    // index into SceneModel::cranes, or -1
   BodyRole role = BodyRole::kCranePart;
-  double mass = 0.0;          // kg, > 0
+  double mass = 0.0;                                        // kg, > 0
   Eigen::Vector3d cog_B = Eigen::Vector3d::Zero();          // m
   Eigen::Matrix3d inertia_B = Eigen::Matrix3d::Identity();  // kg*m^2 about the COG, body axes
   std::vector<Vertex> vertices;
   std::vector<Sheave> sheaves;
   Shape shape;
-  std::string mesh;           // path of a drawing mesh, resolved against the scene file; or empty
-  double swl = 0.0;           // N (weight), for shackles and spreader bars; 0: none given
-  Coupling primary;           // to the parent body
+  std::string mesh;             // path of a drawing mesh, resolved against the scene file; or empty
+  double swl = 0.0;             // N (weight), for shackles and spreader bars; 0: none given
+  Coupling primary;             // to the parent body
   std::vector<Coupling> extra;  // further couplings: kinematic constraints
   SourceLoc loc;
 };
@@ -93,21 +93,21 @@ struct SpeedLimit {
 
 struct Actuator {
   enum class Kind { kWinch, kCylinder, kSlewingGear, kJointDrive };
-  std::string name;            // qualified: "crane.hoist_winch"
+  std::string name;  // qualified: "crane.hoist_winch"
   Kind kind = Kind::kWinch;
-  int crane = -1;              // or -1 for a vessel winch (tuggers)
+  int crane = -1;  // or -1 for a vessel winch (tuggers)
   // Winch: the drum on `body` at `vertex`. Cylinder: `body`/`vertex` is the barrel end and
   // `to_body`/`to_vertex` the rod end.
   int body = kVessel;
   int vertex = -1;
   int to_body = kVessel;
   int to_vertex = -1;
-  double diameter = 0.0;       // winch drum, m (0: not given)
+  double diameter = 0.0;  // winch drum, m (0: not given)
   // Stroke or range: cylinder length (m), joint drive or slewing gear angle (rad). min < max;
   // both 0 means "no limit given".
   double min = 0.0;
   double max = 0.0;
-  SpeedLimit speed;            // required
+  SpeedLimit speed;  // required
   SourceLoc loc;
 };
 
@@ -122,39 +122,39 @@ struct RopePoint {
 
 struct Rope {
   enum class Kind { kRope, kSling, kGrommet, kTugger };
-  std::string name;        // qualified: "crane.hoist", "sling_1", "tugger_ps"
+  std::string name;  // qualified: "crane.hoist", "sling_1", "tugger_ps"
   Kind kind = Kind::kRope;
   int crane = -1;
-  std::vector<RopePoint> path;  // starts and ends at a winch or thimble, sheaves between
-  int parts = 1;           // parts of line in the last span (a tackle between block and hook)
-  double ea = 0.0;         // N, axial stiffness of one part
-  double weight = 0.0;     // kg/m, of one part
-  double mbl = 0.0;        // N, minimum breaking load of one part (0: not given)
-  double diameter = 0.0;   // m (0: not given)
-  double damping = 0.02;   // fraction of critical, material damping
-  double length = 0.0;     // m, unstretched length of one part end to end; a winch rope's
-                           // initial paid-out length (0: taken from the initial geometry)
-  double tension = 0.0;    // N, tugger winch constant tension (tuggers only)
+  std::vector<RopePoint> path;   // starts and ends at a winch or thimble, sheaves between
+  int parts = 1;                 // parts of line in the last span (a tackle between block and hook)
+  double ea = 0.0;               // N, axial stiffness of one part
+  double weight = 0.0;           // kg/m, of one part
+  double mbl = 0.0;              // N, minimum breaking load of one part (0: not given)
+  double diameter = 0.0;         // m (0: not given)
+  double damping = 0.02;         // fraction of critical, material damping
+  double length = 0.0;           // m, unstretched length of one part end to end; a winch rope's
+                                 // initial paid-out length (0: taken from the initial geometry)
+  double tension = 0.0;          // N, tugger winch constant tension (tuggers only)
   bool initially_active = true;  // false when the plan attaches it in a later step
   SourceLoc loc;
 };
 
 struct Controller {
   enum class Kind {
-    kSlewAngle,    // slewing gear or joint drive angle about the slew axis
-    kLuffAngle,    // a body's angle from the vessel's horizontal plane
-    kOutreach,     // horizontal distance of a hook from the crane base
-    kHookHeight,   // hook height above deck
-    kHookBelowTip, // hook distance below a sheave (the upper block or jib tip)
-    kSpreaderYaw,  // a spreader bar's angle about the vessel z axis
-    kActuator,     // the actuator's own value: winch payout, cylinder length, joint angle
+    kSlewAngle,     // slewing gear or joint drive angle about the slew axis
+    kLuffAngle,     // a body's angle from the vessel's horizontal plane
+    kOutreach,      // horizontal distance of a hook from the crane base
+    kHookHeight,    // hook height above deck
+    kHookBelowTip,  // hook distance below a sheave (the upper block or jib tip)
+    kSpreaderYaw,   // a spreader bar's angle about the vessel z axis
+    kActuator,      // the actuator's own value: winch payout, cylinder length, joint angle
   };
-  std::string name;               // qualified: "crane.slew"
+  std::string name;  // qualified: "crane.slew"
   Kind kind = Kind::kActuator;
   int crane = -1;
-  std::vector<int> actuators;     // what it drives
-  int body = -1;                  // luff angle: the body; hook controllers: the hook; yaw: the bar
-  int sheave = -1;                // hook below tip: sheave index on `sheave_body`
+  std::vector<int> actuators;  // what it drives
+  int body = -1;               // luff angle: the body; hook controllers: the hook; yaw: the bar
+  int sheave = -1;             // hook below tip: sheave index on `sheave_body`
   int sheave_body = -1;
   SourceLoc loc;
 };
@@ -162,16 +162,16 @@ struct Controller {
 // Safe working load against radius for one hook; with significant wave heights, one row per Hs.
 struct LoadChart {
   int hook = -1;
-  std::vector<double> radius;             // m, increasing
-  std::vector<double> hs;                 // m, increasing; empty: one curve, in air / harbour
-  std::vector<std::vector<double>> swl;   // kg, [hs row][radius]
+  std::vector<double> radius;            // m, increasing
+  std::vector<double> hs;                // m, increasing; empty: one curve, in air / harbour
+  std::vector<std::vector<double>> swl;  // kg, [hs row][radius]
   SourceLoc loc;
 };
 
 struct Crane {
   std::string name;
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  // m, vessel frame: where base reactions act
-  std::vector<int> bodies;   // crane parts and hooks, in file order
+  std::vector<int> bodies;                         // crane parts and hooks, in file order
   std::vector<int> hooks;
   SourceLoc loc;
 };
@@ -191,15 +191,15 @@ struct PlanStep {
   std::vector<int> attach;  // ropes (slings, grommets, tuggers) made active in this step
   std::vector<int> detach;
   std::vector<TuggerTension> tuggers;
-  double wait = 0.0;        // s, extra time held at the end of the step
+  double wait = 0.0;  // s, extra time held at the end of the step
   SourceLoc loc;
 };
 
 // Prescribed six-DOF vessel motion: vessel frame relative to its mean position.
 struct MotionSeries {
   std::string file;
-  std::vector<double> time;             // s, strictly increasing
-  std::vector<std::array<double, 6>> q; // surge, sway, heave (m), roll, pitch, yaw (rad)
+  std::vector<double> time;              // s, strictly increasing
+  std::vector<std::array<double, 6>> q;  // surge, sway, heave (m), roll, pitch, yaw (rad)
 };
 
 struct Vessel {
@@ -217,7 +217,7 @@ struct Vessel {
 };
 
 struct SceneModel {
-  std::string file;          // the scene file it was compiled from
+  std::string file;  // the scene file it was compiled from
   std::string name;
   double gravity = 9.80665;  // m/s^2
   Vessel vessel;

@@ -79,38 +79,64 @@ std::string JoinUnits(Dimension dimension) {
 
 std::string_view DimensionNoun(Dimension dimension) {
   switch (dimension) {
-    case Dimension::kDimensionless: return "a number";
-    case Dimension::kLength: return "a length";
-    case Dimension::kMass: return "a mass";
-    case Dimension::kForce: return "a force";
-    case Dimension::kMoment: return "a moment";
-    case Dimension::kAngle: return "an angle";
-    case Dimension::kTime: return "a time";
-    case Dimension::kSpeed: return "a speed";
-    case Dimension::kAngularSpeed: return "an angular speed";
-    case Dimension::kAcceleration: return "an acceleration";
-    case Dimension::kLinearDensity: return "a weight per metre";
-    case Dimension::kInertia: return "a moment of inertia";
-    case Dimension::kStiffness: return "a stiffness";
+    case Dimension::kDimensionless:
+      return "a number";
+    case Dimension::kLength:
+      return "a length";
+    case Dimension::kMass:
+      return "a mass";
+    case Dimension::kForce:
+      return "a force";
+    case Dimension::kMoment:
+      return "a moment";
+    case Dimension::kAngle:
+      return "an angle";
+    case Dimension::kTime:
+      return "a time";
+    case Dimension::kSpeed:
+      return "a speed";
+    case Dimension::kAngularSpeed:
+      return "an angular speed";
+    case Dimension::kAcceleration:
+      return "an acceleration";
+    case Dimension::kLinearDensity:
+      return "a weight per metre";
+    case Dimension::kInertia:
+      return "a moment of inertia";
+    case Dimension::kStiffness:
+      return "a stiffness";
   }
   return "a value";
 }
 
 std::string_view DimensionExample(Dimension dimension) {
   switch (dimension) {
-    case Dimension::kDimensionless: return "0.5";
-    case Dimension::kLength: return "12 m";
-    case Dimension::kMass: return "75 t";
-    case Dimension::kForce: return "500 kN";
-    case Dimension::kMoment: return "2 MN*m";
-    case Dimension::kAngle: return "45 deg";
-    case Dimension::kTime: return "10 s";
-    case Dimension::kSpeed: return "0.5 m/s";
-    case Dimension::kAngularSpeed: return "1 deg/s";
-    case Dimension::kAcceleration: return "9.81 m/s^2";
-    case Dimension::kLinearDensity: return "12 kg/m";
-    case Dimension::kInertia: return "2000 t*m^2";
-    case Dimension::kStiffness: return "50 kN/m";
+    case Dimension::kDimensionless:
+      return "0.5";
+    case Dimension::kLength:
+      return "12 m";
+    case Dimension::kMass:
+      return "75 t";
+    case Dimension::kForce:
+      return "500 kN";
+    case Dimension::kMoment:
+      return "2 MN*m";
+    case Dimension::kAngle:
+      return "45 deg";
+    case Dimension::kTime:
+      return "10 s";
+    case Dimension::kSpeed:
+      return "0.5 m/s";
+    case Dimension::kAngularSpeed:
+      return "1 deg/s";
+    case Dimension::kAcceleration:
+      return "9.81 m/s^2";
+    case Dimension::kLinearDensity:
+      return "12 kg/m";
+    case Dimension::kInertia:
+      return "2000 t*m^2";
+    case Dimension::kStiffness:
+      return "50 kN/m";
   }
   return "1";
 }

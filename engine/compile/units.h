@@ -35,7 +35,7 @@ std::vector<std::string_view> KnownUnits(Dimension dimension);
 struct QuantityResult {
   bool ok = false;
   double value = 0.0;  // the value in SI units when ok
-  std::string error;      // "expected a mass such as '75 t', got '5 m' (a length)" when not ok
+  std::string error;   // "expected a mass such as '75 t', got '5 m' (a length)" when not ok
 };
 
 // Parses "150 t", "150t", "-3.5e2 kN*m" or "12" (SI). Rejects NaN, infinities, unknown units and
