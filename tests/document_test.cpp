@@ -176,15 +176,20 @@ TEST(Compiler, ReportsSeveralErrorsAtOnceInFileOrder) {
   EXPECT_FALSE(CompileScene(kData + "/doc_three_errors.yaml", {}, diag));
   const std::string f = kData + "/doc_three_errors.yaml";
   ASSERT_EQ(diag.errors().size(), 3u) << diag.Format();
-  EXPECT_EQ(FormatDiagnostic(diag.errors()[0]).rfind(f + ":4:9: error: vessel: heel: expected an angle", 0), 0u);
-  EXPECT_EQ(FormatDiagnostic(diag.errors()[1]).rfind(f + ":7:11: error: crane 'crane': base: expected a list of three", 0), 0u);
-  EXPECT_EQ(FormatDiagnostic(diag.errors()[2]), f + ":10:15: error: crane 'crane', body 'column': mass: expected a positive mass such as '75 t', got '-50 t'");
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[0])
+                .rfind(f + ":4:9: error: vessel: heel: expected an angle", 0),
+            0u);
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[1])
+                .rfind(f + ":7:11: error: crane 'crane': base: expected a list of three", 0),
+            0u);
+  EXPECT_EQ(FormatDiagnostic(diag.errors()[2]),
+            f + ":10:15: error: crane 'crane', body 'column': mass: expected a positive mass such "
+                "as '75 t', got '-50 t'");
 }
 
 TEST(Compiler, ReadsAVesselMotionFileWithUnitsInTheHeader) {
   Diagnostics diag;
-  std::optional<SceneModel> m =
-      Compile({"vessel.motion={file: doc_motion.csv}"}, diag);
+  std::optional<SceneModel> m = Compile({"vessel.motion={file: doc_motion.csv}"}, diag);
   // A --set value's relative path resolves against the working directory, so name it fully.
   ASSERT_FALSE(m);
   diag = Diagnostics();
@@ -193,7 +198,7 @@ TEST(Compiler, ReadsAVesselMotionFileWithUnitsInTheHeader) {
   ASSERT_TRUE(m->vessel.has_motion);
   ASSERT_EQ(m->vessel.motion.time.size(), 5u);
   EXPECT_DOUBLE_EQ(m->vessel.motion.time[1], 2.5);
-  EXPECT_DOUBLE_EQ(m->vessel.motion.q[1][2], 1.0);                                  // heave, m
+  EXPECT_DOUBLE_EQ(m->vessel.motion.q[1][2], 1.0);                                   // heave, m
   EXPECT_DOUBLE_EQ(m->vessel.motion.q[1][3], 2.0 * 3.14159265358979323846 / 180.0);  // roll
   EXPECT_DOUBLE_EQ(m->vessel.motion.q[3][3], -2.0 * 3.14159265358979323846 / 180.0);
 }
