@@ -6,8 +6,18 @@ add_library(liftplan_engine STATIC
   compile/document.cpp
   compile/scene_model.cpp
   compile/units.cpp
+  physics/rope_constraint.cpp
+  physics/rope_world.cpp
 )
 target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liftplan_engine
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp liftplan_options)
+
+# Debian's double-precision Bullet. Its pkg-config cflags carry -DBT_USE_DOUBLE_PRECISION, which
+# this PRIVATE link applies to every engine source (the only ones that include Bullet headers);
+# rope_constraint.cpp static_asserts it. Imported include dirs are -isystem: Bullet's warnings
+# stay out of -Werror.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+target_link_libraries(liftplan_engine PRIVATE PkgConfig::BULLET)
