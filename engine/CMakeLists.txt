@@ -6,6 +6,8 @@ add_library(liftplan_engine STATIC
   compile/document.cpp
   compile/scene_model.cpp
   compile/units.cpp
+  model/kinematics.cpp
+  model/rope_path.cpp
   physics/rope_constraint.cpp
   physics/rope_world.cpp
 )

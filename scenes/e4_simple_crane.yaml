@@ -44,11 +44,9 @@ cranes:
         sheaves:
           tip: {position: [20 m, 0 m, 0 m], axis: [0, 1, 0], diameter: 0.5 m}
     hooks:
-      main_hook:                       # 5 t, hangs 20 m below the jib tip
-        parent: jib
-        at: tip
-        offset: [0.25 m, 0 m, -20 m]
-        rotation: [0 deg, 45 deg, 0 deg]
+      main_hook:                       # 5 t, hangs 20 m below the jib tip (initial guess)
+        parent: vessel
+        offset: [14.39 m, 0 m, 4.14 m]
         mass: 5 t
         shape: {box: [1 m, 1 m, 1.5 m]}
         vertices:
@@ -56,7 +54,8 @@ cranes:
           eye: [0 m, 0 m, 0 m]
     actuators:
       slew_gear: {type: slewing_gear, speed: 0.5 deg/s}
-      luff_drive: {type: joint_drive, range: [0 deg, 82 deg], speed: 0.3 deg/s}
+      # The jib's ry is negative with the tip up (right-hand rule about +y): luff 45 deg is ry -45 deg.
+      luff_drive: {type: joint_drive, range: [-82 deg, 0 deg], speed: 0.3 deg/s}
       hoist_winch: {type: winch, body: house, vertex: drum, diameter: 1.2 m, speed: 0.3 m/s}
     ropes:
       hoist:

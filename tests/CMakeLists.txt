@@ -6,6 +6,7 @@ add_executable(liftplan_tests
   cli_test.cpp
   document_test.cpp
   malformed_test.cpp
+  model_test.cpp
   physics_test.cpp
   scenes_test.cpp
   units_test.cpp
