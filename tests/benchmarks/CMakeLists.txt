@@ -3,3 +3,9 @@ find_package(benchmark REQUIRED)
 add_executable(rope_benchmark rope_benchmark.cpp)
 target_link_libraries(rope_benchmark PRIVATE liftplan_engine benchmark::benchmark
                       liftplan_options)
+
+add_executable(scene_world_benchmark scene_world_benchmark.cpp)
+target_link_libraries(scene_world_benchmark PRIVATE liftplan_engine benchmark::benchmark
+                      liftplan_options)
+target_compile_definitions(scene_world_benchmark PRIVATE
+                           LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,1122 @@
+#include "physics/scene_world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "model/rope_path.h"
+
+static_assert(
+    std::is_same<btScalar, double>::value,
+    "liftplan needs Bullet built with BT_USE_DOUBLE_PRECISION (pkg-config bullet-float64)");
+
+namespace liftplan {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+Eigen::Matrix3d ToEigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R(i, j) = m[i][j];
+  }
+  return R;
+}
+btMatrix3x3 ToBt(const Eigen::Matrix3d& R) {
+  return btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                     R(2, 2));
+}
+
+[[noreturn]] void Refuse(const std::string& what) {
+  throw std::invalid_argument("SceneWorld: " + what);
+}
+
+// Natural cubic spline through (t, y): C2, zero second derivative at both ends; held constant
+// outside the samples.
+struct Spline {
+  std::vector<double> t, y, m;  // m: second derivatives at the knots
+  void Fit(const std::vector<double>& times, const std::vector<double>& values) {
+    t = times;
+    y = values;
+    const size_t n = t.size();
+    m.assign(n, 0.0);
+    if (n < 3) return;
+    // Tridiagonal system for m[1..n-2] (Thomas algorithm).
+    std::vector<double> c(n, 0.0), d(n, 0.0);
+    for (size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
+      const double a = h0 / 6.0, b = (h0 + h1) / 3.0, cc = h1 / 6.0;
+      const double r = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
+      const double denom = b - a * c[i - 1];
+      c[i] = cc / denom;
+      d[i] = (r - a * d[i - 1]) / denom;
+    }
+    for (size_t i = n - 2; i >= 1; --i) {
+      m[i] = d[i] - c[i] * m[i + 1];
+      if (i == 1) break;
+    }
+  }
+  void Eval(double x, double& value, double& rate, double& accel) const {
+    const size_t n = t.size();
+    rate = accel = 0.0;
+    if (n == 0) {
+      value = 0.0;
+      return;
+    }
+    if (n == 1 || x <= t.front()) {
+      value = y.front();
+      return;
+    }
+    if (x >= t.back()) {
+      value = y.back();
+      return;
+    }
+    const size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+    const double h = t[i + 1] - t[i];
+    const double A = (t[i + 1] - x) / h, B = (x - t[i]) / h;
+    value = A * y[i] + B * y[i + 1] +
+            ((A * A * A - A) * m[i] + (B * B * B - B) * m[i + 1]) * h * h / 6.0;
+    rate = (y[i + 1] - y[i]) / h - (3.0 * A * A - 1.0) / 6.0 * h * m[i] +
+           (3.0 * B * B - 1.0) / 6.0 * h * m[i + 1];
+    accel = A * m[i] + B * m[i + 1];
+  }
+};
+
+double InterpolateSpeed(const SpeedLimit& s, double load) {
+  if (s.speed.empty()) return 0.0;
+  if (s.load.size() < 2 || s.speed.size() != s.load.size()) return s.speed.front();
+  load = std::abs(load);
+  if (load <= s.load.front()) return s.speed.front();
+  if (load >= s.load.back()) return s.speed.back();
+  for (size_t i = 0; i + 1 < s.load.size(); ++i) {
+    if (load <= s.load[i + 1]) {
+      const double u = (load - s.load[i]) / (s.load[i + 1] - s.load[i]);
+      return s.speed[i] + u * (s.speed[i + 1] - s.speed[i]);
+    }
+  }
+  return s.speed.back();
+}
+
+// One constraint row on up to two multibodies whose Jacobian is a sum of point Jacobians:
+// J v = sum_i dir_i . v(p_i). kRope: the implicit, tension-only spring of rope_constraint.h with
+// J v = -dL/dt. kLength: a bilateral row driving J v = dL/dt to a desired rate (cylinders).
+class PathRow : public btMultiBodyConstraint {
+ public:
+  enum class Kind { kRope, kLength };
+  struct Point {
+    int which = 0;  // 0: body A, 1: body B
+    int link = -1;
+    btVector3 p_W{0, 0, 0};
+    btVector3 dir_W{0, 0, 0};
+  };
+
+  PathRow(btMultiBody* a, btMultiBody* b, const btCollisionObject* island_a,
+          const btCollisionObject* island_b, Kind kind)
+      : btMultiBodyConstraint(a, b, -1, -1, 1, kind == Kind::kRope, MAX_MULTIBODY_CONSTRAINT_TYPE),
+        kind_(kind),
+        island_a_(island_a),
+        island_b_(island_b) {
+    m_maxAppliedImpulse = BT_LARGE_FLOAT;
+    allocateJacobiansMultiDof();
+  }
+
+  // Set before every step.
+  std::vector<Point> points;
+  bool active = true;
+  double stiffness = 0;      // kRope: N/m
+  double extension = 0;      // kRope: m, at the start of the step
+  double damping_ratio = 0;  // kRope
+  double desired_rate = 0;   // kLength: m/s
+
+  double Force(double h) { return getAppliedImpulse(0) / h; }
+
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override { return island_a_ ? island_a_->getIslandTag() : -1; }
+  int getIslandIdB() const override { return island_b_ ? island_b_->getIslandTag() : -1; }
+  void debugDraw(btIDebugDraw*) override {}
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    internalSetAppliedImpulse(0, 0);
+    if (!active || points.empty()) return;
+    jac_a_.assign(static_cast<size_t>(6 + m_bodyA->getNumDofs()), 0.0);
+    if (m_bodyB) jac_b_.assign(static_cast<size_t>(6 + m_bodyB->getNumDofs()), 0.0);
+    for (const Point& p : points) {
+      btMultiBody* mb = p.which == 0 ? m_bodyA : m_bodyB;
+      std::vector<btScalar>& jac = p.which == 0 ? jac_a_ : jac_b_;
+      scratch_.assign(jac.size(), 0.0);
+      mb->fillContactJacobianMultiDof(p.link, p.p_W, p.dir_W, scratch_.data(), data.scratch_r,
+                                      data.scratch_v, data.scratch_m);
+      for (size_t i = 0; i < jac.size(); ++i) jac[i] += scratch_[i];
+    }
+
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+    row.m_relpos1CrossNormal.setZero();
+    row.m_contactNormal1.setZero();
+    row.m_relpos2CrossNormal.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_angularComponentA.setZero();
+    row.m_angularComponentB.setZero();
+    row.m_solverBodyIdA = data.m_fixedBodyId;
+    row.m_solverBodyIdB = data.m_fixedBodyId;
+    const btVector3 zero(0, 0, 0);
+    const bool rope = kind_ == Kind::kRope;
+    const double rel_vel =
+        fillMultiBodyConstraint(row, data, jac_a_.data(), m_bodyB ? jac_b_.data() : nullptr, zero,
+                                zero, zero, zero, 0, info, rope ? 0.0 : -m_maxAppliedImpulse,
+                                m_maxAppliedImpulse, false, 1, false, rope ? 0.0 : desired_rate);
+    if (row.m_jacDiagABInv <= 0) {  // nothing movable
+      rows.pop_back();
+      return;
+    }
+    if (!rope) return;
+    // lambda = h T, T = k (e + h Ldot+) + c Ldot+, Ldot+ = -(rel_vel + d lambda): see
+    // rope_constraint.cpp for the derivation.
+    const double h = info.m_timeStep;
+    const double k = stiffness;
+    const double effective_mass = row.m_jacDiagABInv;
+    const double c = 2.0 * damping_ratio * std::sqrt(k * effective_mass);
+    const double gamma = h * (h * k + c);
+    const double d = 1.0 / effective_mass;
+    const double big_d = 1.0 / (d + 1.0 / gamma);
+    row.m_jacDiagABInv = big_d;
+    row.m_rhs = big_d / gamma * (h * k * extension - gamma * rel_vel);
+    row.m_rhsPenetration = 0;
+    row.m_cfm = big_d / gamma;
+    row.m_lowerLimit = 0;
+    row.m_upperLimit = m_maxAppliedImpulse;
+  }
+
+ private:
+  Kind kind_;
+  const btCollisionObject* island_a_;
+  const btCollisionObject* island_b_;
+  std::vector<btScalar> jac_a_, jac_b_, scratch_;
+};
+
+}  // namespace
+
+struct SceneWorld::Impl {
+  // A multibody: a crane (fixed base at the vessel origin, one link per part), a floating body,
+  // or the vessel itself (fixed base, no links), with a collider on every link.
+  struct Multi {
+    std::unique_ptr<btMultiBody> mb;
+    std::unique_ptr<btMultiBodyLinkCollider> base_collider;
+    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> link_colliders;
+    bool floating = false;
+    const btCollisionObject* IslandObject() const {
+      if (!link_colliders.empty()) return link_colliders.front().get();
+      return base_collider.get();
+    }
+  };
+  // Where a scene body lives: its multibody and link (-1: base), and its link frame L (at the
+  // COG, principal axes): X_BL = (R_BL, cog_B).
+  struct BodyMap {
+    int multi = -1;
+    int link = -1;
+    Eigen::Matrix3d R_BL = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d cog_B = Eigen::Vector3d::Zero();
+    Eigen::Vector3d inertia_L = Eigen::Vector3d::Ones();
+    double mass = 0;
+  };
+  struct ActuatorState {
+    double value = 0;
+    double target = 0;
+    double load = 0;
+    std::unique_ptr<btMultiBodyJointMotor> motor;
+    std::unique_ptr<PathRow> row;  // cylinders
+    int rope = -1;                 // winches: the rope it pays out
+  };
+  struct RopeState {
+    std::unique_ptr<PathRow> row;  // null for tuggers
+    int multi_a = -1, multi_b = -1;
+    RopePath path;
+    bool active = true;
+    double tension = 0;  // N, line, last step
+    double tugger_tension = 0;
+  };
+
+  Impl(const SceneModel& m, double h) : model(m), kin(model), time_step(h) {}
+  ~Impl() {
+    for (auto& r : ropes) {
+      if (r.row) world.removeMultiBodyConstraint(r.row.get());
+    }
+    for (auto& a : actuators) {
+      if (a.motor) world.removeMultiBodyConstraint(a.motor.get());
+      if (a.row) world.removeMultiBodyConstraint(a.row.get());
+    }
+    for (auto& c : couplings) world.removeMultiBodyConstraint(c.get());
+    for (auto& m : multis) {
+      for (auto& c : m.link_colliders) world.removeCollisionObject(c.get());
+      world.removeCollisionObject(m.base_collider.get());
+      world.removeMultiBody(m.mb.get());
+    }
+  }
+
+  SceneModel model;
+  Kinematics kin;
+  double time_step;
+  int64_t step_count = 0;
+
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btSphereShape collider_shape{0.1};  // never collides (mask 0); carries the island tag
+
+  std::vector<Multi> multis;
+  int vessel_multi = -1;
+  std::vector<BodyMap> bodies;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> couplings;
+  std::vector<ActuatorState> actuators;
+  std::vector<RopeState> ropes;
+  std::vector<Pose> poses;  // current X_VB of every body
+
+  // Vessel state at the start of the current step.
+  Eigen::Vector3d gravity_V = Eigen::Vector3d(0, 0, -9.80665);
+  Eigen::Vector3d omega_V = Eigen::Vector3d::Zero();
+  Eigen::Vector3d alpha_V = Eigen::Vector3d::Zero();
+  std::array<Spline, 6> motion;
+  double settling_rate = 0;
+
+  double Time() const { return static_cast<double>(step_count) * time_step; }
+
+  // ---- construction ----------------------------------------------------------------------
+
+  BodyMap MapFor(const Body& b) const {
+    BodyMap m;
+    m.mass = b.mass;
+    m.cog_B = b.cog_B;
+    const Eigen::Matrix3d& I = b.inertia_B;
+    if (I.isDiagonal(0.0)) {
+      m.inertia_L = I.diagonal();
+    } else {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(I);
+      m.inertia_L = eigen.eigenvalues();
+      m.R_BL = eigen.eigenvectors();
+      if (m.R_BL.determinant() < 0) m.R_BL.col(2) *= -1.0;
+    }
+    return m;
+  }
+
+  Eigen::Vector3d ParentVertex(const Coupling& k) const {
+    if (k.parent_vertex < 0) return Eigen::Vector3d::Zero();
+    return k.parent == kVessel ? model.vessel.vertices[k.parent_vertex].p_B
+                               : model.bodies[k.parent].vertices[k.parent_vertex].p_B;
+  }
+  Eigen::Vector3d ChildVertex(int body, const Coupling& k) const {
+    return k.child_vertex >= 0 ? model.bodies[body].vertices[k.child_vertex].p_B
+                               : Eigen::Vector3d::Zero();
+  }
+
+  void AddCollider(Multi& m, int link) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(m.mb.get(), link);
+    collider->setCollisionShape(&collider_shape);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    btTransform tr;
+    if (link < 0) {
+      tr = m.mb->getBaseWorldTransform();
+    } else {
+      tr.setOrigin(m.mb->localPosToWorld(link, btVector3(0, 0, 0)));
+      tr.setBasis(m.mb->localFrameToWorld(link, btMatrix3x3::getIdentity()));
+    }
+    collider->setWorldTransform(tr);
+    const bool is_static = link < 0 && !m.floating;
+    world.addCollisionObject(
+        collider.get(),
+        is_static ? btBroadphaseProxy::StaticFilter : btBroadphaseProxy::DefaultFilter,
+        /*mask=*/0);
+    if (link < 0) {
+      m.mb->setBaseCollider(collider.get());
+      m.base_collider = std::move(collider);
+    } else {
+      m.mb->getLink(link).m_collider = collider.get();
+      m.link_colliders.push_back(std::move(collider));
+    }
+  }
+
+  void Finish(Multi& m) {
+    m.mb->setLinearDamping(0);  // Bullet's default is 0.04: damping is modelled on purpose
+    m.mb->setAngularDamping(0);
+    m.mb->finalizeMultiDof();
+    world.addMultiBody(m.mb.get());
+    btAlignedObjectArray<btQuaternion> q;
+    btAlignedObjectArray<btVector3> p;
+    m.mb->forwardKinematics(q, p);
+    AddCollider(m, -1);
+    for (int i = 0; i < m.mb->getNumLinks(); ++i) AddCollider(m, i);
+    m.mb->setBaseDynamicType(m.floating ? btCollisionObject::CF_DYNAMIC_OBJECT
+                                        : btCollisionObject::CF_STATIC_OBJECT);
+    m.mb->updateCollisionObjectWorldTransforms(q, p);
+  }
+
+  void BuildVessel() {
+    Multi m;
+    m.mb = std::make_unique<btMultiBody>(0, 1.0, btVector3(1, 1, 1), true, false);
+    m.mb->setBasePos(btVector3(0, 0, 0));
+    m.mb->setWorldToBaseRot(btQuaternion::getIdentity());
+    multis.push_back(std::move(m));
+    vessel_multi = static_cast<int>(multis.size()) - 1;
+    Finish(multis.back());
+  }
+
+  void BuildCrane(int crane, const Configuration& config) {
+    std::vector<int> parts;
+    for (int b : kin.order()) {
+      if (model.bodies[b].crane == crane && model.bodies[b].role == BodyRole::kCranePart) {
+        parts.push_back(b);
+      }
+    }
+    if (parts.empty()) return;
+    Multi m;
+    m.mb = std::make_unique<btMultiBody>(static_cast<int>(parts.size()), 1.0, btVector3(1, 1, 1),
+                                         true, false);
+    m.mb->setBasePos(btVector3(0, 0, 0));
+    m.mb->setWorldToBaseRot(btQuaternion::getIdentity());
+    const int multi = static_cast<int>(multis.size());
+    std::vector<std::pair<int, double>> joint_values;  // link, q
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const int b = parts[i];
+      const int link = static_cast<int>(i);
+      const Body& body = model.bodies[b];
+      const Coupling& k = body.primary;
+      const std::string who = "crane part '" + body.name + "'";
+      if (!body.extra.empty()) {
+        Refuse(who + ": extra couplings on crane parts (closed loops) are not supported yet");
+      }
+      int parent_link = -1;
+      if (k.parent != kVessel) {
+        const Body& parent = model.bodies[k.parent];
+        if (parent.role != BodyRole::kCranePart || parent.crane != crane) {
+          Refuse(who + ": its parent '" + parent.name +
+                 "' is not a part of the same crane; not supported yet");
+        }
+        parent_link = bodies[k.parent].link;
+      }
+      int dof = -1;
+      for (int d = 0; d < 6; ++d) {
+        if (k.dofs[d].kind == DofMode::Kind::kFixed) continue;
+        if (dof >= 0) {
+          Refuse(who + ": its coupling has more than one free or actuated DOF (" + kDofNames[dof] +
+                 ", " + kDofNames[d] +
+                 "); a crane part may have at most one until multi-DOF joints are supported");
+        }
+        dof = d;
+      }
+      BodyMap map = MapFor(body);
+      map.multi = multi;
+      map.link = link;
+      bodies[b] = map;
+
+      // Parent link frame: the base (vessel frame at the origin) or the parent's link frame.
+      Eigen::Matrix3d R_BLp = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d cog_p = Eigen::Vector3d::Zero();
+      if (k.parent != kVessel) {
+        R_BLp = bodies[k.parent].R_BL;
+        cog_p = bodies[k.parent].cog_B;
+      }
+      Eigen::Vector3d translation = config.translation[b];
+      Eigen::Vector3d angles = config.angles[b];
+      double q = 0;
+      Eigen::Matrix3d R_PC0 = RotationZYX(angles);
+      Eigen::Vector3d axis_C = Eigen::Vector3d::UnitZ();
+      if (dof >= 0 && dof < 3) {
+        q = translation[dof];
+        translation[dof] = 0;
+        axis_C = R_PC0.transpose() * Eigen::Vector3d::Unit(dof);
+      } else if (dof >= 3) {
+        q = angles[dof - 3];
+        angles[dof - 3] = 0;
+        const Eigen::Matrix3d Rx = Eigen::AngleAxisd(angles.x(), Eigen::Vector3d::UnitX()).matrix();
+        const Eigen::Matrix3d Ry = Eigen::AngleAxisd(angles.y(), Eigen::Vector3d::UnitY()).matrix();
+        // R_PC(q) = A Rot(e_d, q) B = (A B) Rot(B^T e_d, q).
+        Eigen::Matrix3d B = Eigen::Matrix3d::Identity();
+        if (dof == kRz) B = Ry * Rx;
+        if (dof == kRy) B = Rx;
+        R_PC0 = RotationZYX(angles);
+        axis_C = B.transpose() * Eigen::Vector3d::Unit(dof - 3);
+      }
+      const Eigen::Vector3d pivot_P = ParentVertex(k) + translation;
+      const Eigen::Vector3d e = R_BLp.transpose() * (pivot_P - cog_p);
+      const Eigen::Matrix3d R_LpLc = R_BLp.transpose() * R_PC0 * map.R_BL;
+      const btQuaternion rot_parent_to_this = ToBtQuat(R_LpLc.transpose());
+      const Eigen::Vector3d d = map.R_BL.transpose() * (map.cog_B - ChildVertex(b, k));
+      const Eigen::Vector3d axis_L = map.R_BL.transpose() * axis_C;
+      if (dof < 0) {
+        m.mb->setupFixed(link, map.mass, ToBt(map.inertia_L), parent_link, rot_parent_to_this,
+                         ToBt(e), ToBt(d));
+      } else if (dof >= 3) {
+        m.mb->setupRevolute(link, map.mass, ToBt(map.inertia_L), parent_link, rot_parent_to_this,
+                            ToBt(axis_L), ToBt(e), ToBt(d), true);
+        joint_values.push_back({link, q});
+      } else {
+        m.mb->setupPrismatic(link, map.mass, ToBt(map.inertia_L), parent_link, rot_parent_to_this,
+                             ToBt(axis_L), ToBt(e), ToBt(d), true);
+        joint_values.push_back({link, q});
+      }
+    }
+    multis.push_back(std::move(m));
+    Multi& added = multis.back();
+    for (const auto& [link, q] : joint_values) added.mb->setJointPos(link, q);
+    Finish(added);
+  }
+
+  void BuildFloating(int b, const std::vector<Pose>& initial) {
+    const Body& body = model.bodies[b];
+    BodyMap map = MapFor(body);
+    Multi m;
+    m.floating = true;
+    m.mb = std::make_unique<btMultiBody>(0, map.mass, ToBt(map.inertia_L), false, false);
+    const Pose& X = initial[b];
+    m.mb->setBasePos(ToBt(X.Apply(map.cog_B)));
+    m.mb->setWorldToBaseRot(ToBtQuat(X.R * map.R_BL).inverse());
+    map.multi = static_cast<int>(multis.size());
+    map.link = -1;
+    bodies[b] = map;
+    multis.push_back(std::move(m));
+    Finish(multis.back());
+  }
+
+  // Point of body b (body frame) in its link frame; the vessel's frame is the vessel base's.
+  btVector3 LinkPoint(int b, const Eigen::Vector3d& p_B) const {
+    if (b == kVessel) return ToBt(p_B);
+    const BodyMap& m = bodies[b];
+    return ToBt(Eigen::Vector3d(m.R_BL.transpose() * (p_B - m.cog_B)));
+  }
+  btMultiBody* MultiOf(int b) const {
+    return multis[b == kVessel ? vessel_multi : bodies[b].multi].mb.get();
+  }
+  int LinkOf(int b) const { return b == kVessel ? -1 : bodies[b].link; }
+  Eigen::Matrix3d R_BLOf(int b) const {
+    return b == kVessel ? Eigen::Matrix3d::Identity() : bodies[b].R_BL;
+  }
+
+  void BuildCoupling(int child, const Coupling& k) {
+    const Body& body = model.bodies[child];
+    const std::string who = "body '" + body.name + "'";
+    int suppressed = 0;
+    for (int d = 0; d < 6; ++d) {
+      if (k.dofs[d].kind == DofMode::Kind::kActuated) {
+        Refuse(who + ": an actuated DOF (" + std::string(kDofNames[d]) +
+               ") on a hook, load or rigging coupling is not supported");
+      }
+      suppressed += k.dofs[d].Suppressed() ? 1 : 0;
+    }
+    if (suppressed == 0) return;  // free: the parent only gave the initial pose
+    const bool pinned = k.dofs[kX].Suppressed() && k.dofs[kY].Suppressed() &&
+                        k.dofs[kZ].Suppressed() && !k.dofs[kRx].Suppressed() &&
+                        !k.dofs[kRy].Suppressed() && !k.dofs[kRz].Suppressed();
+    if (!pinned && suppressed != 6) {
+      Refuse(who + ": coupling '" + k.name +
+             "' suppresses a mix of DOF other than 'pinned' or 'fixed'; not supported yet");
+    }
+    const int parent = k.parent;
+    const Eigen::Vector3d pivot_P = ParentVertex(k) + k.translation;
+    const btVector3 pivot_a = parent == kVessel ? ToBt(pivot_P) : LinkPoint(parent, pivot_P);
+    const btVector3 pivot_b = LinkPoint(child, ChildVertex(child, k));
+    std::unique_ptr<btMultiBodyConstraint> c;
+    if (pinned) {
+      c = std::make_unique<btMultiBodyPoint2Point>(MultiOf(parent), LinkOf(parent), MultiOf(child),
+                                                   LinkOf(child), pivot_a, pivot_b);
+    } else {
+      const Eigen::Matrix3d frame_a = R_BLOf(parent).transpose() * RotationZYX(k.rotation);
+      const Eigen::Matrix3d frame_b = R_BLOf(child).transpose();
+      c = std::make_unique<btMultiBodyFixedConstraint>(MultiOf(parent), LinkOf(parent),
+                                                       MultiOf(child), LinkOf(child), pivot_a,
+                                                       pivot_b, ToBt(frame_a), ToBt(frame_b));
+    }
+    c->setMaxAppliedImpulse(BT_LARGE_FLOAT);
+    c->finalizeMultiDof();
+    world.addMultiBodyConstraint(c.get());
+    couplings.push_back(std::move(c));
+  }
+
+  // The body a rope point sits on.
+  int PointBody(const RopePoint& p) const {
+    return p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
+  }
+
+  // Multibodies (by index into multis) among bodies, vessel left out, in first-seen order.
+  std::vector<int> MovableMultis(const std::vector<int>& on) const {
+    std::vector<int> out;
+    for (int b : on) {
+      if (b == kVessel) continue;
+      const int m = bodies[b].multi;
+      if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+    }
+    return out;
+  }
+
+  std::unique_ptr<PathRow> MakeRow(const std::vector<int>& movable, PathRow::Kind kind) {
+    btMultiBody* a = multis[movable[0]].mb.get();
+    btMultiBody* b = movable.size() > 1 ? multis[movable[1]].mb.get() : nullptr;
+    auto row = std::make_unique<PathRow>(
+        a, b, multis[movable[0]].IslandObject(),
+        movable.size() > 1 ? multis[movable[1]].IslandObject() : nullptr, kind);
+    row->finalizeMultiDof();
+    world.addMultiBodyConstraint(row.get());
+    return row;
+  }
+
+  void BuildRope(int r) {
+    const Rope& rope = model.ropes[r];
+    RopeState& s = ropes[r];
+    s.active = rope.initially_active;
+    s.tugger_tension = rope.tension;
+    if (rope.kind == Rope::Kind::kTugger) return;
+    std::vector<int> on;
+    for (const RopePoint& p : rope.path) on.push_back(PointBody(p));
+    const std::vector<int> movable = MovableMultis(on);
+    if (movable.size() > 2) {
+      Refuse("rope '" + rope.name + "': touches " + std::to_string(movable.size()) +
+             " movable multibodies; a rope may touch at most two (a crane and a hook) for now");
+    }
+    if (movable.empty()) {
+      Refuse("rope '" + rope.name + "': both ends and every sheave are on the vessel");
+    }
+    if (!(rope.ea > 0)) Refuse("rope '" + rope.name + "': EA must be > 0");
+    s.multi_a = movable[0];
+    s.multi_b = movable.size() > 1 ? movable[1] : -1;
+    s.row = MakeRow(movable, PathRow::Kind::kRope);
+    s.row->damping_ratio = rope.damping;
+  }
+
+  void BuildActuator(int a, const Configuration& config) {
+    const Actuator& act = model.actuators[a];
+    ActuatorState& s = actuators[a];
+    s.value = config.actuator[a];
+    switch (act.kind) {
+      case Actuator::Kind::kWinch:
+        for (size_t r = 0; r < model.ropes.size(); ++r) {
+          const Rope& rope = model.ropes[r];
+          if (rope.path.empty()) continue;
+          const auto is_this = [&](const RopePoint& p) {
+            return p.kind == RopePoint::Kind::kWinch && p.index == a;
+          };
+          if (is_this(rope.path.front()) || is_this(rope.path.back())) {
+            s.rope = static_cast<int>(r);
+            break;
+          }
+        }
+        if (s.value <= 0 && s.rope >= 0) {
+          s.value = ComputeRopePath(model, kin, model.ropes[s.rope], poses, {}).length;
+        }
+        break;
+      case Actuator::Kind::kCylinder: {
+        const std::vector<int> movable = MovableMultis({act.body, act.to_body});
+        if (movable.empty()) Refuse("cylinder '" + act.name + "': both ends on the vessel");
+        if (s.value <= 0) {
+          s.value = (kin.VertexPosition(poses, act.to_body, act.to_vertex) -
+                     kin.VertexPosition(poses, act.body, act.vertex))
+                        .norm();
+        }
+        s.row = MakeRow(movable, PathRow::Kind::kLength);
+        break;
+      }
+      case Actuator::Kind::kSlewingGear:
+      case Actuator::Kind::kJointDrive: {
+        int body = -1;
+        for (size_t b = 0; b < model.bodies.size() && body < 0; ++b) {
+          for (const DofMode& d : model.bodies[b].primary.dofs) {
+            if (d.kind == DofMode::Kind::kActuated && d.actuator == a) body = static_cast<int>(b);
+          }
+        }
+        if (body < 0) break;  // drives nothing
+        if (model.bodies[body].role != BodyRole::kCranePart) {
+          Refuse("actuator '" + act.name + "': drives body '" + model.bodies[body].name +
+                 "', which is not a crane part");
+        }
+        btMultiBody* mb = multis[bodies[body].multi].mb.get();
+        s.motor =
+            std::make_unique<btMultiBodyJointMotor>(mb, bodies[body].link, 0.0, BT_LARGE_FLOAT);
+        s.motor->setMaxAppliedImpulse(BT_LARGE_FLOAT);
+        s.motor->setPositionTarget(s.value, 1.0);
+        s.motor->setVelocityTarget(0.0, 1.0);
+        s.motor->finalizeMultiDof();
+        world.addMultiBodyConstraint(s.motor.get());
+        break;
+      }
+    }
+    s.target = s.value;
+  }
+
+  // ---- state -----------------------------------------------------------------------------
+
+  void LinkFrame(int b, Eigen::Matrix3d& R_VL, Eigen::Vector3d& p_VL) const {
+    const BodyMap& m = bodies[b];
+    const btMultiBody& mb = *multis[m.multi].mb;
+    if (m.link < 0) {
+      R_VL = Eigen::Quaterniond(mb.getWorldToBaseRot().w(), mb.getWorldToBaseRot().x(),
+                                mb.getWorldToBaseRot().y(), mb.getWorldToBaseRot().z())
+                 .toRotationMatrix()
+                 .transpose();
+      p_VL = ToEigen(mb.getBasePos());
+    } else {
+      R_VL = ToEigen(mb.localFrameToWorld(m.link, btMatrix3x3::getIdentity()));
+      p_VL = ToEigen(mb.localPosToWorld(m.link, btVector3(0, 0, 0)));
+    }
+  }
+
+  void UpdatePoses() {
+    poses.resize(model.bodies.size());
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      Eigen::Matrix3d R_VL;
+      Eigen::Vector3d p_VL;
+      LinkFrame(static_cast<int>(b), R_VL, p_VL);
+      Pose& X = poses[b];
+      X.R = R_VL * bodies[b].R_BL.transpose();
+      X.p = p_VL - X.R * bodies[b].cog_B;
+    }
+  }
+
+  void UpdatePaths() {
+    UpdatePoses();
+    for (size_t r = 0; r < model.ropes.size(); ++r) {
+      RopeState& s = ropes[r];
+      s.path = ComputeRopePath(model, kin, model.ropes[r], poses, s.path.touched);
+    }
+  }
+
+  // Velocity (COG) and angular velocity of every body, V axes.
+  void Velocities(std::vector<Eigen::Vector3d>& v, std::vector<Eigen::Vector3d>& w) const {
+    v.assign(model.bodies.size(), Eigen::Vector3d::Zero());
+    w.assign(model.bodies.size(), Eigen::Vector3d::Zero());
+    std::vector<btVector3> omega, vel;
+    for (size_t i = 0; i < multis.size(); ++i) {
+      const btMultiBody& mb = *multis[i].mb;
+      omega.assign(static_cast<size_t>(mb.getNumLinks() + 1), btVector3(0, 0, 0));
+      vel.assign(omega.size(), btVector3(0, 0, 0));
+      if (mb.getNumLinks() > 0) mb.compTreeLinkVelocities(omega.data(), vel.data());
+      for (size_t b = 0; b < model.bodies.size(); ++b) {
+        if (bodies[b].multi != static_cast<int>(i)) continue;
+        const int link = bodies[b].link;
+        if (link < 0) {
+          v[b] = ToEigen(mb.getBaseVel());
+          w[b] = ToEigen(mb.getBaseOmega());
+        } else {
+          v[b] = ToEigen(mb.localDirToWorld(link, vel[static_cast<size_t>(link + 1)]));
+          w[b] = ToEigen(mb.localDirToWorld(link, omega[static_cast<size_t>(link + 1)]));
+        }
+      }
+    }
+  }
+
+  void AddForce(int b, const Eigen::Vector3d& p_V, const Eigen::Vector3d& f_V) {
+    if (b == kVessel) return;
+    const BodyMap& m = bodies[b];
+    btMultiBody& mb = *multis[m.multi].mb;
+    if (m.link < 0) {
+      if (!multis[m.multi].floating) return;
+      mb.addBaseForce(ToBt(f_V));
+      mb.addBaseTorque(ToBt((p_V - ToEigen(mb.getBasePos())).cross(f_V)));
+    } else {
+      const Eigen::Vector3d com = ToEigen(mb.localPosToWorld(m.link, btVector3(0, 0, 0)));
+      mb.addLinkForce(m.link, ToBt(f_V));
+      mb.addLinkTorque(m.link, ToBt((p_V - com).cross(f_V)));
+    }
+  }
+  void AddTorque(int b, const Eigen::Vector3d& t_V) {
+    const BodyMap& m = bodies[b];
+    btMultiBody& mb = *multis[m.multi].mb;
+    if (m.link < 0) {
+      if (multis[m.multi].floating) mb.addBaseTorque(ToBt(t_V));
+    } else {
+      mb.addLinkTorque(m.link, ToBt(t_V));
+    }
+  }
+
+  Eigen::Matrix3d InertiaV(int b) const {
+    Eigen::Matrix3d R_VL;
+    Eigen::Vector3d p_VL;
+    LinkFrame(b, R_VL, p_VL);
+    return R_VL * bodies[b].inertia_L.asDiagonal() * R_VL.transpose();
+  }
+
+  void UpdateVessel(double t) {
+    const Eigen::Vector3d g_M = GravityInVessel(model);
+    if (!model.vessel.has_motion) {
+      gravity_V = g_M;
+      omega_V.setZero();
+      alpha_V.setZero();
+      return;
+    }
+    double q[6], qd[6], qdd[6];
+    for (int i = 0; i < 6; ++i) motion[static_cast<size_t>(i)].Eval(t, q[i], qd[i], qdd[i]);
+    const Eigen::Matrix3d R_MV = RotationZYX(Eigen::Vector3d(q[3], q[4], q[5]));
+    const Eigen::Vector3d a_O(qdd[0], qdd[1], qdd[2]);
+    gravity_V = R_MV.transpose() * (g_M - a_O);
+    const Eigen::Matrix3d RxT =
+        Eigen::AngleAxisd(q[3], Eigen::Vector3d::UnitX()).matrix().transpose();
+    const Eigen::Matrix3d RyT =
+        Eigen::AngleAxisd(q[4], Eigen::Vector3d::UnitY()).matrix().transpose();
+    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d ey_V = RxT * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d ez_V = RxT * RyT * Eigen::Vector3d::UnitZ();
+    omega_V = qd[3] * ex + qd[4] * ey_V + qd[5] * ez_V;
+    alpha_V =
+        qdd[3] * ex + qdd[4] * ey_V - qd[4] * qd[3] * ex.cross(ey_V) + qdd[5] * ez_V -
+        qd[5] * qd[3] * ex.cross(ez_V) -
+        qd[5] * qd[4] * (RxT * Eigen::Vector3d::UnitY().cross(RyT * Eigen::Vector3d::UnitZ()));
+  }
+
+  void Step() {
+    const double h = time_step;
+    UpdateVessel(Time());
+    world.setGravity(ToBt(gravity_V));
+    for (Multi& m : multis) m.mb->clearForcesAndTorques();
+
+    // Actuators: ramp towards the target within the speed limit, to the value at t_n+1.
+    for (size_t a = 0; a < actuators.size(); ++a) {
+      ActuatorState& s = actuators[a];
+      const double speed = InterpolateSpeed(model.actuators[a].speed, s.load);
+      const double step = std::clamp(s.target - s.value, -speed * h, speed * h);
+      s.value += step;
+      if (s.motor) s.motor->setPositionTarget(s.value, 1.0);
+      if (s.row) {
+        const Actuator& act = model.actuators[a];
+        const Eigen::Vector3d p_a = kin.VertexPosition(poses, act.body, act.vertex);
+        const Eigen::Vector3d p_b = kin.VertexPosition(poses, act.to_body, act.to_vertex);
+        const Eigen::Vector3d d = p_b - p_a;
+        const double length = d.norm();
+        s.row->points.clear();
+        if (length > 1e-9) {
+          const Eigen::Vector3d u = d / length;
+          AddRowPoint(*s.row, act.body, p_a, -u);
+          AddRowPoint(*s.row, act.to_body, p_b, u);
+        }
+        s.row->desired_rate = (s.value - length) / h;
+      }
+    }
+
+    // Ropes: rows over the current paths, weights, tuggers.
+    for (size_t r = 0; r < ropes.size(); ++r) {
+      RopeState& s = ropes[r];
+      const Rope& rope = model.ropes[r];
+      if (!s.active) {
+        if (s.row) s.row->active = false;
+        continue;
+      }
+      for (const RopeSpan& span : s.path.spans) {
+        const Eigen::Vector3d w = 0.5 * rope.weight * span.multiplicity * span.Length() * gravity_V;
+        if (rope.weight > 0) {
+          AddForce(span.body_a, span.p_a, w);
+          AddForce(span.body_b, span.p_b, w);
+        }
+      }
+      if (rope.weight > 0 && s.path.wrap_length > 0) {
+        std::vector<int> sheaves;
+        for (size_t i = 1; i + 1 < rope.path.size(); ++i) {
+          if (s.path.touched[i]) sheaves.push_back(static_cast<int>(i));
+        }
+        for (int i : sheaves) {
+          const RopePoint& p = rope.path[static_cast<size_t>(i)];
+          const Sheave& sh = model.bodies[p.body].sheaves[p.index];
+          AddForce(p.body, poses[p.body].Apply(sh.p_B),
+                   rope.weight * s.path.wrap_length / sheaves.size() * gravity_V);
+        }
+      }
+      if (rope.kind == Rope::Kind::kTugger) {
+        s.tension = s.tugger_tension;
+        for (const RopeSpan& span : s.path.spans) {
+          const Eigen::Vector3d d = span.p_b - span.p_a;
+          if (d.norm() < 1e-9) continue;
+          const Eigen::Vector3d f = s.tugger_tension * span.multiplicity * d.normalized();
+          AddForce(span.body_a, span.p_a, f);
+          AddForce(span.body_b, span.p_b, -f);
+        }
+        continue;
+      }
+      PathRow& row = *s.row;
+      row.active = true;
+      row.points.clear();
+      for (const RopeSpan& span : s.path.spans) {
+        const Eigen::Vector3d d = span.p_b - span.p_a;
+        const double length = d.norm();
+        if (length < 1e-9) continue;
+        const Eigen::Vector3d u = span.multiplicity * d / length;
+        // J v = -dL/dt: +u at the span's start, -u at its end.
+        AddRowPoint(row, span.body_a, span.p_a, u);
+        AddRowPoint(row, span.body_b, span.p_b, -u);
+      }
+      const double l0 = RopeRestLength(static_cast<int>(r));
+      row.stiffness = rope.ea / l0;
+      row.extension = s.path.length - l0;
+    }
+
+    // Inertial loads of the vessel's rotation, and settling damping.
+    const bool rotating = omega_V.squaredNorm() > 0 || alpha_V.squaredNorm() > 0;
+    if (rotating || settling_rate > 0) {
+      std::vector<Eigen::Vector3d> v, w;
+      Velocities(v, w);
+      for (size_t b = 0; b < model.bodies.size(); ++b) {
+        const int bi = static_cast<int>(b);
+        if (bodies[b].link < 0 && !multis[bodies[b].multi].floating) continue;
+        const double m = bodies[b].mass;
+        const Eigen::Vector3d r = poses[b].Apply(bodies[b].cog_B);
+        const Eigen::Matrix3d I = InertiaV(bi);
+        if (rotating) {
+          const Eigen::Vector3d& om = omega_V;
+          const Eigen::Vector3d f =
+              -m * (alpha_V.cross(r) + om.cross(om.cross(r)) + 2.0 * om.cross(v[b]));
+          const Eigen::Vector3d tau = -I * alpha_V - I * om.cross(w[b]) - om.cross(I * om) -
+                                      om.cross(I * w[b]) - w[b].cross(I * om);
+          AddForce(bi, r, f);
+          AddTorque(bi, tau);
+        }
+        if (settling_rate > 0 && multis[bodies[b].multi].floating) {
+          AddForce(bi, r, -m * settling_rate * v[b]);
+          AddTorque(bi, -settling_rate * (I * w[b]));
+        }
+      }
+    }
+
+    world.stepSimulation(h, /*maxSubSteps=*/0, h);
+    ++step_count;
+
+    for (size_t r = 0; r < ropes.size(); ++r) {
+      RopeState& s = ropes[r];
+      if (s.row) s.tension = s.active ? s.row->Force(h) : 0.0;
+      if (!s.active) s.tension = 0;
+    }
+    for (size_t a = 0; a < actuators.size(); ++a) {
+      ActuatorState& s = actuators[a];
+      if (s.motor) s.load = s.motor->getAppliedImpulse(0) / h;
+      if (s.row) s.load = s.row->Force(h);
+      if (s.rope >= 0) s.load = ropes[static_cast<size_t>(s.rope)].tension;
+    }
+    UpdatePaths();
+  }
+
+  void AddRowPoint(PathRow& row, int body, const Eigen::Vector3d& p_V,
+                   const Eigen::Vector3d& dir_V) {
+    if (body == kVessel) return;
+    btMultiBody* mb = multis[bodies[body].multi].mb.get();
+    PathRow::Point p;
+    p.which = mb == row.getMultiBodyA() ? 0 : 1;
+    p.link = bodies[body].link;
+    p.p_W = ToBt(p_V);
+    p.dir_W = ToBt(dir_V);
+    row.points.push_back(p);
+  }
+
+  double RopeRestLength(int r) const {
+    const Rope& rope = model.ropes[r];
+    double payout = 0;
+    for (const RopePoint* p : {&rope.path.front(), &rope.path.back()}) {
+      if (p->kind == RopePoint::Kind::kWinch) payout = actuators[p->index].value;
+    }
+    return UnstretchedLength(rope, payout);
+  }
+};
+
+SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
+                       double time_step_sec) {
+  if (!(std::isfinite(time_step_sec) && time_step_sec > 0)) {
+    Refuse("time step must be > 0 s");
+  }
+  impl_ = std::make_unique<Impl>(model, time_step_sec);
+  Impl& w = *impl_;
+  const SceneModel& m = w.model;
+  const size_t n = m.bodies.size();
+  if (initial.translation.size() != n || initial.angles.size() != n || initial.ball.size() != n ||
+      initial.actuator.size() != m.actuators.size()) {
+    Refuse("the configuration does not match the model");
+  }
+  Configuration config = initial;
+  w.kin.ApplyActuators(config);
+  std::vector<Pose> X;
+  w.kin.Poses(config, X);
+  w.poses = X;
+
+  if (m.vessel.has_motion) {
+    const MotionSeries& s = m.vessel.motion;
+    for (size_t i = 0; i < 6; ++i) {
+      std::vector<double> values(s.time.size());
+      for (size_t k = 0; k < s.time.size(); ++k) values[k] = s.q[k][i];
+      w.motion[i].Fit(s.time, values);
+    }
+  }
+  w.UpdateVessel(0.0);
+  w.world.setGravity(ToBt(w.gravity_V));
+  // PGS: up to 30 sweeps, stopping once no row's impulse changes by more than 1e-5 N s in a
+  // sweep (1e-5 N s / h = 0.01 N at 1 ms); deterministic, since the test is on the state only.
+  w.world.getSolverInfo().m_numIterations = 30;
+  w.world.getSolverInfo().m_leastSquaresResidualThreshold = 1e-10;
+
+  w.bodies.resize(n);
+  w.ropes.resize(m.ropes.size());
+  w.actuators.resize(m.actuators.size());
+  w.BuildVessel();
+  for (size_t c = 0; c < m.cranes.size(); ++c) w.BuildCrane(static_cast<int>(c), config);
+  for (int b : w.kin.order()) {
+    if (m.bodies[b].role == BodyRole::kCranePart) {
+      if (m.bodies[b].crane < 0) Refuse("crane part '" + m.bodies[b].name + "' has no crane");
+      continue;
+    }
+    w.BuildFloating(b, X);
+  }
+  for (size_t b = 0; b < n; ++b) {
+    if (m.bodies[b].role == BodyRole::kCranePart) continue;
+    w.BuildCoupling(static_cast<int>(b), m.bodies[b].primary);
+    for (const Coupling& k : m.bodies[b].extra) w.BuildCoupling(static_cast<int>(b), k);
+  }
+  w.UpdatePoses();
+  for (size_t a = 0; a < m.actuators.size(); ++a) w.BuildActuator(static_cast<int>(a), config);
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    const Rope& rope = m.ropes[r];
+    if (rope.weight < 0) Refuse("rope '" + rope.name + "': negative weight");
+    w.BuildRope(static_cast<int>(r));
+  }
+  w.UpdatePaths();
+}
+
+SceneWorld::~SceneWorld() = default;
+
+void SceneWorld::Step() { impl_->Step(); }
+double SceneWorld::time_sec() const { return impl_->Time(); }
+double SceneWorld::time_step_sec() const { return impl_->time_step; }
+int64_t SceneWorld::step_count() const { return impl_->step_count; }
+const SceneModel& SceneWorld::model() const { return impl_->model; }
+
+namespace {
+void CheckIndex(int i, size_t n, const char* what) {
+  if (i < 0 || static_cast<size_t>(i) >= n) Refuse(std::string("unknown ") + what);
+}
+}  // namespace
+
+void SceneWorld::SetActuatorTarget(int actuator, double value) {
+  CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  if (!std::isfinite(value)) Refuse("actuator target must be finite");
+  const Actuator& a = impl_->model.actuators[actuator];
+  if (a.min != 0.0 || a.max != 0.0) value = std::clamp(value, a.min, a.max);
+  impl_->actuators[actuator].target = value;
+}
+
+double SceneWorld::ActuatorValue(int actuator) const {
+  CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  return impl_->actuators[actuator].value;
+}
+
+double SceneWorld::ActuatorLoad(int actuator) const {
+  CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  return impl_->actuators[actuator].load;
+}
+
+Pose SceneWorld::BodyPose(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  return impl_->poses[body];
+}
+
+Eigen::Vector3d SceneWorld::BodyVelocity(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  std::vector<Eigen::Vector3d> v, w;
+  impl_->Velocities(v, w);
+  return v[body];
+}
+
+Eigen::Vector3d SceneWorld::BodyAngularVelocity(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  std::vector<Eigen::Vector3d> v, w;
+  impl_->Velocities(v, w);
+  return w[body];
+}
+
+void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  CheckIndex(body, impl_->poses.size(), "body");
+  const Impl::BodyMap& m = impl_->bodies[body];
+  if (!impl_->multis[m.multi].floating) {
+    Refuse("body '" + impl_->model.bodies[body].name + "' is a crane part: set its actuators");
+  }
+  if (!v.allFinite() || !w.allFinite()) Refuse("velocities must be finite");
+  btMultiBody& mb = *impl_->multis[m.multi].mb;
+  mb.setBaseVel(ToBt(v));
+  mb.setBaseOmega(ToBt(w));
+}
+
+double SceneWorld::RopeLineTension(int rope) const {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  return impl_->ropes[rope].tension;
+}
+
+bool SceneWorld::RopeSlack(int rope) const { return RopeLineTension(rope) == 0.0; }
+
+double SceneWorld::RopeLength(int rope) const {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  return impl_->ropes[rope].path.length;
+}
+
+double SceneWorld::RopeUnstretchedLength(int rope) const {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  return impl_->RopeRestLength(rope);
+}
+
+std::vector<bool> SceneWorld::RopeTouched(int rope) const {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  return impl_->ropes[rope].path.touched;
+}
+
+void SceneWorld::SetRopeActive(int rope, bool active) {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  impl_->ropes[rope].active = active;
+}
+
+void SceneWorld::SetTuggerTension(int rope, double tension_newton) {
+  CheckIndex(rope, impl_->ropes.size(), "rope");
+  if (impl_->model.ropes[rope].kind != Rope::Kind::kTugger) Refuse("not a tugger");
+  if (!(std::isfinite(tension_newton) && tension_newton >= 0)) Refuse("tension must be >= 0 N");
+  impl_->ropes[rope].tugger_tension = tension_newton;
+}
+
+void SceneWorld::SetSettlingDamping(double rate_per_sec) {
+  if (!(std::isfinite(rate_per_sec) && rate_per_sec >= 0)) Refuse("damping must be >= 0 1/s");
+  impl_->settling_rate = rate_per_sec;
+}
+
+double SceneWorld::MechanicalEnergy() const {
+  const Impl& w = *impl_;
+  std::vector<Eigen::Vector3d> v, om;
+  w.Velocities(v, om);
+  double energy = 0;
+  for (size_t b = 0; b < w.model.bodies.size(); ++b) {
+    const double m = w.bodies[b].mass;
+    const Eigen::Matrix3d I = w.InertiaV(static_cast<int>(b));
+    const Eigen::Vector3d r = w.poses[b].Apply(w.bodies[b].cog_B);
+    energy += 0.5 * m * v[b].squaredNorm() + 0.5 * om[b].dot(I * om[b]) - m * w.gravity_V.dot(r);
+  }
+  for (size_t r = 0; r < w.ropes.size(); ++r) {
+    const Impl::RopeState& s = w.ropes[r];
+    if (!s.row || !s.active) continue;
+    const double l0 = w.RopeRestLength(static_cast<int>(r));
+    const double e = s.path.length - l0;
+    if (e > 0) energy += 0.5 * w.model.ropes[r].ea / l0 * e * e;
+  }
+  return energy;
+}
+
+}  // namespace liftplan

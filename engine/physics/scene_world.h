@@ -1,0 +1,135 @@
+// A compiled scene run in time: the Bullet world built from a SceneModel. No Bullet type appears
+// here (the world lives behind a pointer); the planner drives it through this narrow facade.
+//
+// Frames and units. Everything is in the vessel frame V (x bow, y port, z up) and SI: m, kg, s,
+// N, N*m, rad. Poses are X_VB of each body's own frame (not its COG).
+//
+// How the model is built.
+// - Each crane is one btMultiBody with a fixed base at the vessel origin; every crane part is a
+//   link. A coupling with all six DOF suppressed is a fixed link; one free or actuated DOF is a
+//   revolute link (rx, ry, rz) or a prismatic link (x, y, z). For the z-y-x angles of
+//   kinematics.h, R_PC(q) = A Rot(e_d, q) B = (A B) Rot(B^T e_d, q): the zero rotation is R_PC at
+//   q = 0 and the joint axis B^T e_d is in the child frame, which is what Bullet takes. The joint
+//   coordinate equals the coupling angle (or offset) itself. More than one non-fixed DOF on a
+//   crane part, an extra coupling on a crane part, or a crane part whose parent is not a part of
+//   the same crane is refused (std::invalid_argument naming the body).
+// - Joint drives and slewing gears: a btMultiBodyJointMotor per DOF with kp = kd = 1, erp = 1 and
+//   an unbounded impulse: a hard velocity row that puts the joint on the ramped actuator value at
+//   the end of every step. Its read-out (impulse / h) is the held moment (N*m; N for a prismatic).
+// - Hooks, loads, spreader bars, shackles, rigging: a floating single-body btMultiBody each (zero
+//   damping). A coupling between them (or to a crane part or the vessel) with the translations
+//   suppressed and the rotations free is a btMultiBodyPoint2Point, all six suppressed a
+//   btMultiBodyFixedConstraint, all free nothing; anything else (or an actuated DOF) is refused.
+// - Ropes (not tuggers): one unilateral row each. Every step the path is found again over the
+//   sheaves the rope touches (ComputeRopePath, warm-started from the last step's contacts); the
+//   row's Jacobian is the sum over spans of multiplicity x (unit span vector) at both span ends,
+//   each through its body's point Jacobian (tangent points as points of the sheave's body;
+//   points on the vessel contribute nothing). The length rate J v = -dL/dt is exact for the
+//   whole path, wraps included. L0 = UnstretchedLength(rope, payout); k = EA / L0; the row is the
+//   implicit spring of rope_constraint.h, so the read-out is the line tension T (every span pulls
+//   with multiplicity x T at both of its ends: twice at a sheave, once at a thimble or winch).
+//   A rope row may touch at most two movable multibodies (a crane and a hook, two floating
+//   bodies); more is refused at construction.
+// - Rope weight: each span's weight (weight/m x multiplicity x length, the rope on a sheave with
+//   the sheave) goes half to each end of the span, as a force along gravity; the line tension is
+//   then that of the rope's lower end. Tuggers pull their load with their constant tension along
+//   the line to the vessel point (the winch holds the tension), plus the same half weight.
+// - Winches: SetActuatorTarget changes the payout, the unstretched length, at no more than the
+//   speed limit interpolated at the current line tension. Cylinders: one bilateral length row
+//   between their two vertices whose target rate puts the length on the ramped value at the end
+//   of the step (erp 1, as the joint motors); the read-out is the force, positive pushing the
+//   ends apart.
+//
+// Vessel motion: a vessel-frame formulation. The Bullet world is the vessel frame V; static heel
+// and trim turn gravity (GravityInVessel). With a prescribed motion (surge, sway, heave in the
+// mean vessel axes; roll, pitch, yaw applied z-y-x about them), each step at t_n gets
+//   gravity  g_V = R_MV^T (g_M - a_O)               (a_O: the origin's acceleration, M axes),
+// uniform over all bodies, and every body (crane links included) the remaining inertial loads
+//   F = -m (alpha x r + omega x (omega x r) + 2 omega x v),
+//   tau = -I alpha - I (omega x w) - omega x I omega - omega x I w - w x I omega,
+// with r, v, w the COG position, velocity and angular velocity relative to V, omega and alpha the
+// vessel's angular velocity and acceleration, all in V axes (Bullet adds w x I w itself). The
+// motion's values, rates and accelerations come from a natural cubic spline through the series
+// (C2; the accelerations at its first and last sample are zero: start and end a series at rest
+// or at a zero of acceleration). Before the first and after the last sample the vessel holds the
+// end values. Crane joint loads therefore include the vessel's inertial loads.
+//
+// Integration: one Bullet step of time_step_sec per Step() (semi-implicit Euler, implicit rope
+// springs), no damping unless SetSettlingDamping asks for it. Determinism: the same model,
+// configuration and calls give bit-identical results on one build.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "model/kinematics.h"
+
+namespace liftplan {
+
+class SceneWorld {
+ public:
+  // Builds the world at `initial` (Kinematics::Initial() or a configuration from statics).
+  // Winch payouts <= 0 are taken from the geometry (the rope just taut); cylinder lengths <= 0
+  // from the distance of their two vertices. The model is copied. Throws std::invalid_argument,
+  // naming the body, rope or actuator, for what is not supported yet (see above).
+  SceneWorld(const SceneModel& model, const Configuration& initial, double time_step_sec = 1e-3);
+  ~SceneWorld();
+  SceneWorld(const SceneWorld&) = delete;
+  SceneWorld& operator=(const SceneWorld&) = delete;
+
+  // Advance by one time step.
+  void Step();
+  double time_sec() const;
+  double time_step_sec() const;
+  int64_t step_count() const;
+  const SceneModel& model() const;
+
+  // Actuators, by index into SceneModel::actuators. The target is approached at no more than the
+  // speed limit. Winch: payout (m); joint drive, slewing gear: the coupling angle (rad) or offset
+  // (m); cylinder: length (m). Targets outside a given range or stroke are clamped to it.
+  void SetActuatorTarget(int actuator, double value);
+  // The ramped value the actuator holds now (the payout is the rope's unstretched length).
+  double ActuatorValue(int actuator) const;
+  // Over the last step: winch line tension (N), joint drive or slewing gear moment (N*m, about
+  // the joint axis, the moment the drive applies to the child), cylinder force (N, + pushing).
+  double ActuatorLoad(int actuator) const;
+
+  // Body state, by index into SceneModel::bodies, at time_sec().
+  Pose BodyPose(int body) const;                        // X_VB
+  Eigen::Vector3d BodyVelocity(int body) const;         // COG velocity, m/s, V axes
+  Eigen::Vector3d BodyAngularVelocity(int body) const;  // rad/s, V axes
+
+  // Sets a hook's, load's or rigging body's COG velocity (m/s) and angular velocity (rad/s), V
+  // axes: to start on a known motion. Refused for crane parts.
+  void SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w);
+
+  // Ropes, by index into SceneModel::ropes. Tension is that of the last step (0 before the first
+  // step and for an inactive rope; a tugger's is its set tension). Length and contacts are those
+  // of the current state.
+  double RopeLineTension(int rope) const;         // N, one part
+  bool RopeSlack(int rope) const;                 // true when the last step's tension was exactly 0
+  double RopeLength(int rope) const;              // m, geometric, all parts and wraps
+  double RopeUnstretchedLength(int rope) const;   // m, all parts
+  std::vector<bool> RopeTouched(int rope) const;  // per path point
+  // Slings, grommets and tuggers attached or detached by a plan step; a tugger's tension.
+  void SetRopeActive(int rope, bool active);
+  void SetTuggerTension(int rope, double tension_newton);
+
+  // Viscous damping for settling into a static state: a force -m c v and a moment -I c w on every
+  // floating body (relative to the vessel), c in 1/s; 0 (the default) turns it off.
+  void SetSettlingDamping(double rate_per_sec);
+
+  // Kinetic energy relative to the vessel, plus the potential of the current gravity (zero at the
+  // vessel origin), plus the elastic energy of taut ropes (1/2 k e^2), J. Conserved without
+  // damping and vessel motion.
+  double MechanicalEnergy() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace liftplan
