@@ -8,6 +8,7 @@ add_library(liftplan_engine STATIC
   compile/units.cpp
   model/kinematics.cpp
   model/rope_path.cpp
+  statics/statics.cpp
   physics/rope_constraint.cpp
   physics/rope_world.cpp
   physics/scene_world.cpp

@@ -1,6 +1,8 @@
 # planner: plans, checks and the command line. Sees the engine through its public headers only.
 add_library(liftplan_planner STATIC
   cli.cpp
+  results.cpp
+  static_plan.cpp
   summary.cpp
 )
 target_include_directories(liftplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

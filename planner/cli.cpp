@@ -1,8 +1,14 @@
 #include "cli.h"
 
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "compile/compiler.h"
+#include "compile/units.h"
+#include "json_writer.h"
+#include "results.h"
+#include "static_plan.h"
 #include "summary.h"
 
 namespace liftplan {
@@ -15,8 +21,11 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  check SCENE     validate the scene and print a summary of the model\n"
+    "  solve SCENE     the static equilibrium at the end of every plan step\n"
+    "  sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
+    "                  the equilibrium of one step for each value of one controller\n"
     "\n"
-    "Planned, refused until they work: solve, simulate, sweep, report, gui.\n"
+    "Planned, refused until they work: simulate, report, gui.\n"
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -39,16 +48,44 @@ constexpr const char* kCheckUsage =
     "Writes no file. Exit 0 when the scene is well-formed, 2 with every error found otherwise,\n"
     "each as FILE:LINE:COLUMN: error: what was expected, what was found.\n";
 
+constexpr const char* kSolveUsage =
+    "usage: liftplan solve SCENE [--set PATH=VALUE]... [--json]\n"
+    "\n"
+    "Runs the plan step by step in statics. Each step applies its controller references (which\n"
+    "stay in force for later steps), attachments and tugger tensions, then finds the equilibrium\n"
+    "of everything that hangs or is free, warm-started from the step before. Prints, per step,\n"
+    "the hook and load positions, rope tensions and lengths (slack lines flagged), the reactions\n"
+    "at every crane base (the force and moment the vessel exerts on the crane, vessel axes, at\n"
+    "the base point), and actuator values and loads. --json prints\n"
+    "{\"steps\": [{name, converged, residual, bodies, hooks, loads, ropes, reactions, couplings,\n"
+    "actuators, warnings, checks}]}. Exit 3 when a step does not converge (its bodies named).\n";
+
+constexpr const char* kSweepUsage =
+    "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
+    "                            [--set PATH=VALUE]... [--json]\n"
+    "\n"
+    "Runs the plan up to step NAME (default: the last), then solves that step again for each\n"
+    "value START, START+STEP, ... up to STOP of the controller's reference, each warm-started\n"
+    "from the one before. START, STOP and STEP take units: --vary crane.slew=0deg:345deg:15deg.\n"
+    "--json prints {\"vary\": {\"name\", \"values\"}, \"points\": [<step result as in solve>]}\n"
+    "with values in SI. Exit 3 when a point does not converge.\n";
+
 struct Options {
   std::string command;
   std::string scene;
   std::vector<Override> overrides;
   bool json = false;
   bool help = false;
+  std::string vary;
+  std::string step;
 };
 
-bool IsPlanned(const std::string& c) {
-  return c == "solve" || c == "simulate" || c == "sweep" || c == "report" || c == "gui";
+bool IsPlanned(const std::string& c) { return c == "simulate" || c == "report" || c == "gui"; }
+
+const char* UsageOf(const std::string& command) {
+  if (command == "solve") return kSolveUsage;
+  if (command == "sweep") return kSweepUsage;
+  return kCheckUsage;
 }
 
 int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& out,
@@ -66,33 +103,52 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     return -1;
   }
   o.command = args[0];
-  if (o.command != "check") {
+  if (o.command != "check" && o.command != "solve" && o.command != "sweep") {
     if (IsPlanned(o.command)) {
       err << "liftplan: error: '" << o.command
-          << "' is not available in this build yet; available: check\n";
+          << "' is not available in this build yet; available: check, solve, sweep\n";
     } else {
       err << "liftplan: error: unknown command '" << o.command
-          << "'; expected check (see 'liftplan --help')\n";
+          << "'; expected check, solve or sweep (see 'liftplan --help')\n";
     }
     return kExitBadInput;
   }
+  const auto value_of = [&](size_t& i, const std::string& a, const std::string& name,
+                            std::string& value) {
+    if (a == name) {
+      if (i + 1 >= args.size()) {
+        err << "liftplan: error: " << name << ": expected a value after it, found the end of the "
+            << "command line\n";
+        return false;
+      }
+      value = args[++i];
+    } else {
+      value = a.substr(name.size() + 1);
+    }
+    return true;
+  };
+  const auto is_option = [](const std::string& a, const std::string& name) {
+    return a == name || a.rfind(name + "=", 0) == 0;
+  };
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    std::string value;
     if (a == "-h" || a == "--help") {
       o.help = true;
     } else if (a == "--json") {
       o.json = true;
-    } else if (a == "--set" || a.rfind("--set=", 0) == 0) {
-      if (a == "--set") {
-        if (i + 1 >= args.size()) {
-          err << "liftplan: error: --set: expected PATH=VALUE after it, found the end of the "
-                 "command line\n";
-          return kExitBadInput;
-        }
-        o.overrides.push_back(Override{args[++i]});
-      } else {
-        o.overrides.push_back(Override{a.substr(6)});
+    } else if (is_option(a, "--set")) {
+      if (!value_of(i, a, "--set", value)) return kExitBadInput;
+      o.overrides.push_back(Override{value});
+    } else if (o.command == "sweep" && is_option(a, "--vary")) {
+      if (!value_of(i, a, "--vary", value)) return kExitBadInput;
+      if (!o.vary.empty()) {
+        err << "liftplan: error: sweep: expected one --vary, got a second: '" << value << "'\n";
+        return kExitBadInput;
       }
+      o.vary = value;
+    } else if (o.command == "sweep" && is_option(a, "--step")) {
+      if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
     } else if (!a.empty() && a[0] == '-') {
       err << "liftplan: error: " << o.command << ": unknown option '" << a << "' (see 'liftplan "
           << o.command << " --help')\n";
@@ -106,7 +162,7 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     }
   }
   if (o.help) {
-    out << kCheckUsage;
+    out << UsageOf(o.command);
     return -1;
   }
   if (o.scene.empty()) {
@@ -114,7 +170,176 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
         << o.command << " --help')\n";
     return kExitBadInput;
   }
+  if (o.command == "sweep" && o.vary.empty()) {
+    err << "liftplan: error: sweep: expected --vary CONTROLLER=START:STOP:STEP\n";
+    return kExitBadInput;
+  }
   return 0;
+}
+
+std::optional<SceneModel> Compile(const Options& o, std::ostream& err) {
+  Diagnostics diagnostics;
+  std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
+  if (!model) {
+    err << diagnostics.Format();
+    const size_t n = diagnostics.errors().size();
+    err << n << (n == 1 ? " error" : " errors") << "; nothing was written\n";
+  }
+  return model;
+}
+
+void ReportFailure(const StepResult& step, std::ostream& err) {
+  err << "liftplan: error: step '" << step.name << "': no equilibrium: " << step.statics.failure;
+  if (!step.statics.unsettled.empty()) {
+    err << "; not settled:";
+    for (const std::string& b : step.statics.unsettled) err << " " << b;
+  }
+  err << "\n";
+}
+
+int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+  if (model.plan.empty()) {
+    err << "liftplan: error: solve: the scene has no plan steps to solve\n";
+    return kExitBadInput;
+  }
+  StaticPlan plan(model);
+  std::vector<StepResult> steps;
+  try {
+    steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
+  } catch (const std::invalid_argument& e) {
+    err << "liftplan: error: solve: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const bool converged = steps.size() == model.plan.size() && steps.back().statics.converged;
+  if (o.json) {
+    JsonWriter w;
+    w.BeginObject().Key("steps").BeginArray();
+    for (const StepResult& s : steps) WriteStepJson(model, s, w);
+    w.EndArray().EndObject();
+    out << w.str() << "\n";
+  } else {
+    out << "scene " << model.file << (model.name.empty() ? "" : ": " + model.name) << "\n\n";
+    for (size_t i = 0; i < steps.size(); ++i)
+      out << StepText(model, static_cast<int>(i), steps[i]) << "\n";
+  }
+  if (!converged) {
+    ReportFailure(steps.back(), err);
+    return kExitNotConverged;
+  }
+  return kExitOk;
+}
+
+bool ParseVary(const SceneModel& model, const std::string& text, int& controller,
+               std::vector<double>& values, std::ostream& err) {
+  const size_t eq = text.find('=');
+  const auto fail = [&](const std::string& why) {
+    err << "liftplan: error: --vary " << text << ": " << why << "\n";
+    return false;
+  };
+  if (eq == std::string::npos) return fail("expected CONTROLLER=START:STOP:STEP");
+  const std::string name = text.substr(0, eq);
+  controller = model.FindController(name);
+  if (controller < 0) {
+    std::string known;
+    for (const Controller& c : model.controllers) known += (known.empty() ? "" : ", ") + c.name;
+    return fail("unknown controller '" + name + "'; known: " + known);
+  }
+  const Controller& c = model.controllers[controller];
+  Dimension d = Dimension::kLength;
+  if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kLuffAngle ||
+      c.kind == Controller::Kind::kSpreaderYaw) {
+    d = Dimension::kAngle;
+  } else if (c.kind == Controller::Kind::kActuator) {
+    const Actuator::Kind k = model.actuators[c.actuators[0]].kind;
+    if (k == Actuator::Kind::kSlewingGear || k == Actuator::Kind::kJointDrive)
+      d = Dimension::kAngle;
+  }
+  std::vector<std::string> parts;
+  std::string rest = text.substr(eq + 1);
+  for (size_t start = 0;;) {
+    const size_t colon = rest.find(':', start);
+    parts.push_back(
+        rest.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() != 3)
+    return fail("expected START:STOP:STEP, got " + std::to_string(parts.size()) + " parts");
+  double v[3];
+  for (int i = 0; i < 3; ++i) {
+    const QuantityResult q = ParseQuantity(parts[i], d);
+    if (!q.ok) return fail(q.error);
+    v[i] = q.value;
+  }
+  if (!(v[2] > 0.0)) return fail("expected a positive STEP, got '" + parts[2] + "'");
+  if (v[1] < v[0]) return fail("expected STOP at or above START");
+  const double count = std::floor((v[1] - v[0]) / v[2] * (1.0 + 1e-12) + 1e-9);
+  if (count > 100000) return fail("expected at most 100001 points");
+  values.clear();
+  for (int i = 0; i <= static_cast<int>(count); ++i) values.push_back(v[0] + i * v[2]);
+  return true;
+}
+
+int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+  if (model.plan.empty()) {
+    err << "liftplan: error: sweep: the scene has no plan steps\n";
+    return kExitBadInput;
+  }
+  int controller = -1;
+  std::vector<double> values;
+  if (!ParseVary(model, o.vary, controller, values, err)) return kExitBadInput;
+  int last = static_cast<int>(model.plan.size()) - 1;
+  if (!o.step.empty()) {
+    last = -1;
+    for (size_t i = 0; i < model.plan.size(); ++i) {
+      if (model.plan[i].name == o.step) last = static_cast<int>(i);
+    }
+    if (last < 0) {
+      err << "liftplan: error: --step: the plan has no step '" << o.step << "'\n";
+      return kExitBadInput;
+    }
+  }
+  StaticPlan plan(model);
+  std::vector<StepResult> points;
+  try {
+    const std::vector<StepResult> before = plan.Run(last);
+    if (static_cast<int>(before.size()) != last + 1 || !before.back().statics.converged) {
+      ReportFailure(before.back(), err);
+      return kExitNotConverged;
+    }
+    for (double v : values) {
+      points.push_back(plan.SolveWith({controller, v}));
+      if (!points.back().statics.converged) break;
+    }
+  } catch (const std::invalid_argument& e) {
+    err << "liftplan: error: sweep: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (o.json) {
+    JsonWriter w;
+    w.BeginObject();
+    w.Key("vary").BeginObject();
+    w.Key("name").String(model.controllers[controller].name);
+    w.Key("values").BeginArray();
+    for (double v : values) w.Number(v);
+    w.EndArray();
+    w.EndObject();
+    w.Key("points").BeginArray();
+    for (const StepResult& s : points) WriteStepJson(model, s, w);
+    w.EndArray();
+    w.EndObject();
+    out << w.str() << "\n";
+  } else {
+    for (size_t i = 0; i < points.size(); ++i) {
+      out << model.controllers[controller].name << " = " << values[i] << " (SI)\n"
+          << StepText(model, last, points[i]) << "\n";
+    }
+  }
+  if (!points.back().statics.converged) {
+    ReportFailure(points.back(), err);
+    return kExitNotConverged;
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -124,15 +349,10 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   const int parsed = ParseArgs(args, o, out, err);
   if (parsed == -1) return kExitOk;
   if (parsed != 0) return parsed;
-
-  Diagnostics diagnostics;
-  std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
-  if (!model) {
-    err << diagnostics.Format();
-    const size_t n = diagnostics.errors().size();
-    err << n << (n == 1 ? " error" : " errors") << "; nothing was written\n";
-    return kExitBadInput;
-  }
+  std::optional<SceneModel> model = Compile(o, err);
+  if (!model) return kExitBadInput;
+  if (o.command == "solve") return Solve(*model, o, out, err);
+  if (o.command == "sweep") return Sweep(*model, o, out, err);
   out << (o.json ? CheckSummaryJson(*model) : CheckSummaryText(*model));
   return kExitOk;
 }

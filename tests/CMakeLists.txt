@@ -7,6 +7,7 @@ add_executable(liftplan_tests
   document_test.cpp
   malformed_test.cpp
   model_test.cpp
+  statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
   scenes_test.cpp

@@ -25,7 +25,7 @@ CliRun Cli(const std::vector<std::string>& args) {
 TEST(Cli, HelpDescribesEveryOptionAndTheExitCodes) {
   const CliRun r = Cli({"--help"});
   EXPECT_EQ(r.code, kExitOk);
-  for (const char* word : {"check", "--set", "--json", "exit codes"}) {
+  for (const char* word : {"check", "solve", "sweep", "--vary", "--set", "--json", "exit codes"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
   const CliRun c = Cli({"check", "--help"});
@@ -34,7 +34,7 @@ TEST(Cli, HelpDescribesEveryOptionAndTheExitCodes) {
 }
 
 TEST(Cli, CommandsNotBuiltYetAreRefusedNotIgnored) {
-  for (const char* command : {"solve", "simulate", "sweep", "report", "gui"}) {
+  for (const char* command : {"simulate", "report", "gui"}) {
     const CliRun r = Cli({command, kE4});
     EXPECT_EQ(r.code, kExitBadInput) << command;
     EXPECT_NE(r.err.find("is not available in this build yet"), std::string::npos) << r.err;

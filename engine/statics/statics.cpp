@@ -1,0 +1,685 @@
+#include "statics/statics.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "model/rope_path.h"
+
+namespace liftplan {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+constexpr double kLengthScale = 10.0;  // m: moments are compared with forces over this arm
+
+// One unknown of the Newton system.
+struct Unknown {
+  enum class Kind { kTranslation, kAngle, kBall, kActuator, kLambda };
+  Kind kind = Kind::kTranslation;
+  int body = -1;      // coupling coordinates
+  int axis = 0;       // 0..2
+  int actuator = -1;  // kActuator
+  int lambda = -1;    // kLambda: index into the constraint list
+};
+
+// One kinematic constraint row: a suppressed DOF of an extra coupling, or a cylinder.
+struct ConstraintRow {
+  enum class Kind { kExtra, kCylinder };
+  Kind kind = Kind::kExtra;
+  int body = -1;   // kExtra: the body that owns the coupling
+  int extra = -1;  // index into body.extra
+  int dof = 0;     // 0..5
+  int actuator = -1;
+};
+
+struct Equation {
+  int controller = -1;
+  double value = 0.0;
+};
+
+// A force (and a free moment) applied to a body at a point, vessel axes.
+struct AppliedForce {
+  int body = kVessel;
+  Vector3d point = Vector3d::Zero();
+  Vector3d force = Vector3d::Zero();
+  Vector3d moment = Vector3d::Zero();
+};
+
+struct State {
+  Configuration config;
+  VectorXd lambda;
+  std::vector<std::vector<bool>> touched;  // per rope, the last contact pattern
+};
+
+struct Evaluation {
+  std::vector<Pose> poses;
+  std::vector<AppliedForce> forces;
+  std::vector<RopeState> ropes;
+  VectorXd residual;
+};
+
+Vector3d LogRotation(const Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.axis() * aa.angle();
+}
+
+Matrix3d ExpRotation(const Vector3d& w) {
+  const double angle = w.norm();
+  if (angle < 1e-300) return Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+class Problem {
+ public:
+  Problem(const SceneModel& model, const Kinematics& kin, const std::vector<StaticsTarget>& targets,
+          const std::vector<bool>& rope_active, const std::vector<double>& tugger_tension)
+      : model_(model), kin_(kin), rope_active_(rope_active), tugger_tension_(tugger_tension) {
+    if (rope_active_.empty()) {
+      rope_active_.resize(model.ropes.size());
+      for (size_t r = 0; r < model.ropes.size(); ++r)
+        rope_active_[r] = model.ropes[r].initially_active;
+    }
+    if (tugger_tension_.empty()) {
+      for (const Rope& r : model.ropes) tugger_tension_.push_back(r.tension);
+    }
+    weight_ = 0.0;
+    for (const Body& b : model.bodies) weight_ += b.mass * model.gravity;
+    weight_ = std::max(weight_, 1.0);
+
+    // Coupling coordinates: every free DOF of every body's coupling to its parent.
+    for (int b : kin.order()) {
+      const Coupling& c = model.bodies[b].primary;
+      for (int d = 0; d < 3; ++d) {
+        if (!c.dofs[d].Suppressed()) {
+          unknowns_.push_back({Unknown::Kind::kTranslation, b, d, -1, -1});
+        }
+      }
+      const bool ball = IsBall(c);
+      for (int d = 3; d < 6; ++d) {
+        if (!c.dofs[d].Suppressed()) {
+          unknowns_.push_back(
+              {ball ? Unknown::Kind::kBall : Unknown::Kind::kAngle, b, d - 3, -1, -1});
+        }
+      }
+    }
+    coordinate_count_ = static_cast<int>(unknowns_.size());
+
+    // Constraint rows.
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      for (size_t e = 0; e < model.bodies[b].extra.size(); ++e) {
+        for (int d = 0; d < 6; ++d) {
+          if (model.bodies[b].extra[e].dofs[d].Suppressed()) {
+            rows_.push_back(
+                {ConstraintRow::Kind::kExtra, static_cast<int>(b), static_cast<int>(e), d, -1});
+          }
+        }
+      }
+    }
+    for (size_t a = 0; a < model.actuators.size(); ++a) {
+      if (model.actuators[a].kind == Actuator::Kind::kCylinder) {
+        rows_.push_back({ConstraintRow::Kind::kCylinder, -1, -1, 0, static_cast<int>(a)});
+      }
+    }
+
+    // Controllers that need the equilibrium: their actuator becomes an unknown.
+    std::vector<int> driven(model.actuators.size(), -1);
+    for (const StaticsTarget& t : targets) {
+      const Controller& c = model.controllers.at(t.controller);
+      if (c.actuators.size() != 1) {
+        throw std::invalid_argument("controller '" + c.name + "' drives " +
+                                    std::to_string(c.actuators.size()) +
+                                    " actuators; statics resolves controllers of one actuator");
+      }
+      if (c.kind == Controller::Kind::kSpreaderYaw) {
+        throw std::invalid_argument("controller '" + c.name +
+                                    "': spreader-bar yaw is not solved by statics yet");
+      }
+      const int a = c.actuators[0];
+      if (driven[a] >= 0 && driven[a] != t.controller) {
+        throw std::invalid_argument("controllers '" + model.controllers[driven[a]].name +
+                                    "' and '" + c.name + "' both drive '" +
+                                    model.actuators[a].name + "'");
+      }
+      driven[a] = t.controller;
+      if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kActuator) {
+        direct_.push_back(t);
+      } else {
+        equations_.push_back({t.controller, t.value});
+        unknowns_.push_back({Unknown::Kind::kActuator, -1, 0, a, -1});
+      }
+    }
+    for (size_t i = 0; i < rows_.size(); ++i) {
+      unknowns_.push_back({Unknown::Kind::kLambda, -1, 0, -1, static_cast<int>(i)});
+    }
+    g_ = GravityInVessel(model);
+  }
+
+  int size() const { return static_cast<int>(unknowns_.size()); }
+  double weight() const { return weight_; }
+  const std::vector<Unknown>& unknowns() const { return unknowns_; }
+  int coordinate_count() const { return coordinate_count_; }
+  int row_count() const { return static_cast<int>(rows_.size()); }
+  const std::vector<ConstraintRow>& rows() const { return rows_; }
+
+  void ApplyDirect(Configuration& config) const {
+    for (const StaticsTarget& t : direct_) {
+      config.actuator[model_.controllers[t.controller].actuators[0]] = t.value;
+    }
+  }
+
+  // Row scale: what a unit of each equation is worth.
+  VectorXd RowScale() const {
+    VectorXd s(size());
+    for (int i = 0; i < coordinate_count_; ++i) {
+      s[i] = unknowns_[i].kind == Unknown::Kind::kTranslation ? 1.0 / weight_
+                                                              : 1.0 / (weight_ * kLengthScale);
+    }
+    int k = coordinate_count_;
+    for (const ConstraintRow& r : rows_) {
+      s[k++] = (r.kind == ConstraintRow::Kind::kCylinder || r.dof < 3) ? 1.0 / kLengthScale : 1.0;
+    }
+    for (const Equation& e : equations_) s[k++] = IsAngle(e.controller) ? 1.0 : 1.0 / kLengthScale;
+    return s;
+  }
+
+  // Unknown scale: the size of a unit step in each unknown.
+  VectorXd ColumnScale() const {
+    VectorXd s(size());
+    for (int i = 0; i < size(); ++i) {
+      s[i] = unknowns_[i].kind == Unknown::Kind::kLambda ? weight_ : 1.0;
+    }
+    return s;
+  }
+
+  void Step(State& state, const VectorXd& dx) const {
+    for (int i = 0; i < size(); ++i) {
+      const Unknown& u = unknowns_[i];
+      switch (u.kind) {
+        case Unknown::Kind::kTranslation:
+          state.config.translation[u.body][u.axis] += dx[i];
+          break;
+        case Unknown::Kind::kAngle:
+          state.config.angles[u.body][u.axis] += dx[i];
+          break;
+        case Unknown::Kind::kBall: {
+          Vector3d w = Vector3d::Zero();
+          w[u.axis] = dx[i];
+          state.config.ball[u.body] = state.config.ball[u.body] * ExpRotation(w);
+          break;
+        }
+        case Unknown::Kind::kActuator:
+          state.config.actuator[u.actuator] += dx[i];
+          break;
+        case Unknown::Kind::kLambda:
+          state.lambda[u.lambda] += dx[i];
+          break;
+      }
+    }
+    // Keep ball rotations orthonormal.
+    for (Matrix3d& R : state.config.ball) {
+      const Eigen::Quaterniond q(R);
+      R = q.normalized().toRotationMatrix();
+    }
+  }
+
+  void Evaluate(const State& state, Evaluation& out) const {
+    Configuration config = state.config;
+    kin_.ApplyActuators(config);
+    kin_.Poses(config, out.poses);
+    const std::vector<Pose>& poses = out.poses;
+    out.forces.clear();
+    out.ropes.assign(model_.ropes.size(), RopeState{});
+
+    // Gravity.
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      const Body& body = model_.bodies[b];
+      out.forces.push_back(
+          {static_cast<int>(b), poses[b].Apply(body.cog_B), body.mass * g_, Vector3d::Zero()});
+    }
+    // Ropes, slings, grommets, tuggers.
+    for (size_t r = 0; r < model_.ropes.size(); ++r) {
+      const Rope& rope = model_.ropes[r];
+      RopeState& rs = out.ropes[r];
+      rs.active = rope_active_[r];
+      if (!rs.active) {
+        rs.slack = true;
+        continue;
+      }
+      const RopePath path = ComputeRopePath(model_, kin_, rope, poses, state.touched[r]);
+      rs.touched = path.touched;
+      rs.last_sheave = path.LastTouchedSheave(rope);
+      rs.length = path.length;
+      double T = 0.0;
+      if (rope.kind == Rope::Kind::kTugger) {
+        T = tugger_tension_[r];
+        rs.unstretched = path.length;
+      } else {
+        const double payout = rope.path.front().kind == RopePoint::Kind::kWinch
+                                  ? config.actuator[rope.path.front().index]
+                                  : 0.0;
+        rs.unstretched = UnstretchedLength(rope, payout);
+        if (rs.unstretched > 0.0 && path.length > rs.unstretched) {
+          T = rope.ea * (path.length - rs.unstretched) / rs.unstretched;
+        }
+      }
+      rs.line_tension = T;
+      rs.slack = !(T > 0.0);
+      for (const RopeSpan& span : path.spans) {
+        const double len = span.Length();
+        if (len < 1e-12) continue;
+        const Vector3d u = (span.p_b - span.p_a) / len;
+        const double pull = span.multiplicity * T;
+        if (span.body_a != kVessel)
+          out.forces.push_back({span.body_a, span.p_a, pull * u, Vector3d::Zero()});
+        if (span.body_b != kVessel)
+          out.forces.push_back({span.body_b, span.p_b, -pull * u, Vector3d::Zero()});
+        if (rope.weight > 0.0) {
+          const Vector3d half = 0.5 * rope.weight * span.multiplicity * len * g_;
+          if (span.body_a != kVessel)
+            out.forces.push_back({span.body_a, span.p_a, half, Vector3d::Zero()});
+          if (span.body_b != kVessel)
+            out.forces.push_back({span.body_b, span.p_b, half, Vector3d::Zero()});
+        }
+      }
+    }
+    // Constraint forces.
+    VectorXd c(row_count());
+    for (int i = 0; i < row_count(); ++i) {
+      const ConstraintRow& row = rows_[i];
+      const double lambda = state.lambda[i];
+      if (row.kind == ConstraintRow::Kind::kCylinder) {
+        const Actuator& a = model_.actuators[row.actuator];
+        const Vector3d p_from = kin_.VertexPosition(poses, a.body, a.vertex);
+        const Vector3d p_to = kin_.VertexPosition(poses, a.to_body, a.to_vertex);
+        const Vector3d d = p_to - p_from;
+        const double len = d.norm();
+        const Vector3d u = len > 1e-12 ? Vector3d(d / len) : Vector3d::UnitZ();
+        c[i] = len - config.actuator[row.actuator];
+        if (a.to_body != kVessel)
+          out.forces.push_back({a.to_body, p_to, lambda * u, Vector3d::Zero()});
+        if (a.body != kVessel)
+          out.forces.push_back({a.body, p_from, -lambda * u, Vector3d::Zero()});
+        continue;
+      }
+      const Body& body = model_.bodies[row.body];
+      const Coupling& e = body.extra[row.extra];
+      const Pose& X_b = poses[row.body];
+      const Pose X_t = e.parent == kVessel ? Pose{} : poses[e.parent];
+      const Vector3d p_child =
+          X_b.Apply(e.child_vertex >= 0 ? body.vertices[e.child_vertex].p_B : Vector3d::Zero());
+      const Vector3d p_anchor =
+          (e.parent_vertex >= 0 ? kin_.VertexPosition(poses, e.parent, e.parent_vertex) : X_t.p) +
+          X_t.R * e.translation;
+      if (row.dof < 3) {
+        const Vector3d axis = X_t.R.col(row.dof);
+        c[i] = axis.dot(p_child - p_anchor);
+        out.forces.push_back({row.body, p_child, lambda * axis, Vector3d::Zero()});
+        if (e.parent != kVessel)
+          out.forces.push_back({e.parent, p_anchor, -lambda * axis, Vector3d::Zero()});
+      } else {
+        const Matrix3d R_target = X_t.R * RotationZYX(e.rotation);
+        const Vector3d err = LogRotation(R_target.transpose() * X_b.R);
+        const Vector3d axis = R_target.col(row.dof - 3);
+        c[i] = err[row.dof - 3];
+        out.forces.push_back({row.body, p_child, Vector3d::Zero(), lambda * axis});
+        if (e.parent != kVessel)
+          out.forces.push_back({e.parent, p_anchor, Vector3d::Zero(), -lambda * axis});
+      }
+    }
+
+    // Generalized forces on the coupling coordinates.
+    out.residual.resize(size());
+    for (int j = 0; j < coordinate_count_; ++j) {
+      const Unknown& u = unknowns_[j];
+      const Matrix3d R_P = kin_.ParentAxes(poses, u.body);
+      const Vector3d pivot = kin_.CouplingPoint(poses, config, u.body);
+      Vector3d axis;
+      switch (u.kind) {
+        case Unknown::Kind::kTranslation:
+          axis = R_P.col(u.axis);
+          break;
+        case Unknown::Kind::kAngle: {
+          const Vector3d& a = config.angles[u.body];
+          if (u.axis == 2) {
+            axis = R_P * Vector3d::UnitZ();
+          } else if (u.axis == 1) {
+            axis = R_P * Eigen::AngleAxisd(a.z(), Vector3d::UnitZ()).toRotationMatrix() *
+                   Vector3d::UnitY();
+          } else {
+            axis = R_P *
+                   (Eigen::AngleAxisd(a.z(), Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(a.y(), Vector3d::UnitY()))
+                       .toRotationMatrix() *
+                   Vector3d::UnitX();
+          }
+          break;
+        }
+        default:
+          axis = poses[u.body].R.col(u.axis);
+          break;
+      }
+      double q = 0.0;
+      for (const AppliedForce& f : out.forces) {
+        if (!kin_.IsAncestor(u.body, f.body)) continue;
+        if (u.kind == Unknown::Kind::kTranslation) {
+          q += f.force.dot(axis);
+        } else {
+          q += axis.dot((f.point - pivot).cross(f.force) + f.moment);
+        }
+      }
+      out.residual[j] = q;
+    }
+    int k = coordinate_count_;
+    for (int i = 0; i < row_count(); ++i) out.residual[k++] = c[i];
+    for (const Equation& e : equations_)
+      out.residual[k++] = ControllerValue(e.controller, poses, config) - e.value;
+  }
+
+  double ControllerValue(int controller, const std::vector<Pose>& poses,
+                         const Configuration& config) const {
+    const Controller& c = model_.controllers[controller];
+    switch (c.kind) {
+      case Controller::Kind::kLuffAngle: {
+        const double s = std::clamp(poses[c.body].R(2, 0), -1.0, 1.0);
+        return std::asin(s);
+      }
+      case Controller::Kind::kHookHeight:
+        return poses[c.body].p.z() - model_.vessel.deck_height;
+      case Controller::Kind::kHookBelowTip: {
+        const Vector3d tip =
+            poses[c.sheave_body].Apply(model_.bodies[c.sheave_body].sheaves[c.sheave].p_B);
+        return tip.z() - poses[c.body].p.z();
+      }
+      case Controller::Kind::kOutreach: {
+        const Vector3d d = poses[c.body].p - model_.cranes[c.crane].base;
+        return std::hypot(d.x(), d.y());
+      }
+      default:
+        return config.actuator[c.actuators[0]];
+    }
+  }
+
+  bool IsAngle(int controller) const {
+    const Controller::Kind k = model_.controllers[controller].kind;
+    return k == Controller::Kind::kLuffAngle || k == Controller::Kind::kSlewAngle ||
+           k == Controller::Kind::kSpreaderYaw;
+  }
+
+  // Largest residuals by kind.
+  void Measure(const VectorXd& F, StaticsResult& r) const {
+    r.force_residual = r.moment_residual = r.constraint_residual = r.controller_residual = 0.0;
+    for (int j = 0; j < coordinate_count_; ++j) {
+      double& slot =
+          unknowns_[j].kind == Unknown::Kind::kTranslation ? r.force_residual : r.moment_residual;
+      slot = std::max(slot, std::abs(F[j]));
+    }
+    int k = coordinate_count_;
+    for (int i = 0; i < row_count(); ++i)
+      r.constraint_residual = std::max(r.constraint_residual, std::abs(F[k++]));
+    for (size_t i = 0; i < equations_.size(); ++i) {
+      r.controller_residual = std::max(r.controller_residual, std::abs(F[k++]));
+    }
+  }
+
+  std::vector<std::string> Unsettled(const VectorXd& F, double force_tol, double moment_tol) const {
+    std::vector<std::string> out;
+    for (int j = 0; j < coordinate_count_; ++j) {
+      const double tol = unknowns_[j].kind == Unknown::Kind::kTranslation ? force_tol : moment_tol;
+      if (!(std::abs(F[j]) <= tol)) {
+        const std::string& name = model_.bodies[unknowns_[j].body].name;
+        if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+      }
+    }
+    return out;
+  }
+
+ private:
+  const SceneModel& model_;
+  const Kinematics& kin_;
+  std::vector<bool> rope_active_;
+  std::vector<double> tugger_tension_;
+  std::vector<Unknown> unknowns_;
+  int coordinate_count_ = 0;
+  std::vector<ConstraintRow> rows_;
+  std::vector<Equation> equations_;
+  std::vector<StaticsTarget> direct_;
+  Vector3d g_ = Vector3d::Zero();
+  double weight_ = 1.0;
+};
+
+bool AllFinite(const VectorXd& v) { return v.allFinite(); }
+
+}  // namespace
+
+StaticsSolver::StaticsSolver(const SceneModel& model) : model_(model), kin_(model) {}
+
+StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
+                                   const std::vector<bool>& rope_active,
+                                   const std::vector<double>& tugger_tension) const {
+  Problem problem(model_, kin_, targets, rope_active, tugger_tension);
+  StaticsResult result;
+  result.force_tolerance = 1e-8 * problem.weight();
+  result.moment_tolerance = 1e-8 * problem.weight() * 1.0;
+  constexpr double kConstraintTolerance = 1e-9;
+
+  State state;
+  state.config = config;
+  problem.ApplyDirect(state.config);
+  InitializeWinchPayouts(model_, kin_, state.config);
+  state.lambda = VectorXd::Zero(problem.row_count());
+  state.touched.assign(model_.ropes.size(), {});
+
+  const int n = problem.size();
+  const VectorXd row_scale = problem.RowScale();
+  const VectorXd col_scale = problem.ColumnScale();
+  Evaluation eval;
+  problem.Evaluate(state, eval);
+  for (size_t r = 0; r < model_.ropes.size(); ++r) state.touched[r] = eval.ropes[r].touched;
+
+  const auto converged = [&](const VectorXd& F) {
+    StaticsResult m;
+    problem.Measure(F, m);
+    return m.force_residual <= result.force_tolerance &&
+           m.moment_residual <= result.moment_tolerance &&
+           m.constraint_residual <= kConstraintTolerance &&
+           m.controller_residual <= kConstraintTolerance;
+  };
+
+  Eigen::MatrixXd J(n, n);
+  Evaluation plus, minus;
+  constexpr int kMaxIterations = 200;
+  int iteration = 0;
+  for (; iteration < kMaxIterations; ++iteration) {
+    if (!AllFinite(eval.residual)) {
+      result.failure = "the force balance became non-finite";
+      break;
+    }
+    if (converged(eval.residual)) {
+      result.converged = true;
+      break;
+    }
+    // Central differences of the exact balances.
+    for (int j = 0; j < n; ++j) {
+      const Unknown& u = problem.unknowns()[j];
+      const double h = u.kind == Unknown::Kind::kLambda ? problem.weight() * 1e-6
+                       : (u.kind == Unknown::Kind::kAngle || u.kind == Unknown::Kind::kBall) ? 1e-7
+                                                                                             : 1e-6;
+      VectorXd dx = VectorXd::Zero(n);
+      State sp = state, sm = state;
+      dx[j] = h;
+      problem.Step(sp, dx);
+      dx[j] = -h;
+      problem.Step(sm, dx);
+      problem.Evaluate(sp, plus);
+      problem.Evaluate(sm, minus);
+      J.col(j) = (plus.residual - minus.residual) / (2.0 * h);
+    }
+    const Eigen::MatrixXd Js = row_scale.asDiagonal() * J * col_scale.asDiagonal();
+    const VectorXd Fs = eval.residual.cwiseProduct(row_scale);
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> qr;
+    qr.setThreshold(1e-9);
+    qr.compute(Js);
+    VectorXd dy = qr.solve(-Fs);
+    if (!dy.allFinite()) dy.setZero();
+
+    // Limit the step: no body turns more than half a radian or moves more than 5 m at once.
+    double biggest = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const Unknown& u = problem.unknowns()[j];
+      if (u.kind == Unknown::Kind::kAngle || u.kind == Unknown::Kind::kBall)
+        biggest = std::max(biggest, std::abs(dy[j]) / 0.5);
+      if (u.kind == Unknown::Kind::kTranslation) biggest = std::max(biggest, std::abs(dy[j]) / 5.0);
+    }
+    if (biggest > 1.0) dy /= biggest;
+
+    const double phi = Fs.squaredNorm();
+    bool accepted = false;
+    Evaluation trial;
+    for (double alpha = 1.0; alpha > 1e-4 && !accepted; alpha *= 0.5) {
+      State next = state;
+      problem.Step(next, (alpha * dy).cwiseProduct(col_scale));
+      problem.Evaluate(next, trial);
+      if (!AllFinite(trial.residual)) continue;
+      const double phi_next = trial.residual.cwiseProduct(row_scale).squaredNorm();
+      if (phi_next <= (1.0 - 1e-4 * alpha) * phi) {
+        state = next;
+        eval = trial;
+        accepted = true;
+      }
+    }
+    if (!accepted) {
+      // Levenberg-Marquardt steps when Newton's direction does not reduce the residual.
+      const Eigen::MatrixXd A = Js.transpose() * Js;
+      const VectorXd g = Js.transpose() * Fs;
+      double mu = 1e-6 * std::max(A.diagonal().maxCoeff(), 1e-30);
+      for (int attempt = 0; attempt < 12 && !accepted; ++attempt, mu *= 10.0) {
+        Eigen::MatrixXd M = A;
+        M.diagonal().array() += mu;
+        const VectorXd step = M.ldlt().solve(-g);
+        State next = state;
+        problem.Step(next, step.cwiseProduct(col_scale));
+        problem.Evaluate(next, trial);
+        if (!AllFinite(trial.residual)) continue;
+        if (trial.residual.cwiseProduct(row_scale).squaredNorm() < phi) {
+          state = next;
+          eval = trial;
+          accepted = true;
+        }
+      }
+    }
+    if (!accepted) {
+      result.failure = "no step reduces the force balance any further";
+      break;
+    }
+    for (size_t r = 0; r < model_.ropes.size(); ++r) state.touched[r] = eval.ropes[r].touched;
+  }
+  if (iteration == kMaxIterations && !result.converged) {
+    result.failure = "no equilibrium within " + std::to_string(kMaxIterations) + " iterations";
+  }
+  result.iterations = iteration;
+  problem.Measure(eval.residual, result);
+  if (!result.converged) {
+    result.unsettled =
+        problem.Unsettled(eval.residual, result.force_tolerance, result.moment_tolerance);
+  }
+
+  // Loads: rope states, and the wrench at every coupling from the leaves to the vessel.
+  kin_.ApplyActuators(state.config);
+  config = state.config;
+  result.poses = eval.poses;
+  result.ropes = eval.ropes;
+  const size_t nb = model_.bodies.size();
+  std::vector<Vector3d> f(nb, Vector3d::Zero()), m(nb, Vector3d::Zero()), o(nb);
+  for (size_t b = 0; b < nb; ++b)
+    o[b] = kin_.CouplingPoint(eval.poses, config, static_cast<int>(b));
+  for (const AppliedForce& af : eval.forces) {
+    if (af.body == kVessel) continue;
+    f[af.body] += af.force;
+    m[af.body] += (af.point - o[af.body]).cross(af.force) + af.moment;
+  }
+  const std::vector<int>& order = kin_.order();
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int b = *it;
+    const int p = model_.bodies[b].primary.parent;
+    if (p != kVessel) {
+      f[p] += f[b];
+      m[p] += m[b] + (o[b] - o[p]).cross(f[b]);
+    }
+  }
+  result.couplings.resize(nb);
+  for (size_t b = 0; b < nb; ++b) result.couplings[b] = Wrench{-f[b], -m[b], o[b]};
+  int row = 0;
+  for (size_t b = 0; b < nb; ++b) {
+    for (size_t e = 0; e < model_.bodies[b].extra.size(); ++e) {
+      Wrench w;
+      const Coupling& c = model_.bodies[b].extra[e];
+      const Pose& X_b = eval.poses[b];
+      w.point = X_b.Apply(c.child_vertex >= 0 ? model_.bodies[b].vertices[c.child_vertex].p_B
+                                              : Vector3d::Zero());
+      const Pose X_t = c.parent == kVessel ? Pose{} : eval.poses[c.parent];
+      for (int d = 0; d < 6; ++d) {
+        if (!c.dofs[d].Suppressed()) continue;
+        const double lambda = state.lambda[row++];
+        if (d < 3)
+          w.force += lambda * X_t.R.col(d);
+        else
+          w.moment += lambda * (X_t.R * RotationZYX(c.rotation)).col(d - 3);
+      }
+      result.extra_couplings.push_back(w);
+    }
+  }
+  result.bases.resize(model_.cranes.size());
+  for (size_t k = 0; k < model_.cranes.size(); ++k) {
+    Wrench& w = result.bases[k];
+    w.point = model_.cranes[k].base;
+    for (int b : model_.cranes[k].bodies) {
+      if (model_.bodies[b].primary.parent != kVessel) continue;
+      w.force += -f[b];
+      w.moment += -(m[b] + (o[b] - w.point).cross(f[b]));
+    }
+  }
+  result.actuator_value = config.actuator;
+  result.actuator_load.assign(model_.actuators.size(), 0.0);
+  for (size_t b = 0; b < nb; ++b) {
+    const Coupling& c = model_.bodies[b].primary;
+    const Matrix3d R_P = kin_.ParentAxes(eval.poses, static_cast<int>(b));
+    const Vector3d& a = config.angles[b];
+    for (int d = 0; d < 6; ++d) {
+      if (c.dofs[d].kind != DofMode::Kind::kActuated) continue;
+      Vector3d axis;
+      if (d < 3)
+        axis = R_P.col(d);
+      else if (d == 5)
+        axis = R_P * Vector3d::UnitZ();
+      else if (d == 4)
+        axis = R_P * Eigen::AngleAxisd(a.z(), Vector3d::UnitZ()).toRotationMatrix() *
+               Vector3d::UnitY();
+      else
+        axis = R_P *
+               (Eigen::AngleAxisd(a.z(), Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(a.y(), Vector3d::UnitY()))
+                   .toRotationMatrix() *
+               Vector3d::UnitX();
+      const Wrench& w = result.couplings[b];
+      result.actuator_load[c.dofs[d].actuator] = d < 3 ? w.force.dot(axis) : w.moment.dot(axis);
+    }
+  }
+  for (size_t r = 0; r < model_.ropes.size(); ++r) {
+    const Rope& rope = model_.ropes[r];
+    if (!rope.path.empty() && rope.path.front().kind == RopePoint::Kind::kWinch) {
+      result.actuator_load[rope.path.front().index] = result.ropes[r].line_tension;
+    }
+  }
+  for (int i = 0; i < problem.row_count(); ++i) {
+    const ConstraintRow& cr = problem.rows()[i];
+    if (cr.kind == ConstraintRow::Kind::kCylinder)
+      result.actuator_load[cr.actuator] = state.lambda[i];
+  }
+  return result;
+}
+
+}  // namespace liftplan

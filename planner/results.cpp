@@ -1,0 +1,224 @@
+#include "results.h"
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <sstream>
+
+#include "format.h"
+
+namespace liftplan {
+namespace {
+
+void Vec(JsonWriter& w, const Eigen::Vector3d& v) {
+  w.BeginArray();
+  for (int i = 0; i < 3; ++i) w.Number(v[i]);
+  w.EndArray();
+}
+
+Eigen::Vector4d Quaternion(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
+  if (v[0] < 0.0) v = -v;
+  return v;
+}
+
+void PoseJson(JsonWriter& w, const Pose& X) {
+  w.BeginObject();
+  w.Key("position");
+  Vec(w, X.p);
+  w.Key("quaternion").BeginArray();
+  const Eigen::Vector4d q = Quaternion(X.R);
+  for (int i = 0; i < 4; ++i) w.Number(q[i]);
+  w.EndArray();
+  w.EndObject();
+}
+
+void WrenchJson(JsonWriter& w, const Wrench& x) {
+  w.BeginObject();
+  w.Key("force");
+  Vec(w, x.force);
+  w.Key("moment");
+  Vec(w, x.moment);
+  w.Key("point");
+  Vec(w, x.point);
+  w.EndObject();
+}
+
+std::string SheaveName(const SceneModel& m, const Rope& rope, int path_index) {
+  if (path_index < 0) return "";
+  const RopePoint& p = rope.path[path_index];
+  return m.bodies[p.body].name + "." + m.bodies[p.body].sheaves[p.index].name;
+}
+
+bool IsLinear(const Actuator& a) {
+  return a.kind == Actuator::Kind::kWinch || a.kind == Actuator::Kind::kCylinder;
+}
+
+std::string Pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+std::string Triple(const Eigen::Vector3d& v, double scale, int decimals) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) {
+    std::string x = FormatFixed(v[i] / scale, decimals);
+    out += std::string(x.size() < 10 ? 10 - x.size() : 1, ' ') + x;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> StepWarnings(const SceneModel& m, const StepResult& step) {
+  std::vector<std::string> out;
+  const StaticsResult& s = step.statics;
+  for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
+    if (s.ropes[r].active && s.ropes[r].slack && m.ropes[r].kind != Rope::Kind::kTugger) {
+      out.push_back("rope '" + m.ropes[r].name + "' is slack");
+    }
+  }
+  return out;
+}
+
+void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
+  const StaticsResult& s = step.statics;
+  w.BeginObject();
+  w.Key("name").String(step.name);
+  w.Key("converged").Bool(s.converged);
+  w.Key("iterations").Int(s.iterations);
+  if (!s.converged) {
+    w.Key("failure").String(s.failure);
+    w.Key("unsettled").BeginArray();
+    for (const std::string& b : s.unsettled) w.String(b);
+    w.EndArray();
+  }
+  w.Key("residual").BeginObject();
+  w.Key("force").Number(s.force_residual);
+  w.Key("moment").Number(s.moment_residual);
+  w.Key("constraint").Number(s.constraint_residual);
+  w.Key("controller").Number(s.controller_residual);
+  w.Key("force_tolerance").Number(s.force_tolerance);
+  w.Key("moment_tolerance").Number(s.moment_tolerance);
+  w.EndObject();
+
+  const auto bodies_of = [&](const char* key, auto keep) {
+    w.Key(key).BeginObject();
+    for (size_t b = 0; b < m.bodies.size(); ++b) {
+      if (!keep(m.bodies[b].role)) continue;
+      w.Key(m.bodies[b].name);
+      PoseJson(w, s.poses[b]);
+    }
+    w.EndObject();
+  };
+  bodies_of("bodies", [](BodyRole r) { return r != BodyRole::kHook && r != BodyRole::kLoad; });
+  bodies_of("hooks", [](BodyRole r) { return r == BodyRole::kHook; });
+  bodies_of("loads", [](BodyRole r) { return r == BodyRole::kLoad; });
+
+  w.Key("ropes").BeginObject();
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    const RopeState& rs = s.ropes[r];
+    w.Key(m.ropes[r].name).BeginObject();
+    w.Key("active").Bool(rs.active);
+    w.Key("tension").Number(rs.line_tension);
+    w.Key("length").Number(rs.length);
+    w.Key("unstretched").Number(rs.unstretched);
+    w.Key("slack").Bool(rs.slack);
+    w.Key("last_sheave");
+    if (rs.last_sheave >= 0) {
+      w.String(SheaveName(m, m.ropes[r], rs.last_sheave));
+    } else {
+      w.Null();
+    }
+    w.EndObject();
+  }
+  w.EndObject();
+
+  w.Key("reactions").BeginObject();
+  for (size_t k = 0; k < m.cranes.size(); ++k) {
+    w.Key(m.cranes[k].name + ".base");
+    WrenchJson(w, s.bases[k]);
+  }
+  w.EndObject();
+
+  w.Key("couplings").BeginObject();
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    w.Key(m.bodies[b].name);
+    WrenchJson(w, s.couplings[b]);
+  }
+  size_t e = 0;
+  for (const Body& b : m.bodies) {
+    for (const Coupling& c : b.extra) {
+      w.Key(c.name);
+      WrenchJson(w, s.extra_couplings[e++]);
+    }
+  }
+  w.EndObject();
+
+  w.Key("actuators").BeginObject();
+  for (size_t a = 0; a < m.actuators.size(); ++a) {
+    w.Key(m.actuators[a].name).BeginObject();
+    w.Key("value").Number(s.actuator_value[a]);
+    w.Key("load").Number(s.actuator_load[a]);
+    w.EndObject();
+  }
+  w.EndObject();
+
+  w.Key("warnings").BeginArray();
+  for (const std::string& text : StepWarnings(m, step)) w.String(text);
+  w.EndArray();
+  w.Key("checks").BeginArray();
+  w.EndArray();
+  w.EndObject();
+}
+
+std::string StepText(const SceneModel& m, int index, const StepResult& step) {
+  const StaticsResult& s = step.statics;
+  std::ostringstream o;
+  o << "step " << index + 1 << " '" << step.name << "': ";
+  if (s.converged) {
+    char residual[96];
+    std::snprintf(residual, sizeof residual, "%.1e N, %.1e N*m", s.force_residual,
+                  s.moment_residual);
+    o << "equilibrium in " << s.iterations << " iterations (residual " << residual << ")\n";
+  } else {
+    o << "NOT CONVERGED: " << s.failure << "\n";
+    return o.str();
+  }
+  size_t width = 8;
+  for (const Body& b : m.bodies) width = std::max(width, b.name.size() + 2);
+  for (const Rope& r : m.ropes) width = std::max(width, r.name.size() + 2);
+  o << "  " << Pad("hook/load", width) << "       x [m]     y [m]     z [m]\n";
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const BodyRole role = m.bodies[b].role;
+    if (role != BodyRole::kHook && role != BodyRole::kLoad) continue;
+    o << "  " << Pad(m.bodies[b].name, width) << Triple(s.poses[b].p, 1.0, 3) << "\n";
+  }
+  o << "  " << Pad("rope", width) << "     tension      length\n";
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    const RopeState& rs = s.ropes[r];
+    if (!rs.active) continue;
+    o << "  " << Pad(m.ropes[r].name, width) << Pad(FormatForce(rs.line_tension), 12)
+      << FormatLength(rs.length);
+    if (rs.slack) o << "  SLACK";
+    if (rs.last_sheave >= 0) o << "  last sheave " << SheaveName(m, m.ropes[r], rs.last_sheave);
+    o << "\n";
+  }
+  for (size_t k = 0; k < m.cranes.size(); ++k) {
+    o << "  " << Pad(m.cranes[k].name + ".base", width) << "force [kN]  "
+      << Triple(s.bases[k].force, 1e3, 1) << "\n";
+    o << "  " << Pad("", width) << "moment [kN*m]" << Triple(s.bases[k].moment, 1e3, 1) << "\n";
+  }
+  for (size_t a = 0; a < m.actuators.size(); ++a) {
+    const Actuator& act = m.actuators[a];
+    o << "  " << Pad(act.name, width)
+      << Pad(IsLinear(act) ? FormatLength(s.actuator_value[a]) : FormatAngle(s.actuator_value[a]),
+             12)
+      << (IsLinear(act) ? FormatForce(s.actuator_load[a]) : FormatMoment(s.actuator_load[a]))
+      << "\n";
+  }
+  for (const std::string& text : StepWarnings(m, step)) o << "  warning: " << text << "\n";
+  return o.str();
+}
+
+}  // namespace liftplan

@@ -1,0 +1,24 @@
+// Statics results for people (a table) and for programs (the result JSON of the README).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "json_writer.h"
+#include "static_plan.h"
+
+namespace liftplan {
+
+// One step as a JSON object: name, converged, residual, bodies, hooks, loads, ropes, reactions,
+// couplings, actuators, warnings, checks. Poses are vessel-frame position (m) and quaternion
+// (w, x, y, z, w >= 0).
+void WriteStepJson(const SceneModel& model, const StepResult& step, JsonWriter& w);
+
+// The same as a readable block.
+std::string StepText(const SceneModel& model, int index, const StepResult& step);
+
+// Slack lines and other things a person should know about the step, one sentence each.
+std::vector<std::string> StepWarnings(const SceneModel& model, const StepResult& step);
+
+}  // namespace liftplan

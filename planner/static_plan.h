@@ -1,0 +1,43 @@
+// Runs a scene's plan step by step in statics: each step's controller references, attachments
+// and tugger tensions, then the equilibrium, warm-started from the step before.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "statics/statics.h"
+
+namespace liftplan {
+
+struct StepResult {
+  std::string name;
+  StaticsResult statics;
+  std::vector<StaticsTarget> targets;  // every reference in force at the end of the step
+};
+
+class StaticPlan {
+ public:
+  explicit StaticPlan(const SceneModel& model);
+
+  // Runs steps [0, last_step]. Stops after the first step that does not converge.
+  // Throws std::invalid_argument when the plan asks what statics cannot do.
+  std::vector<StepResult> Run(int last_step);
+
+  // After Run(): the equilibrium for one more reference value on top of the last step's
+  // (a sweep point), warm-started from the previous call.
+  StepResult SolveWith(const StaticsTarget& extra);
+
+ private:
+  void ApplyStep(const PlanStep& step);
+
+  const SceneModel& model_;
+  StaticsSolver solver_;
+  Configuration config_;
+  std::vector<StaticsTarget> targets_;
+  std::vector<bool> rope_active_;
+  std::vector<double> tugger_tension_;
+  std::string last_name_;
+};
+
+}  // namespace liftplan

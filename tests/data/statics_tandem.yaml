@@ -1,0 +1,60 @@
+# Two cranes lift one 30 m beam pinned in both hooks, its COG 4 m from the middle towards the
+# aft crane (statics_test: lever rule, tilt from hook heights).
+liftplan: 1
+name: tandem lift of a long beam
+vessel: {deck_height: 0 m}
+cranes:
+  aft: &crane
+    base: [-15 m, 0 m, 0 m]
+    bodies:
+      post:
+        mass: 100 t
+        cog: [0 m, 0 m, 10 m]
+        shape: {box: [3 m, 3 m, 40 m], center: [0 m, 0 m, 20 m]}
+        vertices: {drum: [0 m, 0 m, 2 m]}
+        sheaves:
+          tip: {position: [0 m, 0 m, 40 m], axis: [0, 1, 0], diameter: 1 m}
+    hooks:
+      hook:
+        parent: vessel
+        offset: [-14.5 m, 0 m, 20 m]
+        mass: 4 t
+        shape: {sphere: 0.5 m}
+        vertices: {top: [0 m, 0 m, 0 m]}
+    actuators:
+      winch: {type: winch, body: post, vertex: drum, speed: 0.2 m/s}
+    ropes:
+      hoist:
+        path: [{winch: winch}, {sheave: tip, on: post}, {thimble: top, on: hook}]
+        parts: 4
+        ea: 3e8 N
+    controllers:
+      below_tip: {type: hook_below_tip, hook: hook, sheave: {sheave: tip, on: post}, actuator: winch}
+  fwd:
+    <<: *crane
+    base: [14 m, 0 m, 0 m]
+    hooks:
+      hook:
+        parent: vessel
+        offset: [14.5 m, 0 m, 20 m]
+        mass: 4 t
+        shape: {sphere: 0.5 m}
+        vertices: {top: [0 m, 0 m, 0 m]}
+loads:
+  beam:
+    parent: aft.hook
+    vertex: end_aft
+    joint: pinned
+    mass: 200 t
+    cog: [-4 m, 0 m, 0 m]
+    shape: {box: [30 m, 2 m, 2 m]}
+    vertices:
+      end_aft: [-14.5 m, 0 m, 0 m]
+      end_fwd: [14.5 m, 0 m, 0 m]
+    couplings:
+      fwd_pin: {to: fwd.hook, vertex: end_fwd, joint: pinned}
+plan:
+  - name: level
+    set: {aft.below_tip: 20 m, fwd.below_tip: 20 m}
+  - name: tilted
+    set: {aft.below_tip: 18 m, fwd.below_tip: 22 m}

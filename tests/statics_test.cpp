@@ -1,0 +1,417 @@
+// Statics against closed-form rigid-body results, the lever rule, an independent energy
+// minimisation and the paper's E4 Figure 7.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <complex>
+#include <sstream>
+
+#include "cli.h"
+#include "compile/compiler.h"
+#include "model/kinematics.h"
+#include "static_plan.h"
+
+namespace liftplan {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+constexpr double kPi = 3.14159265358979323846;
+const std::string kData = LIFTPLAN_TEST_DATA_DIR;
+const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes";
+
+SceneModel Load(const std::string& path, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(Override{s});
+  Diagnostics diag;
+  std::optional<SceneModel> m = CompileScene(path, overrides, diag);
+  EXPECT_TRUE(m) << diag.Format();
+  return m ? *m : SceneModel{};
+}
+
+// --- E4 Figure 7 -----------------------------------------------------------------------------
+
+// The E4 Annex A crane written out by hand: weights at their COGs, hook and load hanging along
+// gravity from the point where the rope leaves the jib-tip sheave. The winch-to-sheave part of
+// the hoist rope is internal to the crane and drops out.
+struct ClosedForm {
+  Vector3d force, moment;
+};
+
+ClosedForm E4Reaction(double slew, double luff, double heel, double trim) {
+  const double g = 9.80665;
+  const Matrix3d R_WV =
+      (Eigen::AngleAxisd(trim, Vector3d::UnitY()) * Eigen::AngleAxisd(-heel, Vector3d::UnitX()))
+          .toRotationMatrix();
+  const Vector3d gv = R_WV.transpose() * Vector3d(0, 0, -g);
+  const Vector3d dir(std::cos(luff) * std::cos(slew), std::cos(luff) * std::sin(slew),
+                     std::sin(luff));
+  const Vector3d heel_pin(0, 0, 10);
+  const Vector3d sheave = heel_pin + 20.0 * dir;
+  const Vector3d axis(-std::sin(slew), std::cos(slew), 0.0);  // the jib's y axis
+  Vector3d gp = gv - gv.dot(axis) * axis;
+  gp.normalize();
+  const Vector3d departure = sheave - 0.25 * axis.cross(gp);
+  struct Mass {
+    double m;
+    Vector3d at;
+  };
+  const Mass masses[] = {{50e3, {0, 0, 5}},
+                         {150e3, {0, 0, 20}},
+                         {75e3, heel_pin + 10.0 * dir},
+                         {165e3, departure}};  // hook and load act where the rope leaves
+  ClosedForm out{Vector3d::Zero(), Vector3d::Zero()};
+  for (const Mass& x : masses) {
+    out.force -= x.m * gv;
+    out.moment -= x.at.cross(x.m * gv);
+  }
+  return out;
+}
+
+TEST(StaticsE4, BaseReactionsOverTheSlewMatchTheClosedForm) {
+  const SceneModel m = Load(kScenes + "/e4_simple_crane.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(0);
+  ASSERT_TRUE(steps.back().statics.converged);
+  const int slew = m.FindController("crane.slew");
+  std::vector<Vector3d> moments;
+  double largest = 0.0, worst_force = 0.0, worst_moment = 0.0;
+  for (int k = 0; k <= 24; ++k) {
+    const double psi = k * 15.0 * kPi / 180.0;
+    const StepResult r = plan.SolveWith({slew, psi});
+    ASSERT_TRUE(r.statics.converged) << k;
+    const ClosedForm cf = E4Reaction(psi, kPi / 4, m.vessel.heel, m.vessel.trim);
+    const Vector3d F = r.statics.bases[0].force;
+    const Vector3d M = r.statics.bases[0].moment;
+    worst_force = std::max(worst_force, (F - cf.force).norm() / cf.force.norm());
+    largest = std::max(largest, cf.moment.norm());
+    worst_moment = std::max(worst_moment, (M - cf.moment).norm());
+    moments.push_back(M);
+    // The rope carries hook and load: 165 t.
+    EXPECT_NEAR(r.statics.ropes[0].line_tension, 165e3 * 9.80665, 1e-6 * 165e3 * 9.80665);
+  }
+  EXPECT_LT(worst_force, 1e-3);
+  EXPECT_LT(worst_moment / largest, 5e-3);
+  // What the closed form leaves out is only the rope's stretch and the solver's residual.
+  EXPECT_LT(worst_moment / largest, 1e-6);
+  RecordProperty("worst_force_error", std::to_string(worst_force));
+  RecordProperty("worst_moment_error", std::to_string(worst_moment / largest));
+}
+
+TEST(StaticsE4, ForcesStayConstantAndMomentsTurnWithAQuarterPhase) {
+  const SceneModel m = Load(kScenes + "/e4_simple_crane.yaml");
+  StaticPlan plan(m);
+  ASSERT_TRUE(plan.Run(0).back().statics.converged);
+  const int slew = m.FindController("crane.slew");
+  std::vector<Vector3d> F, M;
+  const int n = 24;
+  for (int k = 0; k < n; ++k) {
+    const StepResult r = plan.SolveWith({slew, 2.0 * kPi * k / n});
+    ASSERT_TRUE(r.statics.converged);
+    F.push_back(r.statics.bases[0].force);
+    M.push_back(r.statics.bases[0].moment);
+  }
+  for (const Vector3d& f : F) EXPECT_LT((f - F[0]).norm(), 1e-9 * F[0].norm());
+  // First harmonics of Mx and My over the slew angle.
+  std::complex<double> hx, hy;
+  for (int k = 0; k < n; ++k) {
+    const std::complex<double> e = std::polar(1.0, -2.0 * kPi * k / n);
+    hx += M[k].x() * e;
+    hy += M[k].y() * e;
+  }
+  EXPECT_NEAR(std::abs(hx), std::abs(hy), 1e-6 * std::abs(hx));
+  double phase = std::arg(hy / hx) * 180.0 / kPi;
+  EXPECT_NEAR(std::abs(phase), 90.0, 0.5) << phase;
+  // Heel gives Mx at 0 deg slew, trim gives My at 90 deg (the paper's remark on Figure 7).
+  double largest = 0.0;
+  for (const Vector3d& x : M) largest = std::max(largest, x.head<2>().norm());
+  EXPECT_GT(std::abs(M[0].x()), 0.05 * largest);
+  EXPECT_GT(std::abs(M[6].y() - (M[6].y() + M[18].y()) / 2.0), 0.0);
+  const SceneModel level =
+      Load(kScenes + "/e4_simple_crane.yaml", {"vessel.heel=0deg", "vessel.trim=0deg"});
+  StaticPlan level_plan(level);
+  ASSERT_TRUE(level_plan.Run(0).back().statics.converged);
+  const StepResult at0 = level_plan.SolveWith({slew, 0.0});
+  const StepResult at90 = level_plan.SolveWith({slew, kPi / 2});
+  EXPECT_NEAR(at0.statics.bases[0].moment.x(), 0.0, 1e-6 * largest);
+  EXPECT_NEAR(at90.statics.bases[0].moment.y(), 0.0, 1e-6 * largest);
+  EXPECT_GT(std::abs(M[0].x() - at0.statics.bases[0].moment.x()), 0.05 * largest);
+  EXPECT_GT(std::abs(M[6].y() - at90.statics.bases[0].moment.y()), 0.05 * largest);
+}
+
+TEST(StaticsE4, ControllersReachTheirReferences) {
+  const SceneModel m = Load(kScenes + "/e4_simple_crane.yaml");
+  StaticPlan plan(m);
+  const StaticsResult s = plan.Run(0).back().statics;
+  ASSERT_TRUE(s.converged);
+  const Pose& jib = s.poses[m.FindBody("crane.jib")];
+  EXPECT_NEAR(std::asin(jib.R(2, 0)), kPi / 4, 1e-9);
+  const Vector3d tip = jib.Apply(m.bodies[m.FindBody("crane.jib")].sheaves[0].p_B);
+  EXPECT_NEAR(tip.z() - s.poses[m.FindBody("crane.main_hook")].p.z(), 20.0, 1e-9);
+  EXPECT_LE(s.force_residual, s.force_tolerance);
+  EXPECT_LE(s.moment_residual, s.moment_tolerance);
+}
+
+// --- Tandem -----------------------------------------------------------------------------------
+
+TEST(StaticsTandem, HookLoadsFollowTheLeverRuleAndTheTiltFollowsTheHooks) {
+  const SceneModel m = Load(kData + "/statics_tandem.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(1);
+  ASSERT_EQ(steps.size(), 2u);
+  const double g = m.gravity;
+  const int beam = m.FindBody("beam");
+  const int aft = m.FindBody("aft.hook"), fwd = m.FindBody("fwd.hook");
+  for (const StepResult& step : steps) {
+    const StaticsResult& s = step.statics;
+    ASSERT_TRUE(s.converged) << step.name;
+    // Horizontal lever arms of the two pins about the beam's COG.
+    const Vector3d cog = s.poses[beam].Apply(m.bodies[beam].cog_B);
+    const double xa = s.poses[aft].p.x(), xf = s.poses[fwd].p.x();
+    const double share_aft = (xf - cog.x()) / (xf - xa);
+    // Vertical pull of each hoist (4 parts) carries the hook and its share of the beam.
+    const auto vertical = [&](const std::string& rope, int hook) {
+      const int r = m.FindRope(rope);
+      const double T = s.ropes[r].line_tension;
+      const Vector3d tip = s.poses[m.FindBody(rope.substr(0, 3) + ".post")].Apply(
+          m.bodies[m.FindBody(rope.substr(0, 3) + ".post")].sheaves[0].p_B);
+      const Vector3d d = (tip + Vector3d(0.5 * ((hook == aft) ? 1 : -1), 0, 0) - s.poses[hook].p);
+      return 4.0 * T * std::abs(d.normalized().z());
+    };
+    const double W = 200e3 * g;
+    EXPECT_NEAR(vertical("aft.hoist", aft) - 4e3 * g, share_aft * W, 5e-3 * share_aft * W)
+        << step.name;
+    EXPECT_NEAR(vertical("fwd.hoist", fwd) - 4e3 * g, (1 - share_aft) * W,
+                5e-3 * (1 - share_aft) * W)
+        << step.name;
+    // The beam lies along the line between its two pins, which sit on the hooks.
+    const Vector3d axis = s.poses[beam].R.col(0);
+    const Vector3d pins = (s.poses[fwd].p - s.poses[aft].p).normalized();
+    EXPECT_NEAR(axis.dot(pins), 1.0, 1e-12) << step.name;
+  }
+  // Hooks 2 m up aft and 2 m down forward: the beam tilts by atan(4 m / horizontal span).
+  const StaticsResult& tilted = steps[1].statics;
+  const double span = tilted.poses[fwd].p.x() - tilted.poses[aft].p.x();
+  const double tilt = std::atan2(tilted.poses[fwd].p.z() - tilted.poses[aft].p.z(), span);
+  EXPECT_NEAR(tilted.poses[aft].p.z() - tilted.poses[fwd].p.z(), 4.0, 1e-8);
+  EXPECT_NEAR(std::asin(tilted.poses[beam].R(2, 0)), tilt, 1e-9);
+  EXPECT_LT(tilt, -0.1);
+}
+
+// --- Four hooks, two spreader bars ------------------------------------------------------------
+
+// An independent model of statics_four_hook.yaml: the two spreader bars and the module as
+// rigid bodies, each hook a point mass at its lug, ropes and slings as tension-only springs;
+// the equilibrium as the minimum of the potential energy by Newton's method with numerical
+// derivatives.
+struct FourHookEnergy {
+  double g = 9.80665;
+  double k_rope = 2e8 / 10.0, L_rope = 10.0;
+  std::array<double, 4> k_sling{1e8 / 8.0, 1e8 / 8.0, 1e8 / 8.0, 1e8 / 8.0};
+  double L_sling = 8.0;
+  Vector3d tops[4] = {{-6, 4, 30}, {-6, -4, 30}, {6, 4, 30}, {6, -4, 30}};
+  Vector3d lug[2] = {{0, 4, 0}, {0, -4, 0}};
+  Vector3d end[2] = {{0, 5, -0.5}, {0, -5, -0.5}};
+  Vector3d pads[4] = {{-6, 5, 0}, {-6, -5, 0}, {6, 5, 0}, {6, -5, 0}};
+  // Bodies: spreader a, spreader b, module. x = [p, theta] per body, rotations as
+  // increments on a reference orientation.
+  Matrix3d R0[3] = {Matrix3d::Identity(), Matrix3d::Identity(), Matrix3d::Identity()};
+
+  static Matrix3d Exp(const Vector3d& w) {
+    const double a = w.norm();
+    return a < 1e-300 ? Matrix3d::Identity()
+                      : Matrix3d(Eigen::AngleAxisd(a, w / a).toRotationMatrix());
+  }
+  static double Spring(double k, double L0, double L) {
+    return L > L0 ? 0.5 * k * (L - L0) * (L - L0) : 0.0;
+  }
+  double Energy(const Eigen::VectorXd& x) const {
+    Vector3d p[3];
+    Matrix3d R[3];
+    for (int b = 0; b < 3; ++b) {
+      p[b] = x.segment<3>(6 * b);
+      R[b] = R0[b] * Exp(x.segment<3>(6 * b + 3));
+    }
+    double V = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      V += 20e3 * g * p[s].z();  // bar COG at its origin
+      for (int l = 0; l < 2; ++l) {
+        const Vector3d at = p[s] + R[s] * lug[l];
+        V += 5e3 * g * at.z();  // hook
+        V += Spring(k_rope, L_rope, (tops[2 * s + l] - at).norm());
+        const Vector3d from = p[s] + R[s] * end[l];
+        const Vector3d to = p[2] + R[2] * pads[2 * s + l];
+        V += Spring(k_sling[2 * s + l], L_sling, (to - from).norm());
+      }
+    }
+    V += 200e3 * g * (p[2] + R[2] * Vector3d(1, 0, -2)).z();
+    return V;
+  }
+  Eigen::VectorXd Minimize(Eigen::VectorXd x) {
+    const int n = 18;
+    for (int it = 0; it < 100; ++it) {
+      const double h = 1e-5;
+      Eigen::VectorXd grad(n);
+      Eigen::MatrixXd H(n, n);
+      const double E0 = Energy(x);
+      for (int i = 0; i < n; ++i) {
+        Eigen::VectorXd a = x, b = x;
+        a[i] += h;
+        b[i] -= h;
+        grad[i] = (Energy(a) - Energy(b)) / (2 * h);
+        H(i, i) = (Energy(a) - 2 * E0 + Energy(b)) / (h * h);
+        for (int j = 0; j < i; ++j) {
+          Eigen::VectorXd pp = x, pm = x, mp = x, mm = x;
+          pp[i] += h, pp[j] += h, pm[i] += h, pm[j] -= h, mp[i] -= h, mp[j] += h, mm[i] -= h,
+              mm[j] -= h;
+          H(i, j) = H(j, i) = (Energy(pp) - Energy(pm) - Energy(mp) + Energy(mm)) / (4 * h * h);
+        }
+      }
+      Eigen::VectorXd dx = -H.ldlt().solve(grad);
+      double step = 1.0;
+      while (Energy(x + step * dx) > E0 && step > 1e-6) step *= 0.5;
+      x += step * dx;
+      // Fold the rotation increments into the references.
+      for (int b = 0; b < 3; ++b) {
+        R0[b] = R0[b] * Exp(x.segment<3>(6 * b + 3));
+        x.segment<3>(6 * b + 3).setZero();
+      }
+      if (grad.norm() < 1e-3 && (step * dx).norm() < 1e-10) break;
+    }
+    return x;
+  }
+  double SlingTension(const Eigen::VectorXd& x, int i) const {
+    const int s = i / 2, l = i % 2;
+    const Vector3d from = x.segment<3>(6 * s) + R0[s] * end[l];
+    const Vector3d to = x.segment<3>(12) + R0[2] * pads[i];
+    const double L = (to - from).norm();
+    return L > L_sling ? k_sling[i] * (L - L_sling) : 0.0;
+  }
+};
+
+TEST(StaticsFourHook, HoistTensionsCarryTheWholeWeight) {
+  const SceneModel m = Load(kData + "/statics_four_hook.yaml");
+  StaticPlan plan(m);
+  const StaticsResult s = plan.Run(0).back().statics;
+  ASSERT_TRUE(s.converged) << s.failure;
+  double vertical = 0.0;
+  for (int i = 1; i <= 4; ++i) {
+    const int r = m.FindRope("gantry.rope_" + std::to_string(i));
+    const Vector3d top = m.bodies[m.FindBody("gantry.frame")].vertices[i - 1].p_B;
+    const Vector3d hook = s.poses[m.FindBody("gantry.hook_" + std::to_string(i))].p;
+    vertical += s.ropes[r].line_tension * (top - hook).normalized().z();
+  }
+  const double hanging = (4 * 5e3 + 2 * 20e3 + 200e3) * m.gravity;
+  EXPECT_NEAR(vertical, hanging, 1e-6 * hanging);
+}
+
+TEST(StaticsFourHook, EqualsAnIndependentEnergyMinimisation) {
+  const SceneModel m = Load(kData + "/statics_four_hook.yaml");
+  StaticPlan plan(m);
+  const StaticsResult s = plan.Run(0).back().statics;
+  ASSERT_TRUE(s.converged) << s.failure;
+
+  FourHookEnergy e;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(18);
+  x.segment<3>(0) = Vector3d(-6, 0, 20);
+  x.segment<3>(6) = Vector3d(6, 0, 20);
+  x.segment<3>(12) = Vector3d(0, 0, 11.5);
+  x = e.Minimize(x);
+  const char* bars[2] = {"spreader_a", "spreader_b"};
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_LT((s.poses[m.FindBody(bars[b])].p - x.segment<3>(6 * b)).norm(), 1e-3) << bars[b];
+  }
+  EXPECT_LT((s.poses[m.FindBody("module")].p - x.segment<3>(12)).norm(), 1e-3);
+  const char* slings[4] = {"sling_a1", "sling_a2", "sling_b1", "sling_b2"};
+  for (int i = 0; i < 4; ++i) {
+    const double mine = s.ropes[m.FindRope(slings[i])].line_tension;
+    const double theirs = e.SlingTension(x, i);
+    EXPECT_NEAR(mine, theirs, 5e-3 * theirs) << slings[i];
+  }
+}
+
+TEST(StaticsFourHook, StiffeningOneSlingMovesLoadOntoIt) {
+  const SceneModel base = Load(kData + "/statics_four_hook.yaml");
+  const SceneModel stiff = Load(kData + "/statics_four_hook.yaml", {"rigging.sling_a1.ea=3e8 N"});
+  StaticPlan a(base), b(stiff);
+  const StaticsResult sa = a.Run(0).back().statics;
+  const StaticsResult sb = b.Run(0).back().statics;
+  ASSERT_TRUE(sa.converged && sb.converged);
+  const int a1 = base.FindRope("sling_a1"), a2 = base.FindRope("sling_a2");
+  const int b1 = base.FindRope("sling_b1"), b2 = base.FindRope("sling_b2");
+  EXPECT_GT(sb.ropes[a1].line_tension, sa.ropes[a1].line_tension * 1.01);
+  // The diagonal pair gains, the other pair unloads: the skew load of an indeterminate lift.
+  EXPECT_GT(sb.ropes[b2].line_tension, sa.ropes[b2].line_tension);
+  EXPECT_LT(sb.ropes[a2].line_tension, sa.ropes[a2].line_tension);
+  EXPECT_LT(sb.ropes[b1].line_tension, sa.ropes[b1].line_tension);
+  // Still exactly the same total weight.
+  double total_a = 0, total_b = 0;
+  for (int r : {a1, a2, b1, b2}) {
+    total_a += sa.ropes[r].line_tension;
+    total_b += sb.ropes[r].line_tension;
+  }
+  EXPECT_NEAR(total_a, total_b, 1e-3 * total_a);
+}
+
+// --- Command line -----------------------------------------------------------------------------
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+CliRun Cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = RunCli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+TEST(StaticsCli, SolveJsonCarriesTheResultKeys) {
+  const CliRun r = Cli({"solve", kScenes + "/e4_simple_crane.yaml", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  for (const char* key : {"\"steps\"", "\"name\": \"lift\"", "\"converged\": true", "\"residual\"",
+                          "\"bodies\"", "\"crane.jib\"", "\"hooks\"", "\"crane.main_hook\"",
+                          "\"loads\"", "\"payload\"", "\"ropes\"", "\"crane.hoist\"", "\"tension\"",
+                          "\"reactions\"", "\"crane.base\"", "\"quaternion\"", "\"checks\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
+TEST(StaticsCli, SweepRunsOneStepOverAControllerRange) {
+  const CliRun r = Cli({"sweep", kScenes + "/e4_simple_crane.yaml", "--vary",
+                        "crane.slew=0deg:90deg:45deg", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("\"name\": \"crane.slew\""), std::string::npos);
+  EXPECT_NE(r.out.find("0.7853981633974483"), std::string::npos) << r.out.substr(0, 300);
+  size_t points = 0;
+  for (size_t at = r.out.find("\"crane.base\""); at != std::string::npos;
+       at = r.out.find("\"crane.base\"", at + 1)) {
+    ++points;
+  }
+  EXPECT_EQ(points, 3u);
+  EXPECT_EQ(Cli({"sweep", kScenes + "/e4_simple_crane.yaml", "--vary", "crane.slw=0:1:1"}).code,
+            kExitBadInput);
+  EXPECT_EQ(
+      Cli({"sweep", kScenes + "/e4_simple_crane.yaml", "--vary", "crane.slew=0deg:1m:1deg"}).code,
+      kExitBadInput);
+}
+
+TEST(StaticsCli, AnOverDeterminedModelIsRefusedBeforeSolving) {
+  const CliRun r = Cli({"solve", kData + "/malformed_spreader_overdetermined.yaml"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("over-determined"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {
+  const CliRun r = Cli({"solve", kData + "/statics_unheld_until_attached.yaml"});
+  EXPECT_EQ(r.code, kExitNotConverged) << r.err;
+  EXPECT_NE(r.err.find("step 'before-slinging'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("crate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace liftplan
