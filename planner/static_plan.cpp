@@ -34,7 +34,8 @@ std::vector<StepResult> StaticPlan::Run(int last_step) {
     StepResult r;
     r.name = step.name;
     r.targets = targets_;
-    r.statics = solver_.Solve(config_, targets_, rope_active_, tugger_tension_);
+    r.statics = solver_.Solve(config_, targets_, rope_active_, tugger_tension_, constraint_forces_);
+    constraint_forces_ = r.statics.constraint_forces;
     last_name_ = step.name;
     const bool converged = r.statics.converged;
     out.push_back(std::move(r));
@@ -56,7 +57,8 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   StepResult r;
   r.name = last_name_;
   r.targets = targets;
-  r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_);
+  r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_);
+  constraint_forces_ = r.statics.constraint_forces;
   return r;
 }
 

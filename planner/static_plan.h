@@ -37,6 +37,7 @@ class StaticPlan {
   std::vector<StaticsTarget> targets_;
   std::vector<bool> rope_active_;
   std::vector<double> tugger_tension_;
+  std::vector<double> constraint_forces_;
   std::string last_name_;
 };
 

@@ -403,6 +403,11 @@ TEST(StaticsCli, AnOverDeterminedModelIsRefusedBeforeSolving) {
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("over-determined"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+  const CliRun u = Cli({"solve", kData + "/malformed_load_unheld.yaml"});
+  EXPECT_EQ(u.code, kExitBadInput);
+  EXPECT_NE(u.err.find("under-determined"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("load 'payload'"), std::string::npos) << u.err;
+  EXPECT_TRUE(u.out.empty());
 }
 
 TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {

@@ -195,6 +195,30 @@ class Problem {
     return s;
   }
 
+  // The largest change of unknown j in one Newton step; 0 for no limit.
+  double StepLimit(int j) const {
+    const Unknown& u = unknowns_[j];
+    switch (u.kind) {
+      case Unknown::Kind::kTranslation:
+        return 2.0;
+      case Unknown::Kind::kAngle:
+      case Unknown::Kind::kBall:
+        return 0.5;
+      case Unknown::Kind::kActuator:
+        switch (model_.actuators[u.actuator].kind) {
+          case Actuator::Kind::kWinch:
+            return 20.0;
+          case Actuator::Kind::kCylinder:
+            return 2.0;
+          default:
+            return 0.2;
+        }
+      case Unknown::Kind::kLambda:
+        return 0.0;
+    }
+    return 0.0;
+  }
+
   void Step(State& state, const VectorXd& dx) const {
     for (int i = 0; i < size(); ++i) {
       const Unknown& u = unknowns_[i];
@@ -213,6 +237,10 @@ class Problem {
         }
         case Unknown::Kind::kActuator:
           state.config.actuator[u.actuator] += dx[i];
+          // A winch cannot pay out less than nothing.
+          if (model_.actuators[u.actuator].kind == Actuator::Kind::kWinch) {
+            state.config.actuator[u.actuator] = std::max(state.config.actuator[u.actuator], 1e-3);
+          }
           break;
         case Unknown::Kind::kLambda:
           state.lambda[u.lambda] += dx[i];
@@ -226,7 +254,9 @@ class Problem {
     }
   }
 
-  void Evaluate(const State& state, Evaluation& out) const {
+  // With `linearize`, a slack rope pushes back with a thousandth of its stiffness: only the
+  // Jacobian is evaluated so, which then still sees the direction that takes up the slack.
+  void Evaluate(const State& state, Evaluation& out, bool linearize = false) const {
     Configuration config = state.config;
     kin_.ApplyActuators(config);
     kin_.Poses(config, out.poses);
@@ -262,8 +292,13 @@ class Problem {
                                   ? config.actuator[rope.path.front().index]
                                   : 0.0;
         rs.unstretched = UnstretchedLength(rope, payout);
-        if (rs.unstretched > 0.0 && path.length > rs.unstretched) {
-          T = rope.ea * (path.length - rs.unstretched) / rs.unstretched;
+        if (rs.unstretched > 0.0) {
+          const double strain = (path.length - rs.unstretched) / rs.unstretched;
+          if (strain > 0.0) {
+            T = rope.ea * strain;
+          } else if (linearize) {
+            T = 1e-3 * rope.ea * strain;
+          }
         }
       }
       rs.line_tension = T;
@@ -459,7 +494,8 @@ StaticsSolver::StaticsSolver(const SceneModel& model) : model_(model), kin_(mode
 
 StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                                    const std::vector<bool>& rope_active,
-                                   const std::vector<double>& tugger_tension) const {
+                                   const std::vector<double>& tugger_tension,
+                                   const std::vector<double>& constraint_forces) const {
   Problem problem(model_, kin_, targets, rope_active, tugger_tension);
   StaticsResult result;
   result.force_tolerance = 1e-8 * problem.weight();
@@ -471,6 +507,9 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   problem.ApplyDirect(state.config);
   InitializeWinchPayouts(model_, kin_, state.config);
   state.lambda = VectorXd::Zero(problem.row_count());
+  if (static_cast<int>(constraint_forces.size()) == problem.row_count()) {
+    for (int i = 0; i < problem.row_count(); ++i) state.lambda[i] = constraint_forces[i];
+  }
   state.touched.assign(model_.ropes.size(), {});
 
   const int n = problem.size();
@@ -514,25 +553,25 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
       problem.Step(sp, dx);
       dx[j] = -h;
       problem.Step(sm, dx);
-      problem.Evaluate(sp, plus);
-      problem.Evaluate(sm, minus);
+      problem.Evaluate(sp, plus, true);
+      problem.Evaluate(sm, minus, true);
       J.col(j) = (plus.residual - minus.residual) / (2.0 * h);
     }
     const Eigen::MatrixXd Js = row_scale.asDiagonal() * J * col_scale.asDiagonal();
     const VectorXd Fs = eval.residual.cwiseProduct(row_scale);
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> qr;
-    qr.setThreshold(1e-9);
-    qr.compute(Js);
-    VectorXd dy = qr.solve(-Fs);
+    // Minimum-norm Newton step: directions the balances do not feel (a hook's yaw on one rope)
+    // get no motion. Central differences are good to about 1e-10, well below the cut.
+    Eigen::BDCSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    svd.setThreshold(1e-8);
+    VectorXd dy = svd.solve(-Fs);
     if (!dy.allFinite()) dy.setZero();
 
-    // Limit the step: no body turns more than half a radian or moves more than 5 m at once.
+    // Limit the step: no body turns more than half a radian or moves more than 2 m at once, no
+    // actuator moves more than its own limit (Newton far from the solution overshoots).
     double biggest = 0.0;
     for (int j = 0; j < n; ++j) {
-      const Unknown& u = problem.unknowns()[j];
-      if (u.kind == Unknown::Kind::kAngle || u.kind == Unknown::Kind::kBall)
-        biggest = std::max(biggest, std::abs(dy[j]) / 0.5);
-      if (u.kind == Unknown::Kind::kTranslation) biggest = std::max(biggest, std::abs(dy[j]) / 5.0);
+      const double limit = problem.StepLimit(j);
+      if (limit > 0.0) biggest = std::max(biggest, std::abs(dy[j]) / limit);
     }
     if (biggest > 1.0) dy /= biggest;
 
@@ -643,6 +682,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
     }
   }
   result.actuator_value = config.actuator;
+  result.constraint_forces.assign(state.lambda.data(), state.lambda.data() + state.lambda.size());
   result.actuator_load.assign(model_.actuators.size(), 0.0);
   for (size_t b = 0; b < nb; ++b) {
     const Coupling& c = model_.bodies[b].primary;

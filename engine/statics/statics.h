@@ -65,8 +65,10 @@ struct StaticsResult {
   std::vector<Wrench> extra_couplings;  // per extra coupling in body order: what `to` exerts
   std::vector<Wrench> bases;            // per crane: what the vessel exerts on it, about `base`
   std::vector<double> actuator_value;   // per actuator: rad, m
-  std::vector<double> actuator_load;    // N*m (joint drives, slewing gears), N (winch line
-                                        // tension, cylinder force, pushing positive)
+  // Per actuator: N*m (joint drives, slewing gears), N (winch line tension, cylinder force,
+  // pushing positive).
+  std::vector<double> actuator_load;
+  std::vector<double> constraint_forces;  // multipliers of the constraint rows, for a warm start
 };
 
 class StaticsSolver {
@@ -77,9 +79,11 @@ class StaticsSolver {
   // iterate when the solver failed. `rope_active` and `tugger_tension` are per rope (empty: all
   // active, tuggers at their scene tension). Throws std::invalid_argument for targets that this
   // solver cannot honour (a controller of several actuators, two controllers on one actuator).
+  // `constraint_forces` (may be empty) is a previous result's, for a warm start.
   StaticsResult Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                       const std::vector<bool>& rope_active = {},
-                      const std::vector<double>& tugger_tension = {}) const;
+                      const std::vector<double>& tugger_tension = {},
+                      const std::vector<double>& constraint_forces = {}) const;
 
   const Kinematics& kinematics() const { return kin_; }
 

@@ -9,3 +9,8 @@ target_link_libraries(scene_world_benchmark PRIVATE liftplan_engine benchmark::b
                       liftplan_options)
 target_compile_definitions(scene_world_benchmark PRIVATE
                            LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(statics_benchmark statics_benchmark.cpp)
+target_link_libraries(statics_benchmark PRIVATE liftplan_planner benchmark::benchmark
+                      liftplan_options)
+target_compile_definitions(statics_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
