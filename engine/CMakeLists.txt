@@ -12,6 +12,7 @@ add_library(liftplan_engine STATIC
   physics/rope_constraint.cpp
   physics/rope_world.cpp
   physics/scene_world.cpp
+  physics/clearance.cpp
 )
 target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liftplan_engine

@@ -1,9 +1,11 @@
 # planner: plans, checks and the command line. Sees the engine through its public headers only.
 add_library(liftplan_planner STATIC
+  checks.cpp
   cli.cpp
+  expect.cpp
   results.cpp
   static_plan.cpp
   summary.cpp
 )
 target_include_directories(liftplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine PRIVATE liftplan_options)
+target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine PRIVATE yaml-cpp liftplan_options)

@@ -6,6 +6,7 @@
 
 #include "compile/compiler.h"
 #include "compile/units.h"
+#include "expect.h"
 #include "json_writer.h"
 #include "results.h"
 #include "static_plan.h"
@@ -50,6 +51,7 @@ constexpr const char* kCheckUsage =
 
 constexpr const char* kSolveUsage =
     "usage: liftplan solve SCENE [--set PATH=VALUE]... [--json]\n"
+    "                            [--expect FILE | --write-expect FILE]\n"
     "\n"
     "Runs the plan step by step in statics. Each step applies its controller references (which\n"
     "stay in force for later steps), attachments and tugger tensions, then finds the equilibrium\n"
@@ -58,7 +60,14 @@ constexpr const char* kSolveUsage =
     "at every crane base (the force and moment the vessel exerts on the crane, vessel axes, at\n"
     "the base point), and actuator values and loads. --json prints\n"
     "{\"steps\": [{name, converged, residual, bodies, hooks, loads, ropes, reactions, couplings,\n"
-    "actuators, warnings, checks}]}. Exit 3 when a step does not converge (its bodies named).\n";
+    "actuators, warnings, duration, checks}]}. Every step is checked: load charts (dynamic hook\n"
+    "load = DAF x static hook load against the SWL at the radius), rope tension against MBL over\n"
+    "the safety factor, slack ropes, clearance, load tilt, actuator ranges; a failed check is\n"
+    "exit 1 and names the step, the subject and the check.\n"
+    "--write-expect FILE stores the final hook and load poses of every step; --expect FILE\n"
+    "compares them (tolerances in the file, default 1 mm and 0.1 deg) and exits 1 with a diff\n"
+    "naming the step, the hook or load and the offset.\n"
+    "Exit 3 when a step does not converge (its bodies named).\n";
 
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
@@ -78,6 +87,8 @@ struct Options {
   bool help = false;
   std::string vary;
   std::string step;
+  std::string expect;
+  std::string write_expect;
 };
 
 bool IsPlanned(const std::string& c) { return c == "simulate" || c == "report" || c == "gui"; }
@@ -149,6 +160,10 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       o.vary = value;
     } else if (o.command == "sweep" && is_option(a, "--step")) {
       if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
+    } else if (o.command == "solve" && is_option(a, "--expect")) {
+      if (!value_of(i, a, "--expect", o.expect)) return kExitBadInput;
+    } else if (o.command == "solve" && is_option(a, "--write-expect")) {
+      if (!value_of(i, a, "--write-expect", o.write_expect)) return kExitBadInput;
     } else if (!a.empty() && a[0] == '-') {
       err << "liftplan: error: " << o.command << ": unknown option '" << a << "' (see 'liftplan "
           << o.command << " --help')\n";
@@ -168,6 +183,10 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   if (o.scene.empty()) {
     err << "liftplan: error: " << o.command << ": expected a scene file (see 'liftplan "
         << o.command << " --help')\n";
+    return kExitBadInput;
+  }
+  if (!o.expect.empty() && !o.write_expect.empty()) {
+    err << "liftplan: error: solve: expected --expect or --write-expect, not both\n";
     return kExitBadInput;
   }
   if (o.command == "sweep" && o.vary.empty()) {
@@ -195,6 +214,20 @@ void ReportFailure(const StepResult& step, std::ostream& err) {
     for (const std::string& b : step.statics.unsettled) err << " " << b;
   }
   err << "\n";
+}
+
+// One line per failed check; true when there was one.
+bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err) {
+  bool failed = false;
+  for (const StepResult& step : steps) {
+    for (const CheckResult& c : step.checks) {
+      if (c.ok) continue;
+      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
+          << ": " << c.text << "\n";
+      failed = true;
+    }
+  }
+  return failed;
 }
 
 int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
@@ -226,7 +259,27 @@ int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ost
     ReportFailure(steps.back(), err);
     return kExitNotConverged;
   }
-  return kExitOk;
+  int code = kExitOk;
+  if (!o.write_expect.empty()) {
+    std::string error;
+    if (!WriteFileAtomically(o.write_expect, ExpectationJson(model, steps), error)) {
+      err << error << "\n";
+      return kExitBadInput;
+    }
+  }
+  if (!o.expect.empty()) {
+    std::string error;
+    const std::vector<std::string> diff = CompareWithExpectation(model, steps, o.expect, error);
+    if (!error.empty()) {
+      err << error << "\n";
+      return kExitBadInput;
+    }
+    for (const std::string& line : diff)
+      err << "liftplan: differs from " << o.expect << ": " << line << "\n";
+    if (!diff.empty()) code = kExitCheckFailed;
+  }
+  if (ReportFailedChecks(steps, err)) code = kExitCheckFailed;
+  return code;
 }
 
 bool ParseVary(const SceneModel& model, const std::string& text, int& controller,
@@ -339,7 +392,7 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
     ReportFailure(points.back(), err);
     return kExitNotConverged;
   }
-  return kExitOk;
+  return ReportFailedChecks(points, err) ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace

@@ -167,7 +167,25 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   w.Key("warnings").BeginArray();
   for (const std::string& text : StepWarnings(m, step)) w.String(text);
   w.EndArray();
+  w.Key("duration").Number(step.duration);
+  w.Key("governing_actuator");
+  if (step.governing_actuator >= 0) {
+    w.String(m.actuators[step.governing_actuator].name);
+  } else {
+    w.Null();
+  }
   w.Key("checks").BeginArray();
+  for (const CheckResult& c : step.checks) {
+    w.BeginObject();
+    w.Key("kind").String(c.kind);
+    w.Key("subject").String(c.subject);
+    w.Key("value").Number(c.value);
+    w.Key("limit").Number(c.limit);
+    w.Key("ok").Bool(c.ok);
+    w.Key("utilisation").Number(c.utilisation);
+    w.Key("text").String(c.text);
+    w.EndObject();
+  }
   w.EndArray();
   w.EndObject();
 }
@@ -215,6 +233,16 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
       << Pad(IsLinear(act) ? FormatLength(s.actuator_value[a]) : FormatAngle(s.actuator_value[a]),
              12)
       << (IsLinear(act) ? FormatForce(s.actuator_load[a]) : FormatMoment(s.actuator_load[a]))
+      << "\n";
+  }
+  if (step.duration > 0.0) {
+    o << "  duration " << FormatFixed(step.duration, 1) << " s";
+    if (step.governing_actuator >= 0)
+      o << ", governed by " << m.actuators[step.governing_actuator].name;
+    o << "\n";
+  }
+  for (const CheckResult& c : step.checks) {
+    o << "  " << (c.ok ? "ok    " : "FAIL  ") << Pad(c.kind, 15) << Pad(c.subject, width) << c.text
       << "\n";
   }
   for (const std::string& text : StepWarnings(m, step)) o << "  warning: " << text << "\n";

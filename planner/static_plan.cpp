@@ -1,9 +1,50 @@
 #include "static_plan.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace liftplan {
 
+double MoveDuration(const Actuator& a, double from, double to, double load) {
+  const double distance = std::abs(to - from);
+  if (distance == 0.0 || a.speed.speed.empty()) return 0.0;
+  const std::vector<double>& x = a.speed.load;
+  const std::vector<double>& v = a.speed.speed;
+  const double at = std::abs(load);
+  double speed = v.front();
+  if (at >= x.back()) {
+    speed = v.back();
+  } else if (at > x.front()) {
+    for (size_t i = 1; i < x.size(); ++i) {
+      if (at <= x[i]) {
+        speed = v[i - 1] + (at - x[i - 1]) / (x[i] - x[i - 1]) * (v[i] - v[i - 1]);
+        break;
+      }
+    }
+  }
+  return distance / speed;
+}
+
+void StaticPlan::Finish(StepResult& r, const std::vector<double>& values_before,
+                        const std::vector<double>& loads_before, double wait) {
+  r.checks = checker_.Check(r.statics);
+  double longest = 0.0;
+  for (size_t a = 0; a < model_.actuators.size(); ++a) {
+    if (values_before.empty() || r.statics.actuator_value.size() != values_before.size()) break;
+    const double load = std::max(std::abs(loads_before.empty() ? 0.0 : loads_before[a]),
+                                 std::abs(r.statics.actuator_load[a]));
+    const double t =
+        MoveDuration(model_.actuators[a], values_before[a], r.statics.actuator_value[a], load);
+    if (t > longest) {
+      longest = t;
+      r.governing_actuator = static_cast<int>(a);
+    }
+  }
+  r.duration = longest + wait;
+}
+
 StaticPlan::StaticPlan(const SceneModel& model)
-    : model_(model), solver_(model), config_(solver_.kinematics().Initial()) {
+    : model_(model), solver_(model), checker_(model), config_(solver_.kinematics().Initial()) {
   for (const Rope& r : model.ropes) {
     rope_active_.push_back(r.initially_active);
     tugger_tension_.push_back(r.tension);
@@ -34,8 +75,12 @@ std::vector<StepResult> StaticPlan::Run(int last_step) {
     StepResult r;
     r.name = step.name;
     r.targets = targets_;
+    // The first step starts from the scene as written: its moves take no time.
+    const std::vector<double> before = i == 0 ? std::vector<double>{} : config_.actuator;
     r.statics = solver_.Solve(config_, targets_, rope_active_, tugger_tension_, constraint_forces_);
     constraint_forces_ = r.statics.constraint_forces;
+    if (r.statics.converged) Finish(r, before, loads_, step.wait);
+    loads_ = r.statics.actuator_load;
     last_name_ = step.name;
     const bool converged = r.statics.converged;
     out.push_back(std::move(r));
@@ -59,6 +104,7 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   r.targets = targets;
   r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_);
   constraint_forces_ = r.statics.constraint_forces;
+  if (r.statics.converged) r.checks = checker_.Check(r.statics);
   return r;
 }
 

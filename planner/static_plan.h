@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "compile/scene_model.h"
 #include "statics/statics.h"
 
@@ -14,7 +15,15 @@ struct StepResult {
   std::string name;
   StaticsResult statics;
   std::vector<StaticsTarget> targets;  // every reference in force at the end of the step
+  std::vector<CheckResult> checks;
+  // How long the step takes: every actuator moves at once, each at its speed limit for the
+  // larger of its loads before and after the move; plus the step's wait. s.
+  double duration = 0.0;
+  int governing_actuator = -1;  // the actuator whose move takes longest, or -1
 };
+
+// Seconds an actuator needs to move from `from` to `to` carrying at most `load` (N or N*m).
+double MoveDuration(const Actuator& actuator, double from, double to, double load);
 
 class StaticPlan {
  public:
@@ -30,9 +39,13 @@ class StaticPlan {
 
  private:
   void ApplyStep(const PlanStep& step);
+  void Finish(StepResult& r, const std::vector<double>& values_before,
+              const std::vector<double>& loads_before, double wait);
 
   const SceneModel& model_;
   StaticsSolver solver_;
+  StepChecker checker_;
+  std::vector<double> loads_;
   Configuration config_;
   std::vector<StaticsTarget> targets_;
   std::vector<bool> rope_active_;

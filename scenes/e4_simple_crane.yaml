@@ -66,7 +66,7 @@ cranes:
         parts: 1
         ea: 5e8 N
         weight: 0 kg/m
-        mbl: 8 MN
+        mbl: 10 MN
         diameter: 60 mm
     controllers:
       slew: {type: slew_angle, actuator: slew_gear}
@@ -78,13 +78,13 @@ cranes:
         actuator: hoist_winch
 
 loads:
-  payload:                             # 160 t, pinned in the hook
+  payload:                             # 160 t, pinned in the hook; its bottom 1 m above deck
     parent: crane.main_hook
     at: eye
     joint: pinned
     mass: 160 t
-    cog: [0 m, 0 m, -4 m]
-    shape: {box: [6 m, 6 m, 5 m], center: [0 m, 0 m, -4 m]}
+    cog: [0 m, 0 m, -1.5 m]
+    shape: {box: [4 m, 4 m, 2 m], center: [0 m, 0 m, -1.6 m]}
 
 plan:
   - name: lift

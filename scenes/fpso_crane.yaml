@@ -14,7 +14,9 @@
 # Luffing: by a hydraulic cylinder, as in the paper, but ONE cylinder in the boom's centre plane
 # stands for the pair (two rigid length constraints on the one luffing DOF would share the load
 # arbitrarily); the cylinders' 9.4 t is lumped half on the king and half on the boom.
-# Vessel frame: origin at the mean waterline below the slew axis; deck 12 m above it.
+# Vessel frame: origin at the mean waterline on the centre line abreast of the crane; deck 12 m
+# above it. The crane stands 3 m inside the port side and works over the side (slew 90 deg).
+# Below the paper's 17 m the load chart is held flat at 45 t (the boom at 75 deg reaches 15 m).
 liftplan: 1
 name: Norne FPSO box-boom crane, 5 t load (FEDEM paper)
 
@@ -25,7 +27,7 @@ vessel:
 
 cranes:
   crane:
-    base: [0 m, 0 m, 12 m]
+    base: [0 m, 17.5 m, 12 m]
     bodies:
       pedestal:                        # on the deck, slew ring 3.2 m above it
         mass: 30 t
@@ -59,7 +61,7 @@ cranes:
     hooks:
       hook:                            # 1 t; the offset is the initial guess (25 deg, sea level)
         parent: vessel
-        offset: [44.53 m, 0 m, -0.27 m]
+        offset: [0 m, 62.03 m, -0.27 m]
         mass: 1 t
         shape: {box: [0.6 m, 0.6 m, 0.6 m]}
         vertices:
@@ -100,7 +102,7 @@ cranes:
         sheave: {sheave: tip, on: boom}
         actuator: hoist_winch
     load_charts:
-      hook: {radius: [17 m, 45 m], swl: [45 t, 15 t]}
+      hook: {radius: [14 m, 17 m, 45 m], swl: [45 t, 45 t, 15 t]}
 
 loads:
   payload:                             # 5 t, pinned in the hook
@@ -114,7 +116,7 @@ loads:
 plan:
   - name: boom-25deg-hook-42_65m
     set:
-      crane.slew: 0 deg
+      crane.slew: 90 deg
       crane.luff: 25 deg
       crane.hook_below_tip: 42.65 m
   - name: boom-45deg-hook-55_29m

@@ -73,8 +73,10 @@ cranes:
         <<: *top_hook
         offset: [75.0 m, -5 m, 47.6 m]
     actuators:
-      aframe_luff: {type: joint_drive, range: [45 deg, 80 deg], speed: 0.05 deg/s}
-      jib_luff: {type: joint_drive, range: [20 deg, 70 deg], speed: 0.1 deg/s}
+      # Ranges in each joint's own ry (negative with the tip up): A-frame 45 to 80 deg luff, jib
+      # 0 to 60 deg above the A-frame's line.
+      aframe_luff: {type: joint_drive, range: [-80 deg, -45 deg], speed: 0.05 deg/s}
+      jib_luff: {type: joint_drive, range: [0 deg, 60 deg], speed: 0.1 deg/s}
       main_winch_ps: &main_winch
         type: winch
         body: vessel
@@ -136,7 +138,7 @@ cranes:
     load_charts:                              # SWL per hook against radius from the heel pin
       main_ps: &main_chart {radius: [12 m, 17 m, 25 m], swl: [700 t, 600 t, 450 t]}
       main_sb: *main_chart
-      top_ps: &top_chart {radius: [26 m, 41 m], swl: [300 t, 200 t]}
+      top_ps: &top_chart {radius: [26 m, 41 m, 45 m], swl: [300 t, 200 t, 180 t]}
       top_sb: *top_chart
 
 rigging:
@@ -202,7 +204,7 @@ loads:
     parent: vessel
     offset: [63.5 m, 0 m, 32.8 m]             # top centre, initial guess
     mass: 900 t
-    cog: [-3.5 m, 0 m, -5 m]
+    cog: [-6 m, 0 m, -5 m]
     shape: {box: [26 m, 20 m, 10 m], center: [0 m, 0 m, -5 m]}
     vertices:
       pad_main_ps: [-11.5 m, 8 m, 0 m]
@@ -244,10 +246,10 @@ plan:
     tuggers: {tugger_ps: 80 kN, tugger_sb: 80 kN}
   - name: hoist-to-clearance
     set:
-      sheer_leg.main_ps_height: 48.3 m
-      sheer_leg.main_sb_height: 48.3 m
-      sheer_leg.top_ps_height: 49.6 m
-      sheer_leg.top_sb_height: 49.6 m
+      sheer_leg.main_ps_height: 45.8 m
+      sheer_leg.main_sb_height: 45.8 m
+      sheer_leg.top_ps_height: 47.1 m
+      sheer_leg.top_sb_height: 47.1 m
   - name: luff-back
     set:
       sheer_leg.aframe_luff: 76 deg

@@ -7,6 +7,7 @@ add_executable(liftplan_tests
   document_test.cpp
   malformed_test.cpp
   model_test.cpp
+  planner_test.cpp
   statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
@@ -27,3 +28,12 @@ add_test(NAME cli.check_e4_scene
 add_test(NAME cli.bad_scene_exits_2
          COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed_bad_yaml.yaml; test $? -eq 2"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Every shipped scene against its reviewed regression expectation, as an engineer runs it.
+file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+foreach(scene ${shipped_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME golden.${name}
+           COMMAND liftplan solve scenes/${name}.yaml --expect tests/golden/${name}.json
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

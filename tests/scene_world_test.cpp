@@ -90,6 +90,8 @@ TEST(SceneWorldFpso, SwingFrequenciesMatchThePaper) {
     const double below = PlanValue(m, step, "crane.hook_below_tip");
     config.angles[boom].y() = -luff;
     HangHook(m, kin, config, rope, hook, below, weight);
+    // The swing is measured about the hook's rest position, across the boom's plane.
+    const double rest = config.translation[hook].y();
     const double y0 = 0.3;  // m, a transverse swing of 0.3-0.4 deg
     config.translation[hook].y() += y0;
     SceneWorld world(m, config, 0.01);
@@ -98,7 +100,7 @@ TEST(SceneWorldFpso, SwingFrequenciesMatchThePaper) {
     while (crossings.size() < 5 && world.time_sec() < 60.0) {
       world.Step();
       t.push_back(world.time_sec());
-      y.push_back(world.BodyPose(hook).p.y());
+      y.push_back(world.BodyPose(hook).p.y() - rest);
       crossings = Crossings(t, y);
     }
     ASSERT_EQ(crossings.size(), 5u) << step;

@@ -186,6 +186,7 @@ class Compiler {
     const DocNode* rigging = scene.Get("rigging");
     const DocNode* tuggers = scene.Get("tuggers");
     const DocNode* plan = scene.Get("plan");
+    if (const DocNode* checks = scene.Get("checks")) ReadChecks(checks);
     DeclareCranes(cranes);
     DeclareLoads(loads);
     DeclareRigging(rigging);
@@ -1865,6 +1866,55 @@ class Compiler {
       }
     }
     return true;
+  }
+
+  // --- Checks
+
+  void ReadChecks(const DocNode* n) {
+    MapReader r(*this, n, "checks");
+    if (!r.valid()) return;
+    CheckSettings& c = model_.checks;
+    if (const DocNode* d = r.Get("daf")) {
+      if (d->IsScalar() && d->scalar == "offshore") {
+        c.daf_offshore = true;
+      } else if (d->IsScalar() && ParseQuantity(d->scalar, Dimension::kDimensionless).ok) {
+        double v = 0.0;
+        ReadQuantity(d, Dimension::kDimensionless, r.What("daf"), v);
+        if (v < 1.0) {
+          Error(d->loc, r.What("daf") + ": expected a factor of at least 1 such as '1.1', got " +
+                            Quote(d->scalar));
+        } else {
+          c.daf_offshore = false;
+          c.daf = v;
+        }
+      } else {
+        Error(d->loc, r.What("daf") + ": expected 'offshore' or a factor such as '1.1', found " +
+                          d->Describe());
+      }
+    }
+    const auto factor = [&](const char* key, double& out) {
+      if (const DocNode* f = r.Get(key)) {
+        double v = 0.0;
+        if (ReadQuantity(f, Dimension::kDimensionless, r.What(key), v)) {
+          if (v < 1.0) {
+            Error(f->loc, r.What(key) + ": expected a safety factor of at least 1, got " +
+                              Quote(f->scalar));
+          } else {
+            out = v;
+          }
+        }
+      }
+    };
+    factor("rope_safety_factor", c.rope_safety_factor);
+    factor("sling_safety_factor", c.sling_safety_factor);
+    factor("tugger_safety_factor", c.tugger_safety_factor);
+    if (const DocNode* x = r.Get("clearance")) {
+      ReadNonNegative(x, Dimension::kLength, r.What("clearance"), c.clearance);
+    }
+    if (const DocNode* x = r.Get("max_tilt"))
+      ReadAngleWithin(x, r.What("max_tilt"), 90.0, c.max_tilt);
+    if (const DocNode* x = r.Get("hs")) ReadNonNegative(x, Dimension::kLength, r.What("hs"), c.hs);
+    r.Finish();
   }
 
   // --- Plan

@@ -216,6 +216,20 @@ struct Vessel {
   SourceLoc loc;
 };
 
+// Limits the planner checks every step against (the scene's `checks:` section).
+struct CheckSettings {
+  // Dynamic amplification factor of the static hook load: the offshore rule of GL Noble Denton
+  // 0027/ND (1 + 0.25 sqrt(100/SHL) up to 100 t, then 1.25, 1.20, 1.15, 1.10), or a fixed value.
+  bool daf_offshore = true;
+  double daf = 1.0;                   // when not daf_offshore
+  double rope_safety_factor = 5.0;    // hoist, luffing and tackle ropes: MBL / line tension
+  double sling_safety_factor = 2.25;  // slings and grommets
+  double tugger_safety_factor = 3.0;
+  double clearance = 1.0;             // m, between hanging and standing bodies
+  double max_tilt = 0.0872664625997;  // rad (5 deg), of a load's z axis from the vessel's
+  double hs = 0.0;                    // m, significant wave height for sea-state load charts
+};
+
 struct SceneModel {
   std::string file;  // the scene file it was compiled from
   std::string name;
@@ -228,6 +242,7 @@ struct SceneModel {
   std::vector<Controller> controllers;
   std::vector<LoadChart> load_charts;
   std::vector<PlanStep> plan;
+  CheckSettings checks;
 
   int FindBody(const std::string& qualified_name) const;
   int FindRope(const std::string& qualified_name) const;

@@ -30,11 +30,11 @@ void BM_FourHookEquilibriumWarmStart(benchmark::State& state) {
     return;
   }
   const int hook = m.FindController("sheer_leg.main_ps_height");
-  double height = 48.3;
+  double height = 45.8;
   int iterations = 0;
   int64_t solves = 0;
   for (auto _ : state) {
-    height = (solves % 2 == 0) ? 48.31 : 48.3;
+    height = (solves % 2 == 0) ? 45.81 : 45.8;
     const StepResult r = plan.SolveWith({hook, height});
     if (!r.statics.converged) state.SkipWithError("did not converge");
     iterations += r.statics.iterations;

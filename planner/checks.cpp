@@ -1,0 +1,220 @@
+#include "checks.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "format.h"
+#include "model/rope_path.h"
+
+namespace liftplan {
+namespace {
+
+std::string Percent(double fraction) { return FormatFixed(100.0 * fraction, 0) + " %"; }
+
+bool IsHanging(BodyRole role) { return role != BodyRole::kCranePart; }
+
+double Lerp(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (at <= x[i]) {
+      const double t = (at - x[i - 1]) / (x[i] - x[i - 1]);
+      return y[i - 1] + t * (y[i] - y[i - 1]);
+    }
+  }
+  return y.back();
+}
+
+}  // namespace
+
+double OffshoreDaf(double shl_kg) {
+  const double t = shl_kg / 1000.0;
+  if (t <= 100.0) return 1.0 + 0.25 * std::sqrt(100.0 / std::max(t, 3.0));
+  if (t <= 300.0) return 1.25;
+  if (t <= 1000.0) return 1.20;
+  if (t <= 2500.0) return 1.15;
+  return 1.10;
+}
+
+double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside) {
+  inside = radius >= chart.radius.front() - 1e-9 && radius <= chart.radius.back() + 1e-9;
+  if (!inside) return 0.0;
+  if (chart.hs.empty()) return Lerp(chart.radius, chart.swl[0], radius);
+  std::vector<double> at_radius;
+  for (const std::vector<double>& row : chart.swl)
+    at_radius.push_back(Lerp(chart.radius, row, radius));
+  return Lerp(chart.hs, at_radius, hs);
+}
+
+StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), clearance_(model) {}
+
+std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
+  std::vector<CheckResult> out;
+  const CheckSettings& settings = model_.checks;
+  const Eigen::Vector3d g = GravityInVessel(model_);
+  const Eigen::Vector3d up = -g.normalized();
+
+  // Rope paths of the equilibrium: which ropes touch which bodies, and their pull on each hook.
+  std::vector<RopePath> paths(model_.ropes.size());
+  for (size_t r = 0; r < model_.ropes.size(); ++r) {
+    if (s.ropes[r].active) {
+      paths[r] = ComputeRopePath(model_, kin_, model_.ropes[r], s.poses, s.ropes[r].touched);
+    }
+  }
+
+  // Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
+  // gravity, less the hook's own weight); times the DAF it must fit under the SWL at the radius.
+  for (const LoadChart& chart : model_.load_charts) {
+    const Body& hook = model_.bodies[chart.hook];
+    Eigen::Vector3d pull = Eigen::Vector3d::Zero();
+    for (size_t r = 0; r < model_.ropes.size(); ++r) {
+      if (!s.ropes[r].active) continue;
+      for (const RopeSpan& span : paths[r].spans) {
+        const double len = span.Length();
+        if (len < 1e-12) continue;
+        const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
+        const double f = span.multiplicity * s.ropes[r].line_tension;
+        if (span.body_a == chart.hook) pull += f * u;
+        if (span.body_b == chart.hook) pull -= f * u;
+      }
+    }
+    const double shl = std::max(0.0, pull.dot(up) / model_.gravity - hook.mass);
+    const double daf = settings.daf_offshore ? OffshoreDaf(shl) : settings.daf;
+    const Eigen::Vector3d d = s.poses[chart.hook].p - model_.cranes[hook.crane].base;
+    const double radius = std::hypot(d.x(), d.y());
+    bool inside = false;
+    const double swl = ChartSwl(chart, radius, settings.hs, inside);
+    CheckResult c;
+    c.kind = "load_chart";
+    c.subject = hook.name;
+    c.value = daf * shl;
+    c.limit = swl;
+    c.utilisation = swl > 0.0 ? c.value / swl : 0.0;
+    c.ok = inside && c.value <= swl;
+    c.text = "dynamic hook load " + FormatMass(c.value) + " (" + FormatMass(shl) + " x DAF " +
+             FormatFixed(daf, 2) + ") at radius " + FormatLength(radius) +
+             (inside ? ", SWL " + FormatMass(swl) + ": " + Percent(c.utilisation)
+                     : ", outside the load chart (" + FormatLength(chart.radius.front()) + " to " +
+                           FormatLength(chart.radius.back()) + ")");
+    out.push_back(c);
+  }
+
+  // Ropes: tension against MBL over the safety factor; slack lines.
+  for (size_t r = 0; r < model_.ropes.size(); ++r) {
+    const Rope& rope = model_.ropes[r];
+    const RopeState& rs = s.ropes[r];
+    if (!rs.active) continue;
+    if (rope.mbl > 0.0) {
+      const double sf = rope.kind == Rope::Kind::kRope     ? settings.rope_safety_factor
+                        : rope.kind == Rope::Kind::kTugger ? settings.tugger_safety_factor
+                                                           : settings.sling_safety_factor;
+      CheckResult c;
+      c.kind = "rope_mbl";
+      c.subject = rope.name;
+      c.value = rs.line_tension;
+      c.limit = rope.mbl / sf;
+      c.utilisation = c.value / c.limit;
+      c.ok = c.value <= c.limit;
+      c.text = "tension " + FormatForce(c.value) + " against MBL " + FormatForce(rope.mbl) + " / " +
+               FormatFixed(sf, 2) + " = " + FormatForce(c.limit) + ": " + Percent(c.utilisation);
+      out.push_back(c);
+    }
+    if (rope.kind != Rope::Kind::kTugger) {
+      CheckResult c;
+      c.kind = "slack_rope";
+      c.subject = rope.name;
+      c.value = rs.line_tension;
+      c.limit = 0.0;
+      c.ok = rs.line_tension > 0.0;
+      c.text = c.ok ? "taut, " + FormatForce(rs.line_tension) : "slack: the rope carries nothing";
+      out.push_back(c);
+    }
+  }
+
+  // Clearance: every hanging body against the vessel's hull and every crane part it is not
+  // coupled or roped to.
+  const auto linked = [&](int hanging, int standing) {
+    const Body& b = model_.bodies[hanging];
+    if (b.primary.parent == standing) return true;
+    for (const Coupling& e : b.extra) {
+      if (e.parent == standing) return true;
+    }
+    if (standing != kVessel && model_.bodies[standing].primary.parent == hanging) return true;
+    for (size_t r = 0; r < model_.ropes.size(); ++r) {
+      if (!s.ropes[r].active) continue;
+      bool touches_h = false, touches_s = false;
+      for (const RopeSpan& span : paths[r].spans) {
+        touches_h = touches_h || span.body_a == hanging || span.body_b == hanging;
+        touches_s = touches_s || span.body_a == standing || span.body_b == standing;
+      }
+      if (touches_h && touches_s) return true;
+    }
+    return false;
+  };
+  for (size_t h = 0; h < model_.bodies.size(); ++h) {
+    if (!IsHanging(model_.bodies[h].role) || !clearance_.HasShape(static_cast<int>(h))) continue;
+    double nearest = 1e300;
+    int nearest_body = kVessel - 1;
+    std::vector<int> standing{kVessel};
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      if (!IsHanging(model_.bodies[b].role)) standing.push_back(static_cast<int>(b));
+    }
+    for (int b : standing) {
+      if (!clearance_.HasShape(b) || linked(static_cast<int>(h), b)) continue;
+      const double d = clearance_.Distance(static_cast<int>(h), b, s.poses);
+      if (d < nearest) {
+        nearest = d;
+        nearest_body = b;
+      }
+    }
+    if (nearest_body < kVessel) continue;
+    const std::string other =
+        nearest_body == kVessel ? model_.vessel.name + " hull" : model_.bodies[nearest_body].name;
+    CheckResult c;
+    c.kind = "clearance";
+    c.subject = model_.bodies[h].name;
+    c.value = nearest;
+    c.limit = settings.clearance;
+    c.ok = nearest >= settings.clearance;
+    c.text = (nearest < 0.0 ? "clashes with " + other + " (" + FormatLength(-nearest) + " deep)"
+                            : FormatLength(nearest) + " from " + other) +
+             ", margin " + FormatLength(settings.clearance);
+    out.push_back(c);
+  }
+
+  // Load tilt from the vertical.
+  for (size_t b = 0; b < model_.bodies.size(); ++b) {
+    if (model_.bodies[b].role != BodyRole::kLoad) continue;
+    const double cosine = std::clamp(s.poses[b].R.col(2).dot(up), -1.0, 1.0);
+    CheckResult c;
+    c.kind = "load_tilt";
+    c.subject = model_.bodies[b].name;
+    c.value = std::acos(cosine);
+    c.limit = settings.max_tilt;
+    c.ok = c.value <= c.limit;
+    c.utilisation = c.limit > 0.0 ? c.value / c.limit : 0.0;
+    c.text = "tilt " + FormatAngle(c.value) + " from the vertical, limit " + FormatAngle(c.limit);
+    out.push_back(c);
+  }
+
+  // Actuator ranges and cylinder strokes.
+  for (size_t a = 0; a < model_.actuators.size(); ++a) {
+    const Actuator& act = model_.actuators[a];
+    if (!(act.max > act.min) || act.kind == Actuator::Kind::kWinch) continue;
+    const double v = s.actuator_value[a];
+    const bool linear = act.kind == Actuator::Kind::kCylinder;
+    const auto show = [&](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
+    CheckResult c;
+    c.kind = "actuator_range";
+    c.subject = act.name;
+    c.value = v;
+    c.limit = v < act.min ? act.min : act.max;
+    c.ok = v >= act.min - 1e-9 && v <= act.max + 1e-9;
+    c.text = show(v) + " within " + show(act.min) + " to " + show(act.max);
+    if (!c.ok) c.text = show(v) + " outside " + show(act.min) + " to " + show(act.max);
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace liftplan

@@ -1,0 +1,177 @@
+// Plan checks, step durations and regression expectations, through the command line as a user
+// runs them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "checks.h"
+#include "cli.h"
+#include "compile/compiler.h"
+#include "static_plan.h"
+
+namespace liftplan {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kData = LIFTPLAN_TEST_DATA_DIR;
+const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes";
+const std::string kGolden = std::string(LIFTPLAN_SOURCE_DIR) + "/tests/golden";
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+CliRun Cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = RunCli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+SceneModel Load(const std::string& path) {
+  Diagnostics diag;
+  std::optional<SceneModel> m = CompileScene(path, {}, diag);
+  EXPECT_TRUE(m) << diag.Format();
+  return m ? *m : SceneModel{};
+}
+
+TEST(PlanChecks, OffshoreDafFollowsTheGuideline) {
+  EXPECT_DOUBLE_EQ(OffshoreDaf(25e3), 1.0 + 0.25 * std::sqrt(100.0 / 25.0));  // 1.5
+  EXPECT_DOUBLE_EQ(OffshoreDaf(100e3), 1.25);
+  EXPECT_DOUBLE_EQ(OffshoreDaf(200e3), 1.25);
+  EXPECT_DOUBLE_EQ(OffshoreDaf(500e3), 1.20);
+  EXPECT_DOUBLE_EQ(OffshoreDaf(2000e3), 1.15);
+  EXPECT_DOUBLE_EQ(OffshoreDaf(3000e3), 1.10);
+  EXPECT_DOUBLE_EQ(OffshoreDaf(1e3), OffshoreDaf(3e3));  // below 3 t the 3 t value
+}
+
+TEST(PlanChecks, ChartSwlInterpolatesAndRefusesRadiiOutsideIt) {
+  LoadChart chart;
+  chart.radius = {10, 20, 30};
+  chart.swl = {{300e3, 200e3, 100e3}};
+  bool inside = false;
+  EXPECT_DOUBLE_EQ(ChartSwl(chart, 15, 0, inside), 250e3);
+  EXPECT_TRUE(inside);
+  EXPECT_DOUBLE_EQ(ChartSwl(chart, 31, 0, inside), 0.0);
+  EXPECT_FALSE(inside);
+  chart.hs = {0, 2};
+  chart.swl = {{300e3, 200e3, 100e3}, {150e3, 100e3, 50e3}};
+  EXPECT_DOUBLE_EQ(ChartSwl(chart, 20, 1.0, inside), 150e3);
+}
+
+TEST(PlanChecks, AnOverloadedLoadChartIsExit1NamingStepHookRadiusAndUtilisation) {
+  const CliRun r = Cli({"solve", kScenes + "/fpso_crane.yaml", "--set", "loads.payload.mass=40t"});
+  EXPECT_EQ(r.code, kExitCheckFailed) << r.err;
+  EXPECT_NE(r.err.find("check failed: step 'boom-25deg-hook-42_65m': load_chart crane.hook: "
+                       "dynamic hook load"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("at radius 4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" %"), std::string::npos) << r.err;
+  // The shipped 5 t lift passes every check.
+  EXPECT_EQ(Cli({"solve", kScenes + "/fpso_crane.yaml"}).code, kExitOk);
+}
+
+TEST(PlanChecks, TheClearanceCheckCatchesALoadSlewedThroughAColumn) {
+  const CliRun r = Cli({"solve", kData + "/plan_e4_slew_into_column.yaml"});
+  EXPECT_EQ(r.code, kExitCheckFailed);
+  EXPECT_NE(r.err.find("step 'slew-to-port': clearance payload: clashes with neighbour.column"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("step 'lift'"), std::string::npos) << r.err;
+}
+
+TEST(PlanChecks, TheHookHeightControllerReachesItsHeightAboveDeck) {
+  const SceneModel m = Load(kScenes + "/sheer_leg_platform.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(0);
+  ASSERT_TRUE(steps.back().statics.converged);
+  for (const char* hook : {"sheer_leg.main_ps", "sheer_leg.main_sb"}) {
+    EXPECT_NEAR(steps.back().statics.poses[m.FindBody(hook)].p.z() - m.vessel.deck_height, 40.3,
+                1e-3);
+  }
+  for (const char* hook : {"sheer_leg.top_ps", "sheer_leg.top_sb"}) {
+    EXPECT_NEAR(steps.back().statics.poses[m.FindBody(hook)].p.z() - m.vessel.deck_height, 41.6,
+                1e-3);
+  }
+}
+
+TEST(PlanSteps, AMoveTakesItsDistanceOverTheSpeedLimit) {
+  const SceneModel m = Load(kData + "/plan_e4_hoist.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(1);
+  ASSERT_EQ(steps.size(), 2u);
+  const int winch = m.FindActuator("crane.hoist_winch");
+  const double payout =
+      steps[0].statics.actuator_value[winch] - steps[1].statics.actuator_value[winch];
+  // One part at the same tension: the winch hauls in the 2 m the hook rises, measured along the
+  // rope, which hangs along gravity (7.07 deg off the vessel's z with 5 deg of heel and of
+  // trim), less the stretch of the rope that comes in.
+  const Eigen::Vector3d g = GravityInVessel(m);
+  const double T = steps[1].statics.ropes[m.FindRope("crane.hoist")].line_tension;
+  const double ea = m.ropes[m.FindRope("crane.hoist")].ea;
+  EXPECT_NEAR(payout, 2.0 * g.norm() / std::abs(g.z()) / (1.0 + T / ea), 1e-6);
+  EXPECT_EQ(steps[1].governing_actuator, winch);
+  EXPECT_NEAR(steps[1].duration, payout / 0.3, 1e-9);
+  // Load-dependent limits: the slower speed at the larger load.
+  Actuator a;
+  a.speed.load = {0.0, 400e3};
+  a.speed.speed = {0.5, 0.1};
+  EXPECT_DOUBLE_EQ(MoveDuration(a, 0.0, 3.0, 200e3), 3.0 / 0.3);
+  EXPECT_DOUBLE_EQ(MoveDuration(a, 0.0, 3.0, 800e3), 3.0 / 0.1);
+}
+
+TEST(Expect, EveryShippedSceneMatchesItsGoldenFile) {
+  for (const fs::directory_entry& e : fs::directory_iterator(kScenes)) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string golden = kGolden + "/" + e.path().stem().string() + ".json";
+    ASSERT_TRUE(fs::exists(golden)) << golden;
+    const CliRun r = Cli({"solve", e.path().string(), "--expect", golden});
+    EXPECT_EQ(r.code, kExitOk) << e.path() << "\n" << r.err;
+  }
+}
+
+TEST(Expect, ALongerJibFailsWithADiffThatNamesTheHook) {
+  const CliRun r = Cli({"solve", kScenes + "/e4_simple_crane.yaml", "--expect",
+                        kGolden + "/e4_simple_crane.json", "--set",
+                        "cranes.crane.bodies.jib.vertices.tip=[22 m, 0 m, 0 m]", "--set",
+                        "cranes.crane.bodies.jib.sheaves.tip.position=[22 m, 0 m, 0 m]"});
+  EXPECT_EQ(r.code, kExitCheckFailed);
+  EXPECT_NE(r.err.find("step 'lift': hook 'crane.main_hook' moved"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("step 'lift': load 'payload' moved"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tolerance 1.0 mm"), std::string::npos) << r.err;
+}
+
+TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
+  const fs::path dir = fs::temp_directory_path() / "liftplan_expect_test";
+  fs::create_directories(dir);
+  const std::string file = (dir / "tandem.json").string();
+  ASSERT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--write-expect", file}).code, kExitOk);
+  EXPECT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--expect", file}).code, kExitOk);
+  // The aft crane's hook 1 m lower in the first step.
+  const CliRun moved = Cli({"solve", kData + "/statics_tandem.yaml", "--expect", file, "--set",
+                            "plan.0.set.aft.below_tip=21 m"});
+  EXPECT_EQ(moved.code, kExitCheckFailed);
+  EXPECT_NE(moved.err.find("step 'level': hook 'aft.hook' moved 1000.0 mm"), std::string::npos)
+      << moved.err;
+  // The beam tilts and draws the forward hook 11 mm aft: it moved too, and is named.
+  EXPECT_NE(moved.err.find("step 'level': hook 'fwd.hook' moved 11."), std::string::npos)
+      << moved.err;
+  std::ofstream(dir / "bad.json") << "{\"steps\": 3}";
+  EXPECT_EQ(
+      Cli({"solve", kData + "/statics_tandem.yaml", "--expect", (dir / "bad.json").string()}).code,
+      kExitBadInput);
+  EXPECT_EQ(
+      Cli({"solve", kData + "/statics_tandem.yaml", "--expect", (dir / "none.json").string()}).code,
+      kExitBadInput);
+  // Nothing half-written: no temporary file is left beside the expectation.
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos) << e.path();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace liftplan
