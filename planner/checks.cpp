@@ -120,13 +120,24 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
       out.push_back(c);
     }
     if (rope.kind != Rope::Kind::kTugger) {
+      // A sling may hang slack from a load that rests on its supports (rigged, or set down).
+      bool landed = false;
+      if (rope.kind != Rope::Kind::kRope) {
+        for (const RopePoint& p : rope.path) {
+          landed = landed ||
+                   (p.body != kVessel && p.body < static_cast<int>(s.support_reaction.size()) &&
+                    s.support_reaction[p.body] > 0.0);
+        }
+      }
       CheckResult c;
       c.kind = "slack_rope";
       c.subject = rope.name;
       c.value = rs.line_tension;
       c.limit = 0.0;
-      c.ok = rs.line_tension > 0.0;
-      c.text = c.ok ? "taut, " + FormatForce(rs.line_tension) : "slack: the rope carries nothing";
+      c.ok = rs.line_tension > 0.0 || landed;
+      c.text = rs.line_tension > 0.0 ? "taut, " + FormatForce(rs.line_tension)
+               : landed              ? std::string("slack, the load rests on its supports")
+                                     : std::string("slack: the rope carries nothing");
       out.push_back(c);
     }
   }

@@ -115,6 +115,17 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   bodies_of("hooks", [](BodyRole r) { return r == BodyRole::kHook; });
   bodies_of("loads", [](BodyRole r) { return r == BodyRole::kLoad; });
 
+  w.Key("supports").BeginObject();
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (m.bodies[b].supports.vertices.empty()) continue;
+    const double reaction = b < s.support_reaction.size() ? s.support_reaction[b] : 0.0;
+    w.Key(m.bodies[b].name).BeginObject();
+    w.Key("reaction").Number(reaction);
+    w.Key("landed").Bool(reaction > 0.0);
+    w.EndObject();
+  }
+  w.EndObject();
+
   w.Key("ropes").BeginObject();
   for (size_t r = 0; r < m.ropes.size(); ++r) {
     const RopeState& rs = s.ropes[r];
@@ -211,6 +222,14 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
     const BodyRole role = m.bodies[b].role;
     if (role != BodyRole::kHook && role != BodyRole::kLoad) continue;
     o << "  " << Pad(m.bodies[b].name, width) << Triple(s.poses[b].p, 1.0, 3) << "\n";
+  }
+  for (size_t b = 0; b < m.bodies.size() && b < s.support_reaction.size(); ++b) {
+    if (m.bodies[b].supports.vertices.empty()) continue;
+    o << "  " << Pad(m.bodies[b].name, width)
+      << (s.support_reaction[b] > 0.0
+              ? "landed: its supports carry " + FormatForce(s.support_reaction[b])
+              : std::string("lifted clear of its supports"))
+      << "\n";
   }
   o << "  " << Pad("rope", width) << "     tension      length\n";
   for (size_t r = 0; r < m.ropes.size(); ++r) {

@@ -49,6 +49,9 @@ StaticPlan::StaticPlan(const SceneModel& model)
     rope_active_.push_back(r.initially_active);
     tugger_tension_.push_back(r.tension);
   }
+  for (const Body& b : model.bodies) {
+    support_height_.push_back(b.supports.vertices.empty() ? std::nan("") : b.supports.height);
+  }
 }
 
 void StaticPlan::ApplyStep(const PlanStep& step) {
@@ -65,19 +68,51 @@ void StaticPlan::ApplyStep(const PlanStep& step) {
   for (int r : step.attach) rope_active_[r] = true;
   for (int r : step.detach) rope_active_[r] = false;
   for (const PlanStep::TuggerTension& t : step.tuggers) tugger_tension_[t.rope] = t.tension;
+  for (const PlanStep::SupportHeight& s : step.supports) {
+    support_height_[s.body] = s.remove ? std::nan("") : s.height;
+  }
+}
+
+// A step that changes several references by a lot (landing a load while four hooks come
+// down) can take Newton through slack slings and new contacts at once. When the direct solve
+// fails, the references are moved in equal parts from their previous values, each part solved
+// from the last, as an operator would move the crane.
+StaticsResult StaticPlan::SolveTowards(const std::vector<StaticsTarget>& previous) {
+  const Configuration start_config = config_;
+  const std::vector<double> start_forces = constraint_forces_;
+  StaticsResult result = solver_.Solve(config_, targets_, rope_active_, tugger_tension_,
+                                       constraint_forces_, support_height_);
+  for (int parts = 4; !result.converged && parts <= 64; parts *= 4) {
+    config_ = start_config;
+    constraint_forces_ = start_forces;
+    for (int k = 1; k <= parts; ++k) {
+      std::vector<StaticsTarget> partial = targets_;
+      for (StaticsTarget& t : partial) {
+        for (const StaticsTarget& p : previous) {
+          if (p.controller == t.controller) t.value = p.value + (t.value - p.value) * k / parts;
+        }
+      }
+      result = solver_.Solve(config_, partial, rope_active_, tugger_tension_, constraint_forces_,
+                             support_height_);
+      constraint_forces_ = result.constraint_forces;
+      if (!result.converged) break;
+    }
+  }
+  return result;
 }
 
 std::vector<StepResult> StaticPlan::Run(int last_step) {
   std::vector<StepResult> out;
   for (int i = 0; i <= last_step && i < static_cast<int>(model_.plan.size()); ++i) {
     const PlanStep& step = model_.plan[i];
+    const std::vector<StaticsTarget> previous_targets = targets_;
     ApplyStep(step);
     StepResult r;
     r.name = step.name;
     r.targets = targets_;
     // The first step starts from the scene as written: its moves take no time.
     const std::vector<double> before = i == 0 ? std::vector<double>{} : config_.actuator;
-    r.statics = solver_.Solve(config_, targets_, rope_active_, tugger_tension_, constraint_forces_);
+    r.statics = SolveTowards(previous_targets);
     constraint_forces_ = r.statics.constraint_forces;
     if (r.statics.converged) Finish(r, before, loads_, step.wait);
     loads_ = r.statics.actuator_load;
@@ -102,7 +137,8 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   StepResult r;
   r.name = last_name_;
   r.targets = targets;
-  r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_);
+  r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_,
+                            support_height_);
   constraint_forces_ = r.statics.constraint_forces;
   if (r.statics.converged) r.checks = checker_.Check(r.statics);
   return r;

@@ -39,6 +39,7 @@ class StaticPlan {
 
  private:
   void ApplyStep(const PlanStep& step);
+  StaticsResult SolveTowards(const std::vector<StaticsTarget>& previous);
   void Finish(StepResult& r, const std::vector<double>& values_before,
               const std::vector<double>& loads_before, double wait);
 
@@ -51,6 +52,7 @@ class StaticPlan {
   std::vector<bool> rope_active_;
   std::vector<double> tugger_tension_;
   std::vector<double> constraint_forces_;
+  std::vector<double> support_height_;  // per body, NaN: rests on nothing
   std::string last_name_;
 };
 

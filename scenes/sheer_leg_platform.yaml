@@ -4,6 +4,8 @@
 # hooks hang from the apex, two top hooks from the jib tip; each pair carries a spreader bar and
 # two slings to the topside's pad eyes. The luffing tackles are modelled as joint drives at the
 # heel pins (A-frame and jib luff controlled on their own), each hook height by its own winch.
+# The plan: rig with the topside standing on its jacket (its supports carry what the slings do
+# not), lift it off, hoist it clear, luff the A-frame back, hold.
 # Vessel frame: origin on the keel at midship, x to the bow, y to port, z up; deck at 6 m.
 liftplan: 1
 name: Sheer leg lifting a 900 t topside on four hooks
@@ -213,6 +215,14 @@ loads:
       pad_top_sb: [11.5 m, -7 m, 0 m]
       tug_ps: [-13 m, 10 m, -10 m]
       tug_sb: [-13 m, -10 m, -10 m]
+      leg_a1: [-10 m, 8 m, -10 m]              # where the topside stands on the jacket legs
+      leg_a2: [-10 m, -8 m, -10 m]
+      leg_b1: [10 m, 8 m, -10 m]
+      leg_b2: [10 m, -8 m, -10 m]
+    supports:                                 # the jacket top, 22.8 m above the keel datum
+      points: [leg_a1, leg_a2, leg_b1, leg_b2]
+      height: 22.8 m
+      stiffness: 2e9 N/m
 
 tuggers:
   tugger_ps:

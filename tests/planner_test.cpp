@@ -98,6 +98,46 @@ TEST(PlanChecks, TheHookHeightControllerReachesItsHeightAboveDeck) {
   }
 }
 
+TEST(PlanSteps, ALoadOnItsSupportsIsLiftedOffByItsHooks) {
+  const SceneModel m = Load(kScenes + "/sheer_leg_platform.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(1);
+  ASSERT_EQ(steps.size(), 2u);
+  const int topside = m.FindBody("topside");
+  for (int i = 0; i < 2; ++i) {
+    const StaticsResult& s = steps[i].statics;
+    // The topside and the lower half of each sling's own weight.
+    double weight = m.bodies[topside].mass * m.gravity;
+    for (const char* name : {"sling_main_ps", "sling_main_sb", "sling_top_ps", "sling_top_sb"}) {
+      const int r = m.FindRope(name);
+      weight += 0.5 * m.ropes[r].weight * s.ropes[r].length * m.gravity;
+    }
+    ASSERT_TRUE(s.converged) << steps[i].name;
+    // What the four slings and the two tuggers pull up, plus what the jacket carries, is the
+    // topside's weight.
+    double up = s.support_reaction[topside];
+    for (const char* name : {"sling_main_ps", "sling_main_sb", "sling_top_ps", "sling_top_sb",
+                             "tugger_ps", "tugger_sb"}) {
+      const int r = m.FindRope(name);
+      const Rope& rope = m.ropes[r];
+      const Pose& X = s.poses[topside];
+      const Eigen::Vector3d at = X.Apply(m.bodies[topside].vertices[rope.path[1].index].p_B);
+      const Eigen::Vector3d from =
+          rope.path[0].body == kVessel
+              ? m.vessel.vertices[rope.path[0].index].p_B
+              : s.poses[rope.path[0].body].Apply(
+                    m.bodies[rope.path[0].body].vertices[rope.path[0].index].p_B);
+      up += s.ropes[r].line_tension * (from - at).normalized().z();
+    }
+    EXPECT_NEAR(up, weight, 1e-6 * weight) << steps[i].name;
+  }
+  // Rigged: standing on the jacket with the slings taking part of the weight; lifted off: free.
+  const double weight = m.bodies[topside].mass * m.gravity;
+  EXPECT_GT(steps[0].statics.support_reaction[topside], 0.2 * weight);
+  EXPECT_LT(steps[0].statics.support_reaction[topside], 0.9 * weight);
+  EXPECT_EQ(steps[1].statics.support_reaction[topside], 0.0);
+}
+
 TEST(PlanSteps, AMoveTakesItsDistanceOverTheSpeedLimit) {
   const SceneModel m = Load(kData + "/plan_e4_hoist.yaml");
   StaticPlan plan(m);

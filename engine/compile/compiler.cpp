@@ -904,6 +904,9 @@ class Compiler {
     ReadSheaves(r.Get("sheaves"), r.What("sheaves"), b);
     if (const DocNode* n = r.Get("shape")) ReadShape(n, r.What("shape"), b.shape);
     if (const DocNode* n = r.Get("mesh")) ReadMesh(n, r.What("mesh"), b.mesh);
+    if (b.role == BodyRole::kLoad) {
+      if (const DocNode* n = r.Get("supports")) ReadSupports(n, r.What("supports"), b);
+    }
     if (b.role == BodyRole::kSpreaderBar || b.role == BodyRole::kShackle ||
         b.role == BodyRole::kHook) {
       if (const DocNode* n = r.Get("swl")) {
@@ -932,6 +935,43 @@ class Compiler {
     r.Get("joint");
     r.Get("couplings");
     r.Finish();
+  }
+
+  // supports: {points: [VERTEX, ...], height: 6 m, stiffness: 1e9 N/m}
+  void ReadSupports(const DocNode* n, const std::string& what, Body& b) {
+    MapReader r(*this, n, what);
+    if (!r.valid()) return;
+    const DocNode* points = r.Need("points", "a list of the vertices the load rests on");
+    b.supports.height = model_.vessel.deck_height;
+    if (const DocNode* h = r.Get("height")) {
+      ReadQuantity(h, Dimension::kLength, r.What("height"), b.supports.height);
+    }
+    if (const DocNode* k = r.Get("stiffness")) {
+      ReadPositive(k, Dimension::kStiffness, r.What("stiffness"), b.supports.stiffness);
+    }
+    r.Finish();
+    if (points == nullptr) return;
+    if (!points->IsSequence() || points->items.empty()) {
+      Error(points->loc, r.What("points") + ": expected a non-empty list of vertex names, found " +
+                             points->Describe());
+      return;
+    }
+    for (size_t i = 0; i < points->items.size(); ++i) {
+      std::string name;
+      if (!ReadString(&points->items[i], r.What("points"), name)) continue;
+      std::vector<std::string> candidates;
+      int found = -1;
+      for (size_t v = 0; v < b.vertices.size(); ++v) {
+        if (b.vertices[v].name == name) found = static_cast<int>(v);
+        candidates.push_back(b.vertices[v].name);
+      }
+      if (found < 0) {
+        Error(points->items[i].loc, r.What("points") + ": " + b.name + " has no vertex " +
+                                        Quote(name) + Suggest(name, candidates));
+        continue;
+      }
+      b.supports.vertices.push_back(found);
+    }
   }
 
   void ReadSheaves(const DocNode* n, const std::string& what, Body& b) {
@@ -1964,6 +2004,7 @@ class Compiler {
       if (const DocNode* a = r.Get("attach")) ReadStepRopes(a, r.What("attach"), step.attach);
       if (const DocNode* d = r.Get("detach")) ReadStepRopes(d, r.What("detach"), step.detach);
       if (const DocNode* t = r.Get("tuggers")) ReadStepTuggers(t, r.What("tuggers"), step);
+      if (const DocNode* t = r.Get("supports")) ReadStepSupports(t, r.What("supports"), step);
       if (const DocNode* w = r.Get("wait"))
         ReadNonNegative(w, Dimension::kTime, r.What("wait"), step.wait);
       r.Finish();
@@ -2029,6 +2070,35 @@ class Compiler {
       if (ResolveRope(&n->items[i], -1, what + "[" + std::to_string(i) + "]", rope)) {
         out.push_back(rope);
       }
+    }
+  }
+
+  // supports: {LOAD: 12 m | none}: the plane the load rests on from this step on.
+  void ReadStepSupports(const DocNode* n, const std::string& what, PlanStep& step) {
+    if (!n->IsMap()) {
+      Error(n->loc,
+            what + ": expected a mapping of load names to support heights, found " + n->Describe());
+      return;
+    }
+    for (const DocNode::Entry& e : n->entries) {
+      DocNode key_node;
+      key_node.kind = DocNode::Kind::kScalar;
+      key_node.scalar = e.key;
+      key_node.loc = e.key_loc;
+      PlanStep::SupportHeight s;
+      if (!ResolveBody(&key_node, -1, what, false, s.body)) continue;
+      if (model_.bodies[s.body].supports.vertices.empty()) {
+        Error(e.key_loc, what + ": " + Quote(e.key) +
+                             " has no supports; give the load "
+                             "'supports: {points: [...]}' first");
+        continue;
+      }
+      if (e.value.IsScalar() && e.value.scalar == "none") {
+        s.remove = true;
+      } else if (!ReadQuantity(&e.value, Dimension::kLength, what + "." + e.key, s.height)) {
+        continue;
+      }
+      step.supports.push_back(s);
     }
   }
 
@@ -2160,6 +2230,9 @@ class Compiler {
     for (const Actuator& a : model_.actuators) {
       if (a.kind == Actuator::Kind::kCylinder) unite(a.body, a.to_body);
     }
+    for (int i = 0; i < n; ++i) {
+      if (!model_.bodies[i].supports.vertices.empty()) unite(i, kVessel);
+    }
     std::map<int, std::vector<int>> unheld;  // by group root, bodies in file order
     for (int i = 0; i < n; ++i) {
       if (find(i) != find(n)) unheld[find(i)].push_back(i);
@@ -2179,8 +2252,8 @@ class Compiler {
       Error(model_.bodies[first].loc,
             body_decls_[first].context + ": under-determined: nothing holds " +
                 (members.size() == 1 ? "it" : "the bodies " + names) + " (free DOF " + free +
-                "); expected a coupling that fixes its translations, a rope, a sling or a "
-                "cylinder leading to the vessel");
+                "); expected a coupling that fixes its translations, a rope, a sling, a "
+                "cylinder or supports leading to the vessel");
     }
   }
 

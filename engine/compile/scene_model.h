@@ -77,8 +77,16 @@ struct Body {
   std::vector<Vertex> vertices;
   std::vector<Sheave> sheaves;
   Shape shape;
-  std::string mesh;             // path of a drawing mesh, resolved against the scene file; or empty
-  double swl = 0.0;             // N (weight), for shackles and spreader bars; 0: none given
+  std::string mesh;  // path of a drawing mesh, resolved against the scene file; or empty
+  double swl = 0.0;  // N (weight), for shackles and spreader bars; 0: none given
+  // Where a load rests when it is not lifted: vertices that bear on a horizontal plane (a deck,
+  // a barge, a jacket) from above, as stiff compression-only springs.
+  struct Supports {
+    std::vector<int> vertices;  // empty: the body rests on nothing
+    double height = 0.0;        // m, z of the plane in the vessel frame
+    double stiffness = 1e9;     // N/m, per vertex
+  };
+  Supports supports;
   Coupling primary;             // to the parent body
   std::vector<Coupling> extra;  // further couplings: kinematic constraints
   SourceLoc loc;
@@ -191,6 +199,12 @@ struct PlanStep {
   std::vector<int> attach;  // ropes (slings, grommets, tuggers) made active in this step
   std::vector<int> detach;
   std::vector<TuggerTension> tuggers;
+  struct SupportHeight {
+    int body = -1;
+    bool remove = false;  // `none`: nothing to rest on from this step on
+    double height = 0.0;  // m, the new support plane
+  };
+  std::vector<SupportHeight> supports;
   double wait = 0.0;  // s, extra time held at the end of the step
   SourceLoc loc;
 };

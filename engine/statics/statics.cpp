@@ -59,6 +59,7 @@ struct Evaluation {
   std::vector<Pose> poses;
   std::vector<AppliedForce> forces;
   std::vector<RopeState> ropes;
+  std::vector<double> support_reaction;  // per body, N
   VectorXd residual;
 };
 
@@ -76,8 +77,18 @@ Matrix3d ExpRotation(const Vector3d& w) {
 class Problem {
  public:
   Problem(const SceneModel& model, const Kinematics& kin, const std::vector<StaticsTarget>& targets,
-          const std::vector<bool>& rope_active, const std::vector<double>& tugger_tension)
-      : model_(model), kin_(kin), rope_active_(rope_active), tugger_tension_(tugger_tension) {
+          const std::vector<bool>& rope_active, const std::vector<double>& tugger_tension,
+          const std::vector<double>& support_height)
+      : model_(model),
+        kin_(kin),
+        rope_active_(rope_active),
+        tugger_tension_(tugger_tension),
+        support_height_(support_height) {
+    if (support_height_.empty()) {
+      for (const Body& b : model.bodies) {
+        support_height_.push_back(b.supports.vertices.empty() ? std::nan("") : b.supports.height);
+      }
+    }
     if (rope_active_.empty()) {
       rope_active_.resize(model.ropes.size());
       for (size_t r = 0; r < model.ropes.size(); ++r)
@@ -156,6 +167,20 @@ class Problem {
       unknowns_.push_back({Unknown::Kind::kLambda, -1, 0, -1, static_cast<int>(i)});
     }
     g_ = GravityInVessel(model);
+  }
+
+  // Where each support vertex sticks: where it stands at the warm start.
+  void AnchorSupports(const Configuration& start) {
+    Configuration c = start;
+    kin_.ApplyActuators(c);
+    std::vector<Pose> poses;
+    kin_.Poses(c, poses);
+    support_anchor_.assign(model_.bodies.size(), {});
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      for (int v : model_.bodies[b].supports.vertices) {
+        support_anchor_[b].push_back(poses[b].Apply(model_.bodies[b].vertices[v].p_B));
+      }
+    }
   }
 
   int size() const { return static_cast<int>(unknowns_.size()); }
@@ -321,6 +346,27 @@ class Problem {
         }
       }
     }
+    // Support planes push up on the vertices that press into them, and hold them where they
+    // stood when the solve began (they stick: no sliding on the plane).
+    out.support_reaction.assign(model_.bodies.size(), 0.0);
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      const Body::Supports& sup = model_.bodies[b].supports;
+      if (sup.vertices.empty() || !std::isfinite(support_height_[b])) continue;
+      for (size_t k = 0; k < sup.vertices.size(); ++k) {
+        const Vector3d p = poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
+        const double depth = support_height_[b] - p.z();
+        Vector3d push = Vector3d::Zero();
+        if (depth > 0.0) {
+          const Vector3d& at = support_anchor_[b][k];
+          push = sup.stiffness * Vector3d(at.x() - p.x(), at.y() - p.y(), depth);
+        } else if (linearize) {
+          push.z() = 1e-3 * sup.stiffness * depth;
+        }
+        if (push.isZero(0.0)) continue;
+        out.forces.push_back({static_cast<int>(b), p, push, Vector3d::Zero()});
+        if (depth > 0.0) out.support_reaction[b] += push.z();
+      }
+    }
     // Constraint forces.
     VectorXd c(row_count());
     for (int i = 0; i < row_count(); ++i) {
@@ -477,6 +523,8 @@ class Problem {
   const Kinematics& kin_;
   std::vector<bool> rope_active_;
   std::vector<double> tugger_tension_;
+  std::vector<double> support_height_;
+  std::vector<std::vector<Vector3d>> support_anchor_;  // per body and support vertex
   std::vector<Unknown> unknowns_;
   int coordinate_count_ = 0;
   std::vector<ConstraintRow> rows_;
@@ -495,8 +543,9 @@ StaticsSolver::StaticsSolver(const SceneModel& model) : model_(model), kin_(mode
 StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                                    const std::vector<bool>& rope_active,
                                    const std::vector<double>& tugger_tension,
-                                   const std::vector<double>& constraint_forces) const {
-  Problem problem(model_, kin_, targets, rope_active, tugger_tension);
+                                   const std::vector<double>& constraint_forces,
+                                   const std::vector<double>& support_height) const {
+  Problem problem(model_, kin_, targets, rope_active, tugger_tension, support_height);
   StaticsResult result;
   result.force_tolerance = 1e-8 * problem.weight();
   result.moment_tolerance = 1e-8 * problem.weight() * 1.0;
@@ -506,6 +555,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   state.config = config;
   problem.ApplyDirect(state.config);
   InitializeWinchPayouts(model_, kin_, state.config);
+  problem.AnchorSupports(state.config);
   state.lambda = VectorXd::Zero(problem.row_count());
   if (static_cast<int>(constraint_forces.size()) == problem.row_count()) {
     for (int i = 0; i < problem.row_count(); ++i) state.lambda[i] = constraint_forces[i];
@@ -631,6 +681,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   config = state.config;
   result.poses = eval.poses;
   result.ropes = eval.ropes;
+  result.support_reaction = eval.support_reaction;
   const size_t nb = model_.bodies.size();
   std::vector<Vector3d> f(nb, Vector3d::Zero()), m(nb, Vector3d::Zero()), o(nb);
   for (size_t b = 0; b < nb; ++b)

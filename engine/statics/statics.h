@@ -69,6 +69,7 @@ struct StaticsResult {
   // pushing positive).
   std::vector<double> actuator_load;
   std::vector<double> constraint_forces;  // multipliers of the constraint rows, for a warm start
+  std::vector<double> support_reaction;   // per body: N, what its support plane carries
 };
 
 class StaticsSolver {
@@ -80,10 +81,13 @@ class StaticsSolver {
   // active, tuggers at their scene tension). Throws std::invalid_argument for targets that this
   // solver cannot honour (a controller of several actuators, two controllers on one actuator).
   // `constraint_forces` (may be empty) is a previous result's, for a warm start.
+  // `support_height` is per body, the plane its supports rest on (NaN: none); empty: the
+  // scene's.
   StaticsResult Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                       const std::vector<bool>& rope_active = {},
                       const std::vector<double>& tugger_tension = {},
-                      const std::vector<double>& constraint_forces = {}) const;
+                      const std::vector<double>& constraint_forces = {},
+                      const std::vector<double>& support_height = {}) const;
 
   const Kinematics& kinematics() const { return kin_; }
 
