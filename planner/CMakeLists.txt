@@ -4,6 +4,7 @@ add_library(liftplan_planner STATIC
   cli.cpp
   expect.cpp
   results.cpp
+  simulate.cpp
   static_plan.cpp
   summary.cpp
 )

@@ -104,24 +104,27 @@ StaticsResult StaticPlan::SolveTowards(const std::vector<StaticsTarget>& previou
 std::vector<StepResult> StaticPlan::Run(int last_step) {
   std::vector<StepResult> out;
   for (int i = 0; i <= last_step && i < static_cast<int>(model_.plan.size()); ++i) {
-    const PlanStep& step = model_.plan[i];
-    const std::vector<StaticsTarget> previous_targets = targets_;
-    ApplyStep(step);
-    StepResult r;
-    r.name = step.name;
-    r.targets = targets_;
-    // The first step starts from the scene as written: its moves take no time.
-    const std::vector<double> before = i == 0 ? std::vector<double>{} : config_.actuator;
-    r.statics = SolveTowards(previous_targets);
-    constraint_forces_ = r.statics.constraint_forces;
-    if (r.statics.converged) Finish(r, before, loads_, step.wait);
-    loads_ = r.statics.actuator_load;
-    last_name_ = step.name;
-    const bool converged = r.statics.converged;
-    out.push_back(std::move(r));
-    if (!converged) break;
+    out.push_back(RunStep(i));
+    if (!out.back().statics.converged) break;
   }
   return out;
+}
+
+StepResult StaticPlan::RunStep(int index) {
+  const PlanStep& step = model_.plan.at(static_cast<size_t>(index));
+  const std::vector<StaticsTarget> previous_targets = targets_;
+  ApplyStep(step);
+  StepResult r;
+  r.name = step.name;
+  r.targets = targets_;
+  // The first step starts from the scene as written: its moves take no time.
+  const std::vector<double> before = index == 0 ? std::vector<double>{} : config_.actuator;
+  r.statics = SolveTowards(previous_targets);
+  constraint_forces_ = r.statics.constraint_forces;
+  if (r.statics.converged) Finish(r, before, loads_, step.wait);
+  loads_ = r.statics.actuator_load;
+  last_name_ = step.name;
+  return r;
 }
 
 StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {

@@ -33,6 +33,13 @@ class StaticPlan {
   // Throws std::invalid_argument when the plan asks what statics cannot do.
   std::vector<StepResult> Run(int last_step);
 
+  // Applies one more step, `index` into SceneModel::plan, on top of the state so far and solves
+  // it (Run(k) is RunStep(0), ..., RunStep(k)). Throws std::invalid_argument as Run() does.
+  StepResult RunStep(int index);
+
+  // The configuration of the last equilibrium found (the scene's initial one before any step).
+  const Configuration& configuration() const { return config_; }
+
   // After Run(): the equilibrium for one more reference value on top of the last step's
   // (a sweep point), warm-started from the previous call.
   StepResult SolveWith(const StaticsTarget& extra);

@@ -124,7 +124,8 @@ class PathRow : public btMultiBodyConstraint {
  public:
   enum class Kind { kRope, kLength };
   struct Point {
-    int which = 0;  // 0: body A, 1: body B
+    int which = 0;   // 0: body A, 1: body B
+    int multi = -1;  // index into SceneWorld::Impl::multis
     int link = -1;
     btVector3 p_W{0, 0, 0};
     btVector3 dir_W{0, 0, 0};
@@ -304,6 +305,13 @@ struct SceneWorld::Impl {
   Eigen::Vector3d alpha_V = Eigen::Vector3d::Zero();
   std::array<Spline, 6> motion;
   double settling_rate = 0;
+
+  // Base reactions (see scene_world.h): per crane, the loads on its parts from everything but
+  // the vessel, accumulated over the current step (force, moment about the base point), and
+  // the last step's result.
+  std::vector<int> multi_crane;  // per multibody: its crane, or -1
+  std::vector<Eigen::Vector3d> crane_force, crane_moment;
+  std::vector<Wrench> base_reactions;
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
@@ -739,7 +747,16 @@ struct SceneWorld::Impl {
       const Eigen::Vector3d com = ToEigen(mb.localPosToWorld(m.link, btVector3(0, 0, 0)));
       mb.addLinkForce(m.link, ToBt(f_V));
       mb.addLinkTorque(m.link, ToBt((p_V - com).cross(f_V)));
+      AccumulateOnCrane(m.multi, p_V, f_V);
     }
+  }
+  // A force at p_V (and a moment) on a link of a crane multibody, for its base reaction.
+  void AccumulateOnCrane(int multi, const Eigen::Vector3d& p_V, const Eigen::Vector3d& f_V,
+                         const Eigen::Vector3d& moment_V = Eigen::Vector3d::Zero()) {
+    const int c = multi_crane[static_cast<size_t>(multi)];
+    if (c < 0) return;
+    crane_force[c] += f_V;
+    crane_moment[c] += (p_V - model.cranes[c].base).cross(f_V) + moment_V;
   }
   void AddTorque(int b, const Eigen::Vector3d& t_V) {
     const BodyMap& m = bodies[b];
@@ -748,6 +765,7 @@ struct SceneWorld::Impl {
       if (multis[m.multi].floating) mb.addBaseTorque(ToBt(t_V));
     } else {
       mb.addLinkTorque(m.link, ToBt(t_V));
+      AccumulateOnCrane(m.multi, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), t_V);
     }
   }
 
@@ -790,6 +808,10 @@ struct SceneWorld::Impl {
     UpdateVessel(Time());
     world.setGravity(ToBt(gravity_V));
     for (Multi& m : multis) m.mb->clearForcesAndTorques();
+    for (size_t c = 0; c < crane_force.size(); ++c) {
+      crane_force[c].setZero();
+      crane_moment[c].setZero();
+    }
 
     // Actuators: ramp towards the target within the speed limit, to the value at t_n+1.
     for (size_t a = 0; a < actuators.size(); ++a) {
@@ -896,6 +918,8 @@ struct SceneWorld::Impl {
       }
     }
 
+    std::vector<CraneLink> links_before;
+    CraneLinks(links_before);
     world.stepSimulation(h, /*maxSubSteps=*/0, h);
     ++step_count;
 
@@ -910,7 +934,88 @@ struct SceneWorld::Impl {
       if (s.row) s.load = s.row->Force(h);
       if (s.rope >= 0) s.load = ropes[static_cast<size_t>(s.rope)].tension;
     }
+    UpdateBaseReactions(links_before);
     UpdatePaths();
+  }
+
+  // The state of every crane link (a crane part), V axes: COG r, velocity v, angular velocity
+  // w, inertia I about the COG.
+  struct CraneLink {
+    int crane = -1;
+    double mass = 0;
+    Eigen::Vector3d r, v, w;
+    Eigen::Matrix3d I;
+  };
+  void CraneLinks(std::vector<CraneLink>& out) const {
+    out.clear();
+    std::vector<btVector3> omega, vel;
+    for (size_t i = 0; i < multis.size(); ++i) {
+      if (multi_crane[i] < 0) continue;
+      const btMultiBody& mb = *multis[i].mb;
+      const int n = mb.getNumLinks();
+      omega.assign(static_cast<size_t>(n + 1), btVector3(0, 0, 0));
+      vel.assign(omega.size(), btVector3(0, 0, 0));
+      mb.compTreeLinkVelocities(omega.data(), vel.data());
+      for (int link = 0; link < n; ++link) {
+        CraneLink l;
+        l.crane = multi_crane[i];
+        l.mass = mb.getLinkMass(link);
+        const Eigen::Matrix3d R_VL =
+            ToEigen(mb.localFrameToWorld(link, btMatrix3x3::getIdentity()));
+        l.r = ToEigen(mb.localPosToWorld(link, btVector3(0, 0, 0)));
+        l.v = ToEigen(mb.localDirToWorld(link, vel[static_cast<size_t>(link + 1)]));
+        l.w = ToEigen(mb.localDirToWorld(link, omega[static_cast<size_t>(link + 1)]));
+        l.I = R_VL * ToEigen(mb.getLinkInertia(link)).asDiagonal() * R_VL.transpose();
+        out.push_back(l);
+      }
+    }
+  }
+
+  // Newton-Euler over each crane's links across the step just taken: what the vessel exerts on
+  // the crane is the rate of the crane's momentum less every other load on its links (gravity,
+  // rope and cylinder rows, the forces added to links). Joint drives between two parts are
+  // internal and drop out; a drive between the vessel and a part is part of the reaction.
+  void UpdateBaseReactions(const std::vector<CraneLink>& before) {
+    const double h = time_step;
+    std::vector<Eigen::Vector3d> f = crane_force, m = crane_moment;
+    const auto add_row = [&](PathRow& row) {
+      const double force = row.Force(h);
+      if (force == 0.0) return;
+      for (const PathRow::Point& p : row.points) {
+        const int c = multi_crane[static_cast<size_t>(p.multi)];
+        if (c < 0) continue;
+        const Eigen::Vector3d fp = force * ToEigen(p.dir_W);
+        f[c] += fp;
+        m[c] += (ToEigen(p.p_W) - model.cranes[c].base).cross(fp);
+      }
+    };
+    for (RopeState& s : ropes) {
+      if (s.row && s.active) add_row(*s.row);
+    }
+    for (ActuatorState& s : actuators) {
+      if (s.row) add_row(*s.row);
+    }
+    std::vector<CraneLink> after;
+    CraneLinks(after);
+    for (size_t c = 0; c < base_reactions.size(); ++c) {
+      base_reactions[c] = Wrench{};
+      base_reactions[c].point = model.cranes[c].base;
+    }
+    for (size_t i = 0; i < before.size() && i < after.size(); ++i) {
+      const CraneLink& a = before[i];
+      const CraneLink& b = after[i];
+      const Eigen::Vector3d r = a.r - model.cranes[a.crane].base;
+      const Eigen::Vector3d dp = a.mass * (b.v - a.v) / h;
+      const Eigen::Vector3d dl = a.I * (b.w - a.w) / h + b.w.cross(a.I * b.w);
+      const Eigen::Vector3d weight = a.mass * gravity_V;
+      Wrench& w = base_reactions[static_cast<size_t>(a.crane)];
+      w.force += dp - weight;
+      w.moment += r.cross(dp) + dl - r.cross(weight);
+    }
+    for (size_t c = 0; c < base_reactions.size(); ++c) {
+      base_reactions[c].force -= f[c];
+      base_reactions[c].moment -= m[c];
+    }
   }
 
   void AddRowPoint(PathRow& row, int body, const Eigen::Vector3d& p_V,
@@ -919,6 +1024,7 @@ struct SceneWorld::Impl {
     btMultiBody* mb = multis[bodies[body].multi].mb.get();
     PathRow::Point p;
     p.which = mb == row.getMultiBodyA() ? 0 : 1;
+    p.multi = bodies[body].multi;
     p.link = bodies[body].link;
     p.p_W = ToBt(p_V);
     p.dir_W = ToBt(dir_V);
@@ -981,6 +1087,16 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     }
     w.BuildFloating(b, X);
   }
+  w.multi_crane.assign(w.multis.size(), -1);
+  for (size_t b = 0; b < n; ++b) {
+    if (m.bodies[b].role == BodyRole::kCranePart && w.bodies[b].multi >= 0) {
+      w.multi_crane[static_cast<size_t>(w.bodies[b].multi)] = m.bodies[b].crane;
+    }
+  }
+  w.crane_force.assign(m.cranes.size(), Eigen::Vector3d::Zero());
+  w.crane_moment.assign(m.cranes.size(), Eigen::Vector3d::Zero());
+  w.base_reactions.assign(m.cranes.size(), Wrench{});
+  for (size_t c = 0; c < m.cranes.size(); ++c) w.base_reactions[c].point = m.cranes[c].base;
   for (size_t b = 0; b < n; ++b) {
     if (m.bodies[b].role == BodyRole::kCranePart) continue;
     w.BuildCoupling(static_cast<int>(b), m.bodies[b].primary);
@@ -1021,6 +1137,16 @@ void SceneWorld::SetActuatorTarget(int actuator, double value) {
 double SceneWorld::ActuatorValue(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
   return impl_->actuators[actuator].value;
+}
+
+double SceneWorld::ActuatorTarget(int actuator) const {
+  CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  return impl_->actuators[actuator].target;
+}
+
+Wrench SceneWorld::BaseReaction(int crane) const {
+  CheckIndex(crane, impl_->base_reactions.size(), "crane");
+  return impl_->base_reactions[crane];
 }
 
 double SceneWorld::ActuatorLoad(int actuator) const {

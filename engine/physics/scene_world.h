@@ -54,6 +54,17 @@
 // or at a zero of acceleration). Before the first and after the last sample the vessel holds the
 // end values. Crane joint loads therefore include the vessel's inertial loads.
 //
+// Base reactions: Newton-Euler over each crane's parts (its multibody's links) across every
+// step. What the vessel exerts on the crane (through the couplings of the parts whose parent is
+// the vessel, drives on those couplings included) is the rate of the links' momentum, less
+// their weight and every other load on them: the rope and cylinder rows (each row point's
+// direction x the row force, at the point), rope weights and the vessel's inertial loads. The
+// rates are the step's velocity changes over h (m (v+ - v) / h; I (w+ - w) / h + w+ x I w+, at
+// the start-of-step COG and inertia), so the read-out is exact at rest and O(h) in motion.
+// Winches and cylinders standing on the vessel act through their rope or cylinder, not the
+// base, as in statics. Not counted yet: a pinned or fixed coupling from a hook, load or rigging
+// body to a crane part (none in the shipped scenes).
+//
 // Integration: one Bullet step of time_step_sec per Step() (semi-implicit Euler, implicit rope
 // springs), no damping unless SetSettlingDamping asks for it. Determinism: the same model,
 // configuration and calls give bit-identical results on one build.
@@ -66,6 +77,7 @@
 
 #include "compile/scene_model.h"
 #include "model/kinematics.h"
+#include "statics/statics.h"  // Wrench
 
 namespace liftplan {
 
@@ -93,6 +105,8 @@ class SceneWorld {
   void SetActuatorTarget(int actuator, double value);
   // The ramped value the actuator holds now (the payout is the rope's unstretched length).
   double ActuatorValue(int actuator) const;
+  // The target it ramps to (after clamping to the range or stroke).
+  double ActuatorTarget(int actuator) const;
   // Over the last step: winch line tension (N), joint drive or slewing gear moment (N*m, about
   // the joint axis, the moment the drive applies to the child), cylinder force (N, + pushing).
   double ActuatorLoad(int actuator) const;
@@ -117,6 +131,11 @@ class SceneWorld {
   // Slings, grommets and tuggers attached or detached by a plan step; a tugger's tension.
   void SetRopeActive(int rope, bool active);
   void SetTuggerTension(int rope, double tension_newton);
+
+  // Per crane, by index into SceneModel::cranes, over the last step: the force (N) and moment
+  // (N*m) the vessel exerts on the crane, V axes, about Crane::base (the wrench's point); zero
+  // before the first step. See "Base reactions" above.
+  Wrench BaseReaction(int crane) const;
 
   // Viscous damping for settling into a static state: a force -m c v and a moment -I c w on every
   // floating body (relative to the vessel), c in 1/s; 0 (the default) turns it off.

@@ -1,0 +1,357 @@
+#include "simulate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli.h"
+#include "format.h"
+#include "physics/scene_world.h"
+
+namespace liftplan {
+namespace {
+
+bool IsFloating(const Body& b) { return b.role != BodyRole::kCranePart; }
+bool IsReported(const Body& b) { return b.role == BodyRole::kHook || b.role == BodyRole::kLoad; }
+
+void CsvHeader(const SceneModel& m, std::ostream& csv) {
+  csv << "time[s],step";
+  for (const Body& b : m.bodies) {
+    if (!IsReported(b)) continue;
+    for (const char* axis : {"x", "y", "z"}) csv << "," << b.name << "." << axis << "[m]";
+  }
+  for (const Rope& r : m.ropes) csv << "," << r.name << ".tension[N]";
+  for (const Crane& c : m.cranes) {
+    for (const char* f : {"fx", "fy", "fz"}) csv << "," << c.name << ".base." << f << "[N]";
+    for (const char* f : {"mx", "my", "mz"}) csv << "," << c.name << ".base." << f << "[N*m]";
+  }
+  csv << "\n";
+}
+
+void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& step,
+            std::ostream& csv) {
+  csv << FormatFixed(world.time_sec(), 6) << "," << step;
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (!IsReported(m.bodies[b])) continue;
+    const Eigen::Vector3d p = world.BodyPose(static_cast<int>(b)).p;
+    for (int i = 0; i < 3; ++i) csv << "," << FormatFixed(p[i], 6);
+  }
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    csv << "," << FormatFixed(world.RopeLineTension(static_cast<int>(r)), 3);
+  }
+  for (size_t c = 0; c < m.cranes.size(); ++c) {
+    const Wrench w = world.BaseReaction(static_cast<int>(c));
+    for (int i = 0; i < 3; ++i) csv << "," << FormatFixed(w.force[i], 3);
+    for (int i = 0; i < 3; ++i) csv << "," << FormatFixed(w.moment[i], 3);
+  }
+  csv << "\n";
+}
+
+// Steps the world and records what the step reports and the CSV wants.
+class Runner {
+ public:
+  Runner(const SceneModel& m, SceneWorld& world, int sample_every, std::ostream* csv)
+      : m_(m), world_(world), sample_every_(sample_every), csv_(csv) {}
+
+  void Begin(SimulatedStep& step) {
+    step_ = &step;
+    step.max_rope_tension.assign(m_.ropes.size(), 0.0);
+  }
+
+  void Advance() {
+    world_.Step();
+    for (size_t r = 0; r < m_.ropes.size(); ++r) {
+      double& mx = step_->max_rope_tension[r];
+      mx = std::max(mx, world_.RopeLineTension(static_cast<int>(r)));
+    }
+    if (csv_ && world_.step_count() % sample_every_ == 0) CsvRow(m_, world_, step_->name, *csv_);
+  }
+
+  // True when every floating body moves slower than `speed` (m/s, rad/s).
+  bool AtRest(double speed) const {
+    for (size_t b = 0; b < m_.bodies.size(); ++b) {
+      if (!IsFloating(m_.bodies[b])) continue;
+      const int bi = static_cast<int>(b);
+      if (!(world_.BodyVelocity(bi).norm() < speed)) return false;
+      if (!(world_.BodyAngularVelocity(bi).norm() < speed)) return false;
+    }
+    return true;
+  }
+
+  void Finish() {
+    SimulatedStep& s = *step_;
+    s.end_sec = world_.time_sec();
+    s.poses.clear();
+    for (size_t b = 0; b < m_.bodies.size(); ++b) {
+      s.poses.push_back(world_.BodyPose(static_cast<int>(b)));
+    }
+    s.rope_tension.clear();
+    for (size_t r = 0; r < m_.ropes.size(); ++r) {
+      s.rope_tension.push_back(world_.RopeLineTension(static_cast<int>(r)));
+    }
+    s.bases.clear();
+    for (size_t c = 0; c < m_.cranes.size(); ++c) {
+      s.bases.push_back(world_.BaseReaction(static_cast<int>(c)));
+    }
+    s.actuator_value.clear();
+    for (size_t a = 0; a < m_.actuators.size(); ++a) {
+      s.actuator_value.push_back(world_.ActuatorValue(static_cast<int>(a)));
+    }
+  }
+
+ private:
+  const SceneModel& m_;
+  SceneWorld& world_;
+  int64_t sample_every_;
+  std::ostream* csv_;
+  SimulatedStep* step_ = nullptr;
+};
+
+bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) {
+  if (std::isfinite(value) && (value > 0 || (zero_ok && value == 0))) return false;
+  err << "liftplan: error: simulate: " << name << ": expected " << (zero_ok ? ">= 0" : "> 0")
+      << ", got " << value << "\n";
+  return true;
+}
+
+void ReportStaticsFailure(const StepResult& step, std::ostream& err) {
+  err << "liftplan: error: simulate: step '" << step.name
+      << "': no statics equilibrium to drive to: " << step.statics.failure;
+  if (!step.statics.unsettled.empty()) {
+    err << "; not settled:";
+    for (const std::string& b : step.statics.unsettled) err << " " << b;
+  }
+  err << "\n";
+}
+
+}  // namespace
+
+int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
+                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
+  steps.clear();
+  if (model.plan.empty()) {
+    err << "liftplan: error: simulate: the scene has no plan steps to run\n";
+    return kExitBadInput;
+  }
+  if (BadOption("--dt", o.dt_sec, false, err) || BadOption("sample", o.sample_sec, false, err) ||
+      BadOption("settle damping", o.settle_damping_per_sec, true, err) ||
+      BadOption("settle speed", o.settle_speed, false, err) ||
+      BadOption("settle hold", o.settle_hold_sec, true, err) ||
+      BadOption("settle max", o.settle_max_sec, true, err) ||
+      BadOption("move max", o.move_max_sec, false, err)) {
+    return kExitBadInput;
+  }
+  const double h = o.dt_sec;
+  const int sample_every = static_cast<int>(std::max(1.0, std::round(o.sample_sec / h)));
+  const auto whole_steps = [h](double sec) { return static_cast<int64_t>(std::llround(sec / h)); };
+
+  StaticPlan plan(model);
+  std::unique_ptr<SceneWorld> world;
+  StepResult first;
+  try {
+    first = plan.RunStep(0);
+    if (!first.statics.converged) {
+      ReportStaticsFailure(first, err);
+      return kExitNotConverged;
+    }
+    world = std::make_unique<SceneWorld>(model, plan.configuration(), h);
+  } catch (const std::invalid_argument& e) {
+    err << "liftplan: error: simulate: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  // What the base reaction read-out leaves out (scene_world.h): say so rather than mislead.
+  for (const Body& b : model.bodies) {
+    if (b.role == BodyRole::kCranePart) continue;
+    std::vector<const Coupling*> couplings = {&b.primary};
+    for (const Coupling& k : b.extra) couplings.push_back(&k);
+    for (const Coupling* k : couplings) {
+      if (k->parent == kVessel || k->SuppressedCount() == 0) continue;
+      const Body& parent = model.bodies[k->parent];
+      if (parent.role != BodyRole::kCranePart) continue;
+      err << "liftplan: warning: simulate: the base reaction of crane '"
+          << model.cranes[parent.crane].name << "' leaves out the coupling of '" << b.name
+          << "' to '" << parent.name << "'\n";
+    }
+  }
+  if (csv) CsvHeader(model, *csv);
+  Runner runner(model, *world, sample_every, csv);
+
+  for (size_t i = 0; i < model.plan.size(); ++i) {
+    const PlanStep& plan_step = model.plan[i];
+    SimulatedStep s;
+    s.name = plan_step.name;
+    try {
+      s.statics = i == 0 ? first : plan.RunStep(static_cast<int>(i));
+    } catch (const std::invalid_argument& e) {
+      err << "liftplan: error: simulate: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    if (!s.statics.statics.converged) {
+      ReportStaticsFailure(s.statics, err);
+      return kExitNotConverged;
+    }
+    // The world clamps targets to the range or stroke, so a statics value outside it could not
+    // be reached: refuse rather than simulate a different lift.
+    for (size_t a = 0; a < model.actuators.size(); ++a) {
+      const Actuator& act = model.actuators[a];
+      const double v = s.statics.statics.actuator_value[a];
+      const double tolerance = 1e-9 * std::max(1.0, std::abs(act.max - act.min));
+      if ((act.min == 0.0 && act.max == 0.0) ||
+          (v >= act.min - tolerance && v <= act.max + tolerance)) {
+        continue;
+      }
+      const bool linear =
+          act.kind == Actuator::Kind::kWinch || act.kind == Actuator::Kind::kCylinder;
+      const auto show = [linear](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
+      err << "liftplan: error: simulate: step '" << s.name << "': actuator '" << act.name
+          << "': the step needs " << show(v) << ", outside its range [" << show(act.min) << ", "
+          << show(act.max) << "]\n";
+      return kExitCheckFailed;
+    }
+    SimulatedStep& step = s;
+    runner.Begin(step);
+    step.start_sec = world->time_sec();
+
+    // The step's rigging and tuggers, then every actuator's target.
+    for (int r : plan_step.attach) world->SetRopeActive(r, true);
+    for (int r : plan_step.detach) world->SetRopeActive(r, false);
+    for (const PlanStep::TuggerTension& t : plan_step.tuggers) {
+      world->SetTuggerTension(t.rope, t.tension);
+    }
+    const size_t na = model.actuators.size();
+    for (size_t a = 0; a < na; ++a) {
+      world->SetActuatorTarget(static_cast<int>(a), step.statics.statics.actuator_value[a]);
+    }
+
+    // 1. Move, undamped: count the steps each actuator is still on its way.
+    world->SetSettlingDamping(0.0);
+    std::vector<int64_t> moving(na, 0);
+    const int64_t move_limit = whole_steps(o.move_max_sec);
+    for (int64_t n = 0;; ++n) {
+      bool done = true;
+      for (size_t a = 0; a < na; ++a) {
+        const int ai = static_cast<int>(a);
+        if (world->ActuatorValue(ai) != world->ActuatorTarget(ai)) {
+          done = false;
+          ++moving[a];
+        }
+      }
+      if (done) break;
+      if (n >= move_limit) {
+        err << "liftplan: error: simulate: step '" << step.name << "': the actuators did not "
+            << "reach their targets within " << FormatFixed(o.move_max_sec, 0)
+            << " s (a speed limit of zero at this load?)\n";
+        return kExitNotConverged;
+      }
+      runner.Advance();
+    }
+    int64_t longest = 0;
+    for (size_t a = 0; a < na; ++a) {
+      if (moving[a] > longest) {
+        longest = moving[a];
+        step.governing = static_cast<int>(a);
+      }
+    }
+    step.move_sec = static_cast<double>(longest) * h;
+
+    // 2. Wait, undamped.
+    const int64_t wait_steps = whole_steps(plan_step.wait);
+    for (int64_t n = 0; n < wait_steps; ++n) runner.Advance();
+    step.wait_sec = static_cast<double>(wait_steps) * h;
+
+    // 3. Settle, damped.
+    world->SetSettlingDamping(o.settle_damping_per_sec);
+    const int64_t hold_steps = std::max<int64_t>(1, whole_steps(o.settle_hold_sec));
+    const int64_t settle_limit = whole_steps(o.settle_max_sec);
+    int64_t quiet = 0, n = 0;
+    while (quiet < hold_steps && n < settle_limit) {
+      runner.Advance();
+      ++n;
+      quiet = runner.AtRest(o.settle_speed) ? quiet + 1 : 0;
+    }
+    step.settled = quiet >= hold_steps;
+    step.settle_sec = static_cast<double>(n) * h;
+    world->SetSettlingDamping(0.0);
+    runner.Finish();
+    steps.push_back(std::move(s));
+  }
+  return kExitOk;
+}
+
+std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedStep& s) {
+  std::ostringstream o;
+  o << "step " << index + 1 << " '" << s.name << "': " << FormatFixed(s.start_sec, 3) << " .. "
+    << FormatFixed(s.end_sec, 3) << " s; move " << FormatFixed(s.move_sec, 3) << " s ("
+    << (s.governing >= 0 ? m.actuators[s.governing].name : "nothing moves") << ")";
+  if (s.wait_sec > 0) o << ", wait " << FormatFixed(s.wait_sec, 3) << " s";
+  o << ", settle " << FormatFixed(s.settle_sec, 3) << " s" << (s.settled ? "" : " (NOT SETTLED)");
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (m.bodies[b].role != BodyRole::kHook) continue;
+    const Eigen::Vector3d& p = s.poses[b].p;
+    o << "; " << m.bodies[b].name << " [" << FormatFixed(p.x(), 3) << ", " << FormatFixed(p.y(), 3)
+      << ", " << FormatFixed(p.z(), 3) << "] m";
+  }
+  int top = -1;
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    if (top < 0 || s.max_rope_tension[r] > s.max_rope_tension[top]) top = static_cast<int>(r);
+  }
+  if (top >= 0) {
+    o << "; max tension " << m.ropes[top].name << " " << FormatForce(s.max_rope_tension[top]);
+  }
+  return o.str();
+}
+
+int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                std::ostream& err) {
+  // The CSV goes to a temporary file beside its destination, renamed at the end.
+  const std::string temp = options.csv_path + ".tmp";
+  std::ofstream file;
+  if (!options.csv_path.empty()) {
+    file.open(temp, std::ios::out | std::ios::trunc | std::ios::binary);
+    if (!file) {
+      err << "liftplan: error: simulate: --csv " << options.csv_path
+          << ": cannot write a file there\n";
+      return kExitBadInput;
+    }
+  }
+  const auto discard = [&]() {
+    if (options.csv_path.empty()) return;
+    file.close();
+    std::remove(temp.c_str());
+  };
+
+  std::vector<SimulatedStep> steps;
+  const int code = SimulatePlan(model, options, steps, file.is_open() ? &file : nullptr, err);
+  if (code == kExitBadInput && steps.empty()) {
+    discard();
+    return code;
+  }
+  out << "scene " << model.file << (model.name.empty() ? "" : ": " + model.name) << "\n";
+  out << "simulate: time step " << FormatFixed(options.dt_sec * 1e3, 3) << " ms; settling "
+      << "with damping " << FormatFixed(options.settle_damping_per_sec, 3) << " 1/s until every "
+      << "hook, load and rigging body is slower than " << options.settle_speed << " m/s and "
+      << options.settle_speed << " rad/s for " << FormatFixed(options.settle_hold_sec, 3) << " s\n";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    out << SimulatedStepText(model, static_cast<int>(i), steps[i]) << "\n";
+  }
+  if (code != kExitOk) {
+    discard();
+    return code;
+  }
+  if (!options.csv_path.empty()) {
+    file.close();
+    if (!file || std::rename(temp.c_str(), options.csv_path.c_str()) != 0) {
+      std::remove(temp.c_str());
+      err << "liftplan: error: simulate: --csv " << options.csv_path
+          << ": cannot write a file there\n";
+      return kExitBadInput;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace liftplan

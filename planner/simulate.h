@@ -1,0 +1,91 @@
+// The time-domain plan runner (`liftplan simulate`): the plan's steps run one after the other in
+// a SceneWorld, each step's actuator targets taken from statics.
+//
+// Method.
+// - Start: the statics equilibrium of the first step (StaticPlan::RunStep(0)) is the SceneWorld's
+//   initial configuration, at rest.
+// - Per step: statics resolves the step's references (StaticPlan::RunStep: indirect controllers
+//   such as hook height or luff angle become actuator values). The step's attach, detach and
+//   tugger tensions go to the world, and every actuator gets its statics value as its target.
+//   1. Move: the world runs, each actuator ramping at its speed limit (load-dependent where the
+//      scene gives a table), until every actuator holds its target. Actuators ramp one by one
+//      and independently, so a reference such as a hook height is met at the end of the move,
+//      not on the way. The move's duration is set by its slowest actuator, the governing one:
+//      ceil(distance / (speed x dt)) steps for a constant speed limit.
+//   2. Wait: the step's `wait`, rounded to whole time steps.
+//   3. Settle: SceneWorld::SetSettlingDamping(settle_damping_per_sec) on the floating bodies
+//      (hooks, loads, rigging), until every one of them moves slower than settle_speed (m/s, and
+//      rad/s) for settle_hold_sec in a row, or settle_max_sec has passed (the step is then
+//      reported as not settled). The damping is off during the move and the wait.
+// - Results per step: start and end time, move duration and governing actuator, the final state
+//   (body poses, rope tensions, base reactions), and the largest tension of every rope over the
+//   step.
+//
+// Output.
+// - Text on `out`: one line per step: name, times, governing actuator, final hook positions,
+//   the largest rope tension in the step.
+// - CSV (csv_path): a row every sample_sec of simulated time (rounded to whole steps, at least
+//   one): time[s], step, NAME.x[m] NAME.y[m] NAME.z[m] per hook and load (body origin, vessel
+//   frame), NAME.tension[N] per rope (line tension, one part; 0 while inactive), and per crane
+//   CRANE.base.fx[N] .. fz[N], mx[N*m] .. mz[N*m] (what the vessel exerts on the crane, vessel
+//   axes, about the base point). Written to a temporary file beside it and renamed when the run
+//   succeeds; nothing is left at csv_path on an error.
+// Deterministic: the same scene and options give byte-identical text and CSV.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "model/kinematics.h"
+#include "static_plan.h"
+#include "statics/statics.h"
+
+namespace liftplan {
+
+struct SimulateOptions {
+  double dt_sec = 1e-3;                 // fixed time step, s
+  std::string csv_path;                 // empty: no CSV
+  double sample_sec = 0.1;              // CSV row interval, s
+  double settle_damping_per_sec = 1.0;  // settling damping rate, 1/s (0: settle undamped)
+  double settle_speed = 1e-3;           // m/s for COG speeds, rad/s for angular speeds
+  double settle_hold_sec = 1.0;         // s below settle_speed to count as settled
+  double settle_max_sec = 300.0;        // s, at most, per step
+  double move_max_sec = 24 * 3600.0;    // s: a move not done by then is an error (exit 3)
+};
+
+struct SimulatedStep {
+  std::string name;
+  StepResult statics;       // the statics solution the step drove to
+  double start_sec = 0.0;   // s
+  double move_sec = 0.0;    // s, until every actuator held its target
+  int governing = -1;       // the actuator that moved longest, or -1 when none moved
+  double wait_sec = 0.0;    // s, as run
+  double settle_sec = 0.0;  // s
+  bool settled = false;
+  double end_sec = 0.0;  // s
+  // The state at end_sec, SceneWorld read-outs.
+  std::vector<Pose> poses;               // per body
+  std::vector<double> rope_tension;      // per rope, N
+  std::vector<double> max_rope_tension;  // per rope, N, largest over the step
+  std::vector<Wrench> bases;             // per crane
+  std::vector<double> actuator_value;    // per actuator
+};
+
+// Runs the plan in time. Steps done so far go to `steps`, CSV rows to `csv` (may be null).
+// Returns an exit code of cli.h: 0; 1 when a step needs an actuator value outside the
+// actuator's range or stroke (the world would clamp it and run a different lift); 2 for bad
+// input (a model SceneWorld does not support yet, bad options); 3 when a step's statics does not
+// converge or a move does not end within move_max_sec. Errors go to err.
+int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
+                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err);
+
+// The command: SimulatePlan, the text on `out`, the CSV written atomically to csv_path.
+int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                std::ostream& err);
+
+// One step as its line of text (no newline at the end).
+std::string SimulatedStepText(const SceneModel& model, int index, const SimulatedStep& step);
+
+}  // namespace liftplan
