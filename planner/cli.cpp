@@ -9,6 +9,7 @@
 #include "expect.h"
 #include "json_writer.h"
 #include "results.h"
+#include "simulate.h"
 #include "static_plan.h"
 #include "summary.h"
 
@@ -25,8 +26,10 @@ constexpr const char* kUsage =
     "  solve SCENE     the static equilibrium at the end of every plan step\n"
     "  sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
     "                  the equilibrium of one step for each value of one controller\n"
+    "  simulate SCENE [--dt SEC] [--csv FILE]\n"
+    "                  the plan run in time, step by step, at the actuators' speed limits\n"
     "\n"
-    "Planned, refused until they work: simulate, report, gui.\n"
+    "Planned, refused until they work: report, gui.\n"
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -69,6 +72,28 @@ constexpr const char* kSolveUsage =
     "naming the step, the hook or load and the offset.\n"
     "Exit 3 when a step does not converge (its bodies named).\n";
 
+constexpr const char* kSimulateUsage =
+    "usage: liftplan simulate SCENE [--dt SEC] [--csv FILE] [--set PATH=VALUE]...\n"
+    "\n"
+    "Runs the plan in time. The world starts at rest in the statics equilibrium of the first\n"
+    "step. For each step, statics turns the step's references into actuator values; the step's\n"
+    "attachments and tugger tensions are applied, and every actuator ramps to its value at its\n"
+    "speed limit (load-dependent where the scene gives a table). The step's wait follows, then\n"
+    "a settling phase: viscous damping of 1 1/s on the hooks, loads and rigging (off during the\n"
+    "move and the wait) until all of them move slower than 1 mm/s and 1 mrad/s for 1 s. Prints\n"
+    "one line per step: start and end time, move duration and the actuator that governed it,\n"
+    "the final hook positions, the largest rope tension in the step.\n"
+    "\n"
+    "  --dt SEC    time step in s, default 0.001 (units allowed: --dt 0.01s)\n"
+    "  --csv FILE  a time series every 0.1 s: time[s], step, x/y/z [m] of every hook and load,\n"
+    "              the line tension [N] of every rope, and each crane's base reaction (force\n"
+    "              [N], moment [N*m] the vessel exerts on the crane, vessel axes, at the base\n"
+    "              point). Written whole or not at all.\n"
+    "\n"
+    "Exit 1 when a step needs an actuator value outside its range, 2 for a model the time\n"
+    "domain does not support yet or an unwritable CSV, 3 when a step's statics target cannot\n"
+    "be found.\n";
+
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
     "                            [--set PATH=VALUE]... [--json]\n"
@@ -89,13 +114,16 @@ struct Options {
   std::string step;
   std::string expect;
   std::string write_expect;
+  std::string dt;   // simulate
+  std::string csv;  // simulate
 };
 
-bool IsPlanned(const std::string& c) { return c == "simulate" || c == "report" || c == "gui"; }
+bool IsPlanned(const std::string& c) { return c == "report" || c == "gui"; }
 
 const char* UsageOf(const std::string& command) {
   if (command == "solve") return kSolveUsage;
   if (command == "sweep") return kSweepUsage;
+  if (command == "simulate") return kSimulateUsage;
   return kCheckUsage;
 }
 
@@ -114,13 +142,14 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     return -1;
   }
   o.command = args[0];
-  if (o.command != "check" && o.command != "solve" && o.command != "sweep") {
+  if (o.command != "check" && o.command != "solve" && o.command != "sweep" &&
+      o.command != "simulate") {
     if (IsPlanned(o.command)) {
       err << "liftplan: error: '" << o.command
-          << "' is not available in this build yet; available: check, solve, sweep\n";
+          << "' is not available in this build yet; available: check, solve, sweep, simulate\n";
     } else {
       err << "liftplan: error: unknown command '" << o.command
-          << "'; expected check, solve or sweep (see 'liftplan --help')\n";
+          << "'; expected check, solve, sweep or simulate (see 'liftplan --help')\n";
     }
     return kExitBadInput;
   }
@@ -160,6 +189,10 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       o.vary = value;
     } else if (o.command == "sweep" && is_option(a, "--step")) {
       if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
+    } else if (o.command == "simulate" && is_option(a, "--dt")) {
+      if (!value_of(i, a, "--dt", o.dt)) return kExitBadInput;
+    } else if (o.command == "simulate" && is_option(a, "--csv")) {
+      if (!value_of(i, a, "--csv", o.csv)) return kExitBadInput;
     } else if (o.command == "solve" && is_option(a, "--expect")) {
       if (!value_of(i, a, "--expect", o.expect)) return kExitBadInput;
     } else if (o.command == "solve" && is_option(a, "--write-expect")) {
@@ -395,6 +428,21 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
   return ReportFailedChecks(points, err) ? kExitCheckFailed : kExitOk;
 }
 
+int Simulate(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+  SimulateOptions options;
+  if (!o.dt.empty()) {
+    const QuantityResult q = ParseQuantity(o.dt, Dimension::kTime);
+    if (!q.ok || !(q.value > 0.0)) {
+      err << "liftplan: error: --dt " << o.dt << ": "
+          << (q.ok ? "expected a positive time step such as '0.01 s'" : q.error) << "\n";
+      return kExitBadInput;
+    }
+    options.dt_sec = q.value;
+  }
+  options.csv_path = o.csv;
+  return RunSimulate(model, options, out, err);
+}
+
 }  // namespace
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -406,6 +454,7 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   if (!model) return kExitBadInput;
   if (o.command == "solve") return Solve(*model, o, out, err);
   if (o.command == "sweep") return Sweep(*model, o, out, err);
+  if (o.command == "simulate") return Simulate(*model, o, out, err);
   out << (o.json ? CheckSummaryJson(*model) : CheckSummaryText(*model));
   return kExitOk;
 }

@@ -1046,6 +1046,11 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   if (!(std::isfinite(time_step_sec) && time_step_sec > 0)) {
     Refuse("time step must be > 0 s");
   }
+  for (const Body& b : model.bodies) {
+    if (!b.supports.vertices.empty()) {
+      Refuse("load '" + b.name + "' has supports, which the time domain does not model yet");
+    }
+  }
   impl_ = std::make_unique<Impl>(model, time_step_sec);
   Impl& w = *impl_;
   const SceneModel& m = w.model;
