@@ -1,6 +1,7 @@
 # planner: plans, checks and the command line. Sees the engine through its public headers only.
 add_library(liftplan_planner STATIC
   cli.cpp
+  report.cpp
   results.cpp
   static_plan.cpp
   summary.cpp

@@ -12,6 +12,7 @@ vessel:
   trim: 5 deg          # bow down
   deck_height: 0 m
   hull: {length: 90 m, beam: 20 m, depth: 8 m}
+  mesh: ../assets/e4_vessel_hull.obj
 
 cranes:
   crane:
@@ -19,6 +20,7 @@ cranes:
     bodies:
       column:                          # 10 m, 50 t, COG 5 m
         mass: 50 t
+        mesh: ../assets/e4_column.obj
         cog: [0 m, 0 m, 5 m]
         shape: {cylinder: {radius: 1.5 m, length: 10 m, axis: z}, center: [0 m, 0 m, 5 m]}
         vertices: {top: [0 m, 0 m, 10 m]}
@@ -27,6 +29,7 @@ cranes:
         at: top
         joint: {rz: slew_gear}
         mass: 150 t
+        mesh: ../assets/e4_house.obj
         cog: [0 m, 0 m, 10 m]
         shape: {box: [6 m, 6 m, 20 m], center: [0 m, 0 m, 10 m]}
         vertices:
@@ -38,6 +41,7 @@ cranes:
         rotation: [0 deg, -45 deg, 0 deg]
         joint: {ry: luff_drive}
         mass: 75 t
+        mesh: ../assets/e4_jib.obj
         cog: [10 m, 0 m, 0 m]
         shape: {box: [20 m, 1.5 m, 1.5 m], center: [10 m, 0 m, 0 m]}
         vertices: {tip: [20 m, 0 m, 0 m]}
@@ -49,6 +53,7 @@ cranes:
         offset: [14.39 m, 0 m, 4.14 m]
         mass: 5 t
         shape: {box: [1 m, 1 m, 1.5 m]}
+        mesh: ../assets/hook_block_1x1x1.5.obj
         vertices:
           top: [0 m, 0 m, 0 m]
           eye: [0 m, 0 m, 0 m]

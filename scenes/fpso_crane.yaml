@@ -22,6 +22,7 @@ vessel:
   name: norne_fpso
   deck_height: 12 m
   hull: {length: 260 m, beam: 41 m, depth: 26 m, center: [-60 m, 0 m, -1 m]}
+  mesh: ../assets/fpso_hull.obj
 
 cranes:
   crane:
@@ -49,6 +50,7 @@ cranes:
         rotation: [0 deg, -25 deg, 0 deg]   # ry is negative with the tip up: 25 deg luff
         joint: {ry: free}                   # held by the luffing cylinder
         mass: 44.2 t
+        mesh: ../assets/fpso_boom.obj
         cog: [20 m, 0 m, 0 m]
         shape: {box: [45.382 m, 2.5 m, 2.5 m], center: [22.691 m, 0 m, 0 m]}
         vertices:
@@ -61,6 +63,7 @@ cranes:
         parent: vessel
         offset: [44.53 m, 0 m, -0.27 m]
         mass: 1 t
+        mesh: ../assets/hook_block_0.6x0.6x0.6.obj
         shape: {box: [0.6 m, 0.6 m, 0.6 m]}
         vertices:
           top: [0 m, 0 m, 0.3 m]

@@ -17,6 +17,7 @@ vessel:
   name: ocv
   deck_height: 10 m
   hull: {length: 130 m, beam: 25 m, depth: 12 m, center: [0 m, 0 m, 4 m]}
+  mesh: ../assets/ocv_hull.obj
 
 cranes:
   crane:
@@ -43,6 +44,7 @@ cranes:
         rotation: [0 deg, -40 deg, 0 deg]   # 40 deg luff (ry negative with the tip up)
         joint: {ry: main_luff}
         mass: 70 t
+        mesh: ../assets/knuckle_main_boom.obj
         cog: [10 m, 0 m, 0 m]
         shape: {box: [22 m, 2.5 m, 2 m], center: [11 m, 0 m, 0 m]}
         vertices: {knuckle: [22 m, 0 m, 0 m]}
@@ -54,6 +56,7 @@ cranes:
         rotation: [0 deg, 50 deg, 0 deg]    # 50 deg below the main boom: 10 deg below horizontal
         joint: {ry: jib_fold}
         mass: 35 t
+        mesh: ../assets/knuckle_jib.obj
         cog: [8 m, 0 m, 0 m]
         shape: {box: [17 m, 2 m, 1.6 m], center: [8.5 m, 0 m, 0 m]}
         vertices: {tip: [16 m, 0 m, 0 m]}
@@ -65,6 +68,7 @@ cranes:
         parent: vessel
         offset: [35.4 m, 0 m, 15 m]
         mass: 6 t
+        mesh: ../assets/hook_block_1x1x1.2.obj
         shape: {box: [1 m, 1 m, 1.2 m]}
         vertices:
           top: [0 m, 0 m, 0.6 m]

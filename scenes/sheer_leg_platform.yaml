@@ -14,6 +14,7 @@ vessel:
   trim: 0 deg
   deck_height: 6 m
   hull: {length: 70 m, beam: 32 m, depth: 6 m, center: [0 m, 0 m, 3 m]}
+  mesh: ../assets/sheer_leg_pontoon.obj
   vertices:
     heel_pin: [35 m, 0 m, 6 m]              # A-frame heel, on the bow edge of the deck
     winch_main_ps: [-20 m, 6 m, 7 m]
@@ -33,6 +34,7 @@ cranes:
         rotation: [0 deg, -72 deg, 0 deg]     # 72 deg luff: x along the legs
         joint: {ry: aframe_luff}
         mass: 1100 t
+        mesh: ../assets/sheer_leg_aframe.obj
         cog: [26 m, 0 m, 0 m]
         shape: {box: [55 m, 24 m, 3 m], center: [27.5 m, 0 m, 0 m]}
         vertices:
@@ -46,6 +48,7 @@ cranes:
         rotation: [0 deg, 32 deg, 0 deg]      # 40 deg from the horizontal
         joint: {ry: jib_luff}
         mass: 250 t
+        mesh: ../assets/sheer_leg_fly_jib.obj
         cog: [14 m, 0 m, 0 m]
         shape: {box: [30 m, 12 m, 2 m], center: [15 m, 0 m, 0 m]}
         vertices:
@@ -58,6 +61,7 @@ cranes:
         parent: vessel
         offset: [52.0 m, 6 m, 46.3 m]
         mass: 40 t
+        mesh: ../assets/hook_block_3x2x3.obj
         shape: {box: [3 m, 2 m, 3 m]}
         vertices: {block: [0 m, 0 m, 1.5 m], eye: [0 m, 0 m, -1.5 m]}
       main_sb:
@@ -67,6 +71,7 @@ cranes:
         parent: vessel
         offset: [75.0 m, 5 m, 47.6 m]
         mass: 20 t
+        mesh: ../assets/hook_block_2x1.5x3.obj
         shape: {box: [2 m, 1.5 m, 3 m]}
         vertices: {block: [0 m, 0 m, 1.5 m], eye: [0 m, 0 m, -1.5 m]}
       top_sb:
@@ -202,6 +207,7 @@ loads:
     parent: vessel
     offset: [63.5 m, 0 m, 32.8 m]             # top centre, initial guess
     mass: 900 t
+    mesh: ../assets/topside_26x20x10.obj
     cog: [-3.5 m, 0 m, -5 m]
     shape: {box: [26 m, 20 m, 10 m], center: [0 m, 0 m, -5 m]}
     vertices:

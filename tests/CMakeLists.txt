@@ -12,6 +12,8 @@ add_executable(liftplan_tests
   scene_world_test.cpp
   scenes_test.cpp
   units_test.cpp
+  render_test.cpp
+  report_test.cpp
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main
                       liftplan_options)

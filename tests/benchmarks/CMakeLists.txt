@@ -14,3 +14,9 @@ add_executable(statics_benchmark statics_benchmark.cpp)
 target_link_libraries(statics_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
 target_compile_definitions(statics_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Rendering and reports (render/, planner/report.cpp).
+add_executable(render_benchmark render_benchmark.cpp)
+target_link_libraries(render_benchmark PRIVATE liftplan_planner benchmark::benchmark
+                      liftplan_options)
+target_compile_definitions(render_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

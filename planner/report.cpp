@@ -1,0 +1,497 @@
+#include "report.h"
+
+#include <stdlib.h>  // mkdtemp (POSIX)
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli.h"
+#include "format.h"
+#include "json_writer.h"
+#include "png.h"
+#include "renderer.h"
+#include "results.h"
+#include "svg_chart.h"
+
+namespace liftplan {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kImageWidth = 1280;
+constexpr int kImageHeight = 720;
+constexpr double kPi = 3.14159265358979323846;
+
+bool IsAngle(const SceneModel& m, int controller) {
+  const Controller& c = m.controllers[controller];
+  if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kLuffAngle ||
+      c.kind == Controller::Kind::kSpreaderYaw) {
+    return true;
+  }
+  if (c.kind == Controller::Kind::kActuator && !c.actuators.empty()) {
+    const Actuator::Kind k = m.actuators[c.actuators[0]].kind;
+    return k == Actuator::Kind::kSlewingGear || k == Actuator::Kind::kJointDrive;
+  }
+  return false;
+}
+
+std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
+
+std::string ImageName(size_t index, const std::string& step) {
+  char prefix[32];
+  std::snprintf(prefix, sizeof prefix, "step_%02zu_", index + 1);
+  std::string name = prefix;
+  for (char c : step) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    name += ok ? c : '_';
+  }
+  return name + ".png";
+}
+
+// The resultant pull of the active ropes on a body, N.
+double RopePull(const SceneModel& m, const RenderState& state, const StaticsResult& s, int body) {
+  Eigen::Vector3d pull = Eigen::Vector3d::Zero();
+  for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
+    if (!state.ropes[r].active) continue;
+    for (const RopeSpan& span : state.ropes[r].spans) {
+      const Eigen::Vector3d d = span.p_b - span.p_a;
+      if (d.norm() < 1e-9) continue;
+      const double f = s.ropes[r].line_tension * span.multiplicity;
+      if (span.body_a == body) pull += f * d.normalized();
+      if (span.body_b == body) pull -= f * d.normalized();
+    }
+  }
+  return pull.norm();
+}
+
+bool WriteText(const fs::path& path, const std::string& text, std::string& error) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) {
+    error = "cannot write '" + path.string() + "'";
+    return false;
+  }
+  return true;
+}
+
+// A temporary folder next to `target`, removed again unless released.
+class TempDir {
+ public:
+  bool Create(const fs::path& parent, const std::string& stem, std::string& error) {
+    std::string tmpl = (parent / ("." + stem + ".tmp-XXXXXX")).string();
+    std::vector<char> buffer(tmpl.begin(), tmpl.end());
+    buffer.push_back('\0');
+    if (mkdtemp(buffer.data()) == nullptr) {
+      error = "cannot create a folder in '" + parent.string() + "': " + std::strerror(errno);
+      return false;
+    }
+    path_ = buffer.data();
+    return true;
+  }
+  ~TempDir() {
+    if (!path_.empty()) {
+      std::error_code ec;
+      fs::remove_all(path_, ec);
+    }
+  }
+  const fs::path& path() const { return path_; }
+  void Release() { path_.clear(); }
+
+ private:
+  fs::path path_;
+};
+
+// Moves `from` into place as `to`, replacing a folder that is there. On failure `to` is as it
+// was.
+bool CommitFolder(const fs::path& from, const fs::path& to, std::string& error) {
+  std::error_code ec;
+  if (!fs::exists(to, ec)) {
+    fs::rename(from, to, ec);
+    if (ec) {
+      error = "cannot rename '" + from.string() + "' to '" + to.string() + "': " + ec.message();
+      return false;
+    }
+    return true;
+  }
+  TempDir old;
+  if (!old.Create(to.parent_path(), to.filename().string() + ".old", error)) return false;
+  const fs::path backup = old.path();
+  fs::remove(backup, ec);  // rename needs the name free
+  fs::rename(to, backup, ec);
+  if (ec) {
+    old.Release();
+    error = "cannot move the old '" + to.string() + "' aside: " + ec.message();
+    return false;
+  }
+  fs::rename(from, to, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::rename(backup, to, ec2);
+    old.Release();
+    error = "cannot rename '" + from.string() + "' to '" + to.string() + "': " + ec.message();
+    return false;
+  }
+  return true;  // `old` removes the previous report
+}
+
+// --- HTML ------------------------------------------------------------------------------------
+
+constexpr const char* kCss = R"(
+body { font-family: "DejaVu Sans", Verdana, Arial, sans-serif; margin: 24px auto; max-width: 1320px;
+       color: #1b1e23; background: #fafafa; line-height: 1.4; }
+h1 { font-size: 24px; border-bottom: 4px solid #f2b51a; padding-bottom: 6px; }
+h2 { font-size: 19px; margin-top: 36px; border-bottom: 1px solid #ccc; }
+h3 { font-size: 16px; margin-top: 28px; }
+table { border-collapse: collapse; margin: 8px 0 16px 0; font-size: 13px; background: #fff; }
+th, td { border: 1px solid #cfd3d8; padding: 4px 8px; text-align: left; vertical-align: top; }
+th { background: #eef0f3; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+.ok { color: #0a6b2d; font-weight: bold; }
+.fail { color: #b3120e; font-weight: bold; }
+.warn { color: #8a5a00; }
+.pending { color: #6b7280; font-style: italic; }
+.meta { color: #555; font-size: 13px; }
+img.snapshot { width: 100%; max-width: 1280px; height: auto; border: 1px solid #bbb; }
+.charts svg { margin: 0 16px 16px 0; border: 1px solid #ddd; vertical-align: top; }
+)";
+
+std::string Td(const std::string& s, bool num = false) {
+  return std::string(num ? "<td class=\"num\">" : "<td>") + s + "</td>";
+}
+
+std::string Th(const std::string& s) { return "<th>" + s + "</th>"; }
+
+std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
+                       const std::vector<RenderState>& states,
+                       const std::vector<std::string>& images) {
+  std::ostringstream o;
+  const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
+    << "</style>\n</head>\n<body>\n";
+  o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
+  o << "<p class=\"meta\">Scene file: " << EscapeXml(m.file)
+    << "<br>Vessel: " << EscapeXml(m.vessel.name) << ", heel " << FormatAngle(m.vessel.heel)
+    << ", trim " << FormatAngle(m.vessel.trim)
+    << "<br>Statics of every plan step (liftplan 0.1.0). Positions "
+    << "in the vessel frame (x bow, y port, z up); base reactions are what the vessel exerts on "
+    << "the crane, about the crane base point, in vessel axes.</p>\n";
+
+  // Summary.
+  o << "<h2>Summary</h2>\n<table>\n<tr>" << Th("Step") << Th("Name") << Th("Equilibrium")
+    << Th("Hook loads") << Th("Highest rope utilisation (tension / MBL)") << Th("Warnings")
+    << Th("Limit checks") << "</tr>\n";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const StaticsResult& s = steps[i].statics;
+    o << "<tr>" << Td(std::to_string(i + 1)) << "<td><a href=\"#step-" << i + 1 << "\">"
+      << EscapeXml(steps[i].name) << "</a></td>";
+    if (s.converged) {
+      char residual[64];
+      std::snprintf(residual, sizeof residual, "%.1e N", s.force_residual);
+      o << "<td><span class=\"ok\">converged</span> in " << s.iterations << " iterations, residual "
+        << residual << "</td>";
+    } else {
+      o << "<td><span class=\"fail\">not converged</span>: " << EscapeXml(s.failure) << "</td>";
+    }
+    std::string hooks;
+    for (size_t b = 0; b < m.bodies.size(); ++b) {
+      if (m.bodies[b].role != BodyRole::kHook) continue;
+      hooks += (hooks.empty() ? "" : "<br>") + EscapeXml(m.bodies[b].name) + " " +
+               FormatMass(RopePull(m, states[i], s, static_cast<int>(b)) / m.gravity);
+    }
+    o << Td(hooks.empty() ? "-" : hooks);
+    double worst = -1.0;
+    std::string worst_name;
+    for (size_t r = 0; r < m.ropes.size(); ++r) {
+      if (!s.ropes[r].active || m.ropes[r].mbl <= 0.0 || m.ropes[r].kind == Rope::Kind::kTugger)
+        continue;
+      const double u = s.ropes[r].line_tension / m.ropes[r].mbl;
+      if (u > worst) {
+        worst = u;
+        worst_name = m.ropes[r].name;
+      }
+    }
+    o << Td(worst < 0.0 ? "-" : Fixed(100.0 * worst, 1) + " % (" + EscapeXml(worst_name) + ")");
+    const std::vector<std::string> warnings = StepWarnings(m, steps[i]);
+    std::string w;
+    for (const std::string& text : warnings) {
+      w += (w.empty() ? "" : "<br>") + std::string("<span class=\"warn\">") + EscapeXml(text) +
+           "</span>";
+    }
+    o << Td(w.empty() ? "none" : w);
+    o << "<td class=\"pending\">not evaluated: limit checks are not built yet</td></tr>\n";
+  }
+  o << "</table>\n";
+  o << "<p class=\"meta\">Hook load: the resultant pull of the ropes on the hook (hook block, "
+    << "rigging and load). Rope utilisation: line tension in one part over its minimum breaking "
+    << "load, without a safety factor; it is a figure, not a check. The limit checks (load "
+    << "charts, rope safety factors, clearances, actuator limits) will fill the last column.</p>\n";
+
+  // Plots.
+  o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
+    << StepTensionChart(m, steps) << StepReactionCharts(m, steps) << "</div>\n";
+
+  // Steps.
+  o << "<h2>Steps</h2>\n";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const StaticsResult& s = steps[i].statics;
+    o << "<h3 id=\"step-" << i + 1 << "\">Step " << i + 1 << ": " << EscapeXml(steps[i].name)
+      << "</h3>\n";
+    o << "<img class=\"snapshot\" src=\"" << images[i] << "\" width=\"" << kImageWidth
+      << "\" height=\"" << kImageHeight << "\" alt=\"step " << i + 1 << ": "
+      << EscapeXml(steps[i].name) << "\">\n";
+    o << "<table>\n<tr>" << Th("Hook / load") << Th("x [m]") << Th("y [m]") << Th("z [m]")
+      << "</tr>\n";
+    for (size_t b = 0; b < m.bodies.size(); ++b) {
+      const BodyRole role = m.bodies[b].role;
+      if (role != BodyRole::kHook && role != BodyRole::kLoad) continue;
+      const Eigen::Vector3d& p = s.poses[b].p;
+      o << "<tr>" << Td(EscapeXml(m.bodies[b].name)) << Td(Fixed(p.x(), 3), true)
+        << Td(Fixed(p.y(), 3), true) << Td(Fixed(p.z(), 3), true) << "</tr>\n";
+    }
+    o << "</table>\n<table>\n<tr>" << Th("Rope") << Th("Tension per part") << Th("Parts")
+      << Th("Tension / MBL") << Th("Length [m]") << Th("State") << "</tr>\n";
+    for (size_t r = 0; r < m.ropes.size(); ++r) {
+      const RopeState& rs = s.ropes[r];
+      const Rope& rope = m.ropes[r];
+      o << "<tr>" << Td(EscapeXml(rope.name));
+      if (!rs.active) {
+        o << "<td colspan=\"5\" class=\"pending\">not attached</td></tr>\n";
+        continue;
+      }
+      o << Td(FormatForce(rs.line_tension), true) << Td(std::to_string(rope.parts), true)
+        << Td(rope.mbl > 0.0 ? Fixed(100.0 * rs.line_tension / rope.mbl, 1) + " %" : "-", true)
+        << Td(Fixed(rs.length, 3), true)
+        << Td(rs.slack ? "<span class=\"warn\">slack</span>" : "taut") << "</tr>\n";
+    }
+    o << "</table>\n<table>\n<tr>" << Th("Base reaction") << Th("Fx [kN]") << Th("Fy [kN]")
+      << Th("Fz [kN]") << Th("Mx [kN*m]") << Th("My [kN*m]") << Th("Mz [kN*m]") << "</tr>\n";
+    for (size_t k = 0; k < m.cranes.size(); ++k) {
+      const Wrench& w = s.bases[k];
+      o << "<tr>" << Td(EscapeXml(m.cranes[k].name) + ".base");
+      for (int a = 0; a < 3; ++a) o << Td(Fixed(w.force[a] / 1e3, 1), true);
+      for (int a = 0; a < 3; ++a) o << Td(Fixed(w.moment[a] / 1e3, 1), true);
+      o << "</tr>\n";
+    }
+    o << "</table>\n";
+  }
+  o << "<h2>Files</h2>\n<p><a href=\"results.json\">results.json</a>: every step as "
+    << "<code>liftplan solve --json</code> prints it. <a href=\"results.csv\">results.csv</a>: "
+    << "one row per step with hook positions, rope tensions and base reactions.</p>\n";
+  o << "</body>\n</html>\n";
+  return o.str();
+}
+
+void ReactionSeries(const SceneModel& m, const std::vector<StepResult>& steps, bool moment,
+                    std::vector<ChartSeries>& out) {
+  const char* axes[] = {"x", "y", "z"};
+  for (size_t k = 0; k < m.cranes.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      ChartSeries s;
+      s.name = m.cranes[k].name + (moment ? " M" : " F") + axes[a];
+      s.dashed = k % 2 == 1;
+      for (const StepResult& step : steps) {
+        const Wrench& w = step.statics.bases[k];
+        s.y.push_back(step.statics.converged ? (moment ? w.moment[a] : w.force[a]) / 1e3 : NAN);
+      }
+      out.push_back(s);
+    }
+  }
+}
+
+}  // namespace
+
+std::string StepsCsv(const SceneModel& m, const std::vector<StepResult>& steps) {
+  std::ostringstream o;
+  o << "step,name,converged,iterations";
+  const char* axes[] = {"x", "y", "z"};
+  for (const Body& b : m.bodies) {
+    if (b.role != BodyRole::kHook) continue;
+    for (const char* a : axes) o << "," << b.name << "." << a << " [m]";
+  }
+  for (const Rope& r : m.ropes) o << "," << r.name << ".tension [N]";
+  for (const Crane& c : m.cranes) {
+    for (const char* a : axes) o << "," << c.name << ".base.F" << a << " [N]";
+    for (const char* a : axes) o << "," << c.name << ".base.M" << a << " [N*m]";
+  }
+  o << "\n";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const StaticsResult& s = steps[i].statics;
+    o << i + 1 << "," << steps[i].name << "," << (s.converged ? "true" : "false") << ","
+      << s.iterations;
+    for (size_t b = 0; b < m.bodies.size(); ++b) {
+      if (m.bodies[b].role != BodyRole::kHook) continue;
+      for (int a = 0; a < 3; ++a) o << "," << ShortestDouble(s.poses[b].p[a]);
+    }
+    for (size_t r = 0; r < m.ropes.size(); ++r) {
+      o << "," << (s.ropes[r].active ? ShortestDouble(s.ropes[r].line_tension) : "");
+    }
+    for (size_t k = 0; k < m.cranes.size(); ++k) {
+      for (int a = 0; a < 3; ++a) o << "," << ShortestDouble(s.bases[k].force[a]);
+      for (int a = 0; a < 3; ++a) o << "," << ShortestDouble(s.bases[k].moment[a]);
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string StepTensionChart(const SceneModel& m, const std::vector<StepResult>& steps) {
+  LineChart c;
+  c.title = "Rope tensions over the steps (one part of line)";
+  c.x_label = "plan step";
+  c.y_label = "line tension [kN]";
+  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    ChartSeries s;
+    s.name = m.ropes[r].name;
+    s.dashed = m.ropes[r].kind != Rope::Kind::kRope;
+    bool any = false;
+    for (const StepResult& step : steps) {
+      const RopeState& rs = step.statics.ropes[r];
+      const bool shown = rs.active && step.statics.converged;
+      s.y.push_back(shown ? rs.line_tension / 1e3 : NAN);
+      any = any || shown;
+    }
+    if (any) c.series.push_back(s);
+  }
+  c.width = 640;
+  c.height = 340;
+  return SvgLineChart(c);
+}
+
+std::string StepReactionCharts(const SceneModel& m, const std::vector<StepResult>& steps) {
+  std::string out;
+  for (bool moment : {false, true}) {
+    LineChart c;
+    c.title =
+        moment ? "Base reaction moments over the steps" : "Base reaction forces over the steps";
+    c.x_label = "plan step";
+    c.y_label = moment ? "moment [kN*m]" : "force [kN]";
+    for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+    ReactionSeries(m, steps, moment, c.series);
+    out += SvgLineChart(c);
+  }
+  return out;
+}
+
+std::string SweepReactionCharts(const SceneModel& m, int controller,
+                                const std::vector<double>& values,
+                                const std::vector<StepResult>& points) {
+  const bool angle = controller >= 0 && IsAngle(m, controller);
+  const std::string name = controller >= 0 ? m.controllers[controller].name : "value";
+  std::string out;
+  for (bool moment : {false, true}) {
+    LineChart c;
+    c.title =
+        std::string(moment ? "Base reaction moments" : "Base reaction forces") + " against " + name;
+    c.x_label = name + (angle ? " [deg]" : " [m]");
+    c.x_degrees = angle;
+    c.y_label = moment ? "moment [kN*m]" : "force [kN]";
+    const size_t n = std::min(values.size(), points.size());
+    for (size_t i = 0; i < n; ++i) c.x.push_back(angle ? values[i] * 180.0 / kPi : values[i]);
+    std::vector<StepResult> used(points.begin(), points.begin() + n);
+    ReactionSeries(m, used, moment, c.series);
+    c.width = 720;
+    c.height = 360;
+    out += SvgLineChart(c);
+  }
+  return out;
+}
+
+int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
+                std::ostream& err) {
+  const auto fail = [&](const std::string& why, int code) {
+    err << "liftplan: error: report: " << why << "; nothing was written\n";
+    return code;
+  };
+  if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
+  fs::path out = fs::path(out_dir).lexically_normal();
+  if (out.has_filename() == false) out = out.parent_path();
+  if (out.empty() || out.filename() == "." || out.filename() == "..") {
+    return fail("expected an output folder name, got '" + out_dir + "'", kExitBadInput);
+  }
+  fs::path parent = out.parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    return fail("the folder '" + parent.string() + "' that should hold '" +
+                    out.filename().string() + "' does not exist",
+                kExitBadInput);
+  }
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    return fail("'" + out.string() + "' exists and is not a folder", kExitBadInput);
+  }
+  std::string error;
+  TempDir tmp;
+  if (!tmp.Create(parent, out.filename().string(), error)) return fail(error, kExitBadInput);
+
+  // Statics.
+  StaticPlan plan(model);
+  std::vector<StepResult> steps;
+  try {
+    steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what(), kExitBadInput);
+  }
+  if (steps.size() != model.plan.size() || !steps.back().statics.converged) {
+    const StepResult& last = steps.back();
+    std::string why = "step '" + last.name + "': no equilibrium: " + last.statics.failure;
+    if (!last.statics.unsettled.empty()) {
+      why += "; not settled:";
+      for (const std::string& b : last.statics.unsettled) why += " " + b;
+    }
+    return fail(why, kExitNotConverged);
+  }
+
+  // Snapshots.
+  Renderer renderer(model);
+  std::vector<RenderState> states;
+  std::vector<std::string> images;
+  const std::string scene_title =
+      model.name.empty() ? fs::path(model.file).stem().string() : model.name;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const std::string title = scene_title + "  |  step " + std::to_string(i + 1) + "/" +
+                              std::to_string(steps.size()) + ": " + steps[i].name;
+    states.push_back(MakeRenderState(model, steps[i].statics, title));
+    RenderOptions options;
+    options.width = kImageWidth;
+    options.height = kImageHeight;
+    Image image;
+    if (!renderer.Render(states.back(), options, image, error)) {
+      return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
+    }
+    images.push_back(ImageName(i, steps[i].name));
+    if (!WritePng((tmp.path() / images.back()).string(), image, error)) {
+      return fail(error, kExitBadInput);
+    }
+    progress << "report: step " << i + 1 << "/" << steps.size() << " '" << steps[i].name
+             << "': equilibrium in " << steps[i].statics.iterations << " iterations, "
+             << images.back() << "\n";
+  }
+
+  // Results and the page.
+  JsonWriter w;
+  w.BeginObject().Key("steps").BeginArray();
+  for (const StepResult& s : steps) WriteStepJson(model, s, w);
+  w.EndArray().EndObject();
+  if (!WriteText(tmp.path() / "results.json", w.str() + "\n", error) ||
+      !WriteText(tmp.path() / "results.csv", StepsCsv(model, steps), error) ||
+      !WriteText(tmp.path() / "index.html", ReportHtml(model, steps, states, images), error)) {
+    return fail(error, kExitBadInput);
+  }
+  if (!CommitFolder(tmp.path(), out, error)) return fail(error, kExitBadInput);
+  tmp.Release();
+  progress << "report: wrote " << out.string() << "/index.html (" << steps.size()
+           << (steps.size() == 1 ? " step)" : " steps)") << "\n";
+  return kExitOk;
+}
+
+}  // namespace liftplan

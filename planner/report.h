@@ -1,0 +1,40 @@
+// The lift report: a folder with a self-contained index.html (summary table, a PNG snapshot per
+// step, inline SVG plots), results.json (as `liftplan solve --json`) and results.csv.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "static_plan.h"
+
+namespace liftplan {
+
+// Runs the scene's plan in statics, renders a 1280x720 PNG of every step and writes the report
+// folder `out_dir`. The folder is written atomically: everything goes into a temporary sibling
+// folder that is renamed into place at the end; on any error the output folder is left as it was
+// and the temporary folder is removed. One line per step on `progress`; errors on `err`.
+// Returns kExitOk, kExitBadInput (no plan, a plan statics cannot run, the folder cannot be
+// written, a rendering failure) or kExitNotConverged (a step without equilibrium: nothing is
+// written).
+int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
+                std::ostream& err);
+
+// One row per step: step, name, converged, iterations, hook positions (m), rope tensions (N,
+// one part), crane base reactions (N, N*m). The first line names the columns with their units.
+std::string StepsCsv(const SceneModel& model, const std::vector<StepResult>& steps);
+
+// Inline SVG line charts over the plan steps: the line tension of every active rope (kN), and
+// the force (kN) and moment (kN*m) components of every crane base reaction.
+std::string StepTensionChart(const SceneModel& model, const std::vector<StepResult>& steps);
+std::string StepReactionCharts(const SceneModel& model, const std::vector<StepResult>& steps);
+
+// Inline SVG charts of a sweep: every crane base reaction (force components in kN, moment
+// components in kN*m) against the varied controller's value (deg for angles, m for lengths).
+// `values` (SI) and `points` run in parallel; points that did not converge leave gaps.
+std::string SweepReactionCharts(const SceneModel& model, int controller,
+                                const std::vector<double>& values,
+                                const std::vector<StepResult>& points);
+
+}  // namespace liftplan

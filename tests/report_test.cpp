@@ -1,0 +1,280 @@
+// Reports of every shipped scene: the folder's files, the page's references, the PNG sizes, the
+// JSON (the same as `liftplan solve --json`), the CSV; and the atomic write on errors.
+#include "report.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>  // mkdtemp
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cli.h"
+#include "compile/compiler.h"
+#include "static_plan.h"
+
+namespace liftplan {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes";
+const std::string kData = LIFTPLAN_TEST_DATA_DIR;
+
+SceneModel Load(const std::string& path) {
+  Diagnostics diag;
+  std::optional<SceneModel> m = CompileScene(path, {}, diag);
+  EXPECT_TRUE(m) << diag.Format();
+  return m ? *m : SceneModel{};
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh temporary folder, removed with everything in it at the end of the test.
+class TempFolder {
+ public:
+  TempFolder() {
+    std::string t = (fs::temp_directory_path() / "liftplan_report_test.XXXXXX").string();
+    if (mkdtemp(t.data()) != nullptr) path_ = t;
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    if (!path_.empty()) fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// Width and height from a PNG's IHDR chunk; false if it is not a PNG.
+bool PngSize(const fs::path& p, int& w, int& h) {
+  const std::string b = Read(p);
+  if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  const auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(b[at]) << 24) |
+           (static_cast<unsigned char>(b[at + 1]) << 16) |
+           (static_cast<unsigned char>(b[at + 2]) << 8) | static_cast<unsigned char>(b[at + 3]);
+  };
+  w = static_cast<int>(be32(16));
+  h = static_cast<int>(be32(20));
+  return true;
+}
+
+// Every entry of a folder (names, recursively), for "left as it was" comparisons.
+std::set<std::string> Listing(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    out.insert(fs::relative(e.path(), dir).string() + (e.is_directory() ? "/" : ""));
+  }
+  return out;
+}
+
+class ReportScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ReportScene, FolderIsCompleteAndSelfContained) {
+  const SceneModel model = Load(kScenes + "/" + GetParam());
+  TempFolder tmp;
+  ASSERT_FALSE(tmp.path().empty());
+  const fs::path out = tmp.path() / "report";
+  std::ostringstream progress, err;
+  ASSERT_EQ(WriteReport(model, out.string(), progress, err), kExitOk) << err.str();
+  EXPECT_EQ(err.str(), "");
+
+  // One progress line per step, and a last line.
+  const std::string p = progress.str();
+  EXPECT_EQ(static_cast<size_t>(std::count(p.begin(), p.end(), '\n')), model.plan.size() + 1) << p;
+
+  // Only the report folder was made, no temporary sibling left.
+  EXPECT_EQ(Listing(tmp.path()).count("report/"), 1u);
+  for (const auto& e : fs::directory_iterator(tmp.path())) {
+    EXPECT_EQ(e.path().filename(), "report") << "left behind: " << e.path();
+  }
+
+  // The page and its references.
+  const std::string html = Read(out / "index.html");
+  ASSERT_FALSE(html.empty());
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http:"), std::string::npos);
+  EXPECT_EQ(html.find("https:"), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_EQ(html.find("url("), std::string::npos);
+  const std::regex ref("(src|href)\\s*=\\s*\"([^\"]*)\"", std::regex::icase);
+  std::set<std::string> referenced;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator();
+       ++it) {
+    const std::string target = (*it)[2].str();
+    ASSERT_FALSE(target.empty());
+    if (target[0] == '#') {  // a place in the page itself
+      EXPECT_NE(html.find("id=\"" + target.substr(1) + "\""), std::string::npos) << target;
+      continue;
+    }
+    EXPECT_EQ(target.find(':'), std::string::npos) << "not a relative file: " << target;
+    EXPECT_NE(target[0], '/') << target;
+    EXPECT_EQ(target.find(".."), std::string::npos) << target;
+    const fs::path file = out / target;
+    EXPECT_TRUE(fs::is_regular_file(file)) << "missing: " << target;
+    referenced.insert(target);
+  }
+  EXPECT_TRUE(referenced.count("results.json"));
+  EXPECT_TRUE(referenced.count("results.csv"));
+
+  // One 1280x720 PNG per step, each shown on the page.
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().extension() != ".png") continue;
+    ++pngs;
+    int w = 0, h = 0;
+    ASSERT_TRUE(PngSize(e.path(), w, h)) << e.path();
+    EXPECT_EQ(w, 1280);
+    EXPECT_EQ(h, 720);
+    EXPECT_TRUE(referenced.count(e.path().filename().string())) << e.path();
+  }
+  EXPECT_EQ(pngs, static_cast<int>(model.plan.size()));
+  for (const PlanStep& step : model.plan) {
+    EXPECT_NE(html.find(step.name), std::string::npos) << step.name;
+  }
+  // The checks column is labelled as not built, and no check is claimed.
+  EXPECT_NE(html.find("limit checks are not built yet"), std::string::npos);
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+
+  // results.json is exactly what `liftplan solve --json` prints.
+  std::ostringstream solve_out, solve_err;
+  ASSERT_EQ(RunCli({"solve", kScenes + "/" + GetParam(), "--json"}, solve_out, solve_err), kExitOk)
+      << solve_err.str();
+  EXPECT_EQ(Read(out / "results.json"), solve_out.str());
+
+  // results.csv: a header with units and one row per step, all with the same column count.
+  const std::string csv = Read(out / "results.csv");
+  std::istringstream lines(csv);
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(lines, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), model.plan.size() + 1);
+  EXPECT_NE(rows[0].find(".tension [N]"), std::string::npos);
+  EXPECT_NE(rows[0].find(".base.Fz [N]"), std::string::npos);
+  EXPECT_NE(rows[0].find(".base.Mx [N*m]"), std::string::npos);
+  const auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
+  for (const std::string& r : rows) EXPECT_EQ(columns(r), columns(rows[0])) << r;
+}
+
+INSTANTIATE_TEST_SUITE_P(ReportShipped, ReportScene,
+                         ::testing::Values("e4_simple_crane.yaml", "fpso_crane.yaml",
+                                           "knuckle_boom.yaml", "sheer_leg_platform.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return fs::path(info.param).stem().string();
+                         });
+
+TEST(ReportScenes, EveryShippedSceneIsListed) {
+  // The parameter list above must name every scene in scenes/.
+  std::set<std::string> shipped;
+  for (const auto& e : fs::directory_iterator(kScenes)) {
+    if (e.path().extension() == ".yaml") shipped.insert(e.path().filename().string());
+  }
+  EXPECT_EQ(shipped, (std::set<std::string>{"e4_simple_crane.yaml", "fpso_crane.yaml",
+                                            "knuckle_boom.yaml", "sheer_leg_platform.yaml"}));
+}
+
+// A pre-existing report folder with a file of its own.
+fs::path MakeOldReport(const fs::path& dir) {
+  const fs::path out = dir / "report";
+  fs::create_directories(out);
+  std::ofstream(out / "index.html") << "old report\n";
+  return out;
+}
+
+TEST(ReportAtomic, NotConvergedLeavesTheOldFolderAndNoTemp) {
+  const SceneModel model = Load(kData + "/statics_unheld_until_attached.yaml");
+  TempFolder tmp;
+  const fs::path out = MakeOldReport(tmp.path());
+  const std::set<std::string> before = Listing(tmp.path());
+  std::ostringstream progress, err;
+  EXPECT_EQ(WriteReport(model, out.string(), progress, err), kExitNotConverged);
+  EXPECT_NE(err.str().find("before-slinging"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("nothing was written"), std::string::npos) << err.str();
+  EXPECT_EQ(Listing(tmp.path()), before);
+  EXPECT_EQ(Read(out / "index.html"), "old report\n");
+}
+
+TEST(ReportAtomic, RenderErrorMidwayLeavesTheOldFolderAndNoTemp) {
+  // A scene whose mesh file exists (the compiler checks that) but is no mesh: the plan solves,
+  // the temporary folder is made, and rendering the first step fails.
+  TempFolder tmp;
+  const fs::path scene_dir = tmp.path() / "scene";
+  fs::create_directories(scene_dir);
+  std::ofstream(scene_dir / "broken.obj") << "this is not a mesh\n";
+  std::string yaml = Read(kScenes + "/e4_simple_crane.yaml");
+  const std::string column = "../assets/e4_column.obj";
+  ASSERT_NE(yaml.find(column), std::string::npos);
+  yaml.replace(yaml.find(column), column.size(), "broken.obj");
+  const std::string assets = std::string(LIFTPLAN_SOURCE_DIR) + "/assets/";
+  for (size_t at = yaml.find("../assets/"); at != std::string::npos;
+       at = yaml.find("../assets/", at)) {
+    yaml.replace(at, 10, assets);
+  }
+  std::ofstream(scene_dir / "e4.yaml") << yaml;
+  const SceneModel model = Load((scene_dir / "e4.yaml").string());
+  ASSERT_FALSE(model.bodies.empty());
+
+  const fs::path out = MakeOldReport(tmp.path());
+  const std::set<std::string> before = Listing(tmp.path());
+  std::ostringstream progress, err;
+  EXPECT_EQ(WriteReport(model, out.string(), progress, err), kExitBadInput);
+  EXPECT_NE(err.str().find("broken.obj"), std::string::npos) << err.str();
+  EXPECT_EQ(Listing(tmp.path()), before);
+  EXPECT_EQ(Read(out / "index.html"), "old report\n");
+}
+
+TEST(ReportAtomic, UnwritableOutputIsBadInputAndWritesNothing) {
+  const SceneModel model = Load(kScenes + "/e4_simple_crane.yaml");
+  TempFolder tmp;
+  std::ofstream(tmp.path() / "a_file") << "x\n";
+  const std::set<std::string> before = Listing(tmp.path());
+  std::ostringstream progress, err;
+  // The parent is a file, not a folder.
+  EXPECT_EQ(WriteReport(model, (tmp.path() / "a_file" / "report").string(), progress, err),
+            kExitBadInput);
+  // The output path is a file.
+  EXPECT_EQ(WriteReport(model, (tmp.path() / "a_file").string(), progress, err), kExitBadInput);
+  EXPECT_EQ(Listing(tmp.path()), before);
+  EXPECT_EQ(Read(tmp.path() / "a_file"), "x\n");
+}
+
+TEST(ReportAtomic, ReplacesAnOldReport) {
+  const SceneModel model = Load(kScenes + "/e4_simple_crane.yaml");
+  TempFolder tmp;
+  const fs::path out = MakeOldReport(tmp.path());
+  std::ofstream(out / "stale.txt") << "from before\n";
+  std::ostringstream progress, err;
+  ASSERT_EQ(WriteReport(model, out.string(), progress, err), kExitOk) << err.str();
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  EXPECT_NE(Read(out / "index.html"), "old report\n");
+  EXPECT_EQ(Listing(tmp.path()).size(), Listing(out).size() + 1);  // just the folder itself
+}
+
+TEST(ReportCharts, SweepReactionsAgainstTheVariedValue) {
+  const SceneModel model = Load(kScenes + "/e4_simple_crane.yaml");
+  StaticPlan plan(model);
+  ASSERT_TRUE(plan.Run(0).back().statics.converged);
+  const int slew = model.FindController("crane.slew");
+  std::vector<double> values;
+  std::vector<StepResult> points;
+  for (int deg = 0; deg <= 360; deg += 30) {
+    values.push_back(deg * 3.14159265358979323846 / 180.0);
+    points.push_back(plan.SolveWith({slew, values.back()}));
+  }
+  const std::string svg = SweepReactionCharts(model, slew, values, points);
+  EXPECT_NE(svg.find("crane.slew [deg]"), std::string::npos);
+  EXPECT_NE(svg.find("crane Mx"), std::string::npos);
+  EXPECT_NE(svg.find(">360<"), std::string::npos);  // the x axis runs over the varied range
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') > 50, true);
+}
+
+}  // namespace
+}  // namespace liftplan
