@@ -3,6 +3,7 @@ add_library(liftplan_planner STATIC
   checks.cpp
   cli.cpp
   expect.cpp
+  report.cpp
   results.cpp
   simulate.cpp
   static_plan.cpp
