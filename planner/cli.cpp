@@ -8,6 +8,7 @@
 #include "compile/units.h"
 #include "expect.h"
 #include "json_writer.h"
+#include "report.h"
 #include "results.h"
 #include "simulate.h"
 #include "static_plan.h"
@@ -28,8 +29,10 @@ constexpr const char* kUsage =
     "                  the equilibrium of one step for each value of one controller\n"
     "  simulate SCENE [--dt SEC] [--csv FILE]\n"
     "                  the plan run in time, step by step, at the actuators' speed limits\n"
+    "  report SCENE --out DIR\n"
+    "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n"
     "\n"
-    "Planned, refused until they work: report, gui.\n"
+    "Planned, refused until it works: gui.\n"
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -94,6 +97,17 @@ constexpr const char* kSimulateUsage =
     "domain does not support yet or an unwritable CSV, 3 when a step's statics target cannot\n"
     "be found.\n";
 
+constexpr const char* kReportUsage =
+    "usage: liftplan report SCENE --out DIR [--set PATH=VALUE]...\n"
+    "\n"
+    "Solves the plan in statics and writes a report folder DIR: index.html (self-contained, it\n"
+    "opens offline), a 1280x720 PNG snapshot of every step (OSMesa, headless), SVG plots of\n"
+    "rope tensions and base reactions over the steps, the table of every step's limit checks\n"
+    "with pass or fail, results.json (as 'liftplan solve --json') and results.csv. The folder\n"
+    "is written whole into a temporary sibling and renamed into place: on any error DIR is left\n"
+    "as it was. A progress line per step goes to stderr. Exit 1 when a check failed (the\n"
+    "report is written and shows it), 2 on bad input, 3 when a step has no equilibrium.\n";
+
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
     "                            [--set PATH=VALUE]... [--json]\n"
@@ -116,14 +130,16 @@ struct Options {
   std::string write_expect;
   std::string dt;   // simulate
   std::string csv;  // simulate
+  std::string out;  // report
 };
 
-bool IsPlanned(const std::string& c) { return c == "report" || c == "gui"; }
+bool IsPlanned(const std::string& c) { return c == "gui"; }
 
 const char* UsageOf(const std::string& command) {
   if (command == "solve") return kSolveUsage;
   if (command == "sweep") return kSweepUsage;
   if (command == "simulate") return kSimulateUsage;
+  if (command == "report") return kReportUsage;
   return kCheckUsage;
 }
 
@@ -143,13 +159,14 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   }
   o.command = args[0];
   if (o.command != "check" && o.command != "solve" && o.command != "sweep" &&
-      o.command != "simulate") {
+      o.command != "simulate" && o.command != "report") {
     if (IsPlanned(o.command)) {
       err << "liftplan: error: '" << o.command
-          << "' is not available in this build yet; available: check, solve, sweep, simulate\n";
+          << "' is not available in this build yet; available: check, solve, sweep, simulate, "
+             "report\n";
     } else {
       err << "liftplan: error: unknown command '" << o.command
-          << "'; expected check, solve, sweep or simulate (see 'liftplan --help')\n";
+          << "'; expected check, solve, sweep, simulate or report (see 'liftplan --help')\n";
     }
     return kExitBadInput;
   }
@@ -189,6 +206,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       o.vary = value;
     } else if (o.command == "sweep" && is_option(a, "--step")) {
       if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
+    } else if (o.command == "report" && is_option(a, "--out")) {
+      if (!value_of(i, a, "--out", o.out)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--dt")) {
       if (!value_of(i, a, "--dt", o.dt)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--csv")) {
@@ -220,6 +239,10 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   }
   if (!o.expect.empty() && !o.write_expect.empty()) {
     err << "liftplan: error: solve: expected --expect or --write-expect, not both\n";
+    return kExitBadInput;
+  }
+  if (o.command == "report" && o.out.empty()) {
+    err << "liftplan: error: report: expected --out DIR\n";
     return kExitBadInput;
   }
   if (o.command == "sweep" && o.vary.empty()) {
@@ -455,6 +478,7 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   if (o.command == "solve") return Solve(*model, o, out, err);
   if (o.command == "sweep") return Sweep(*model, o, out, err);
   if (o.command == "simulate") return Simulate(*model, o, out, err);
+  if (o.command == "report") return WriteReport(*model, o.out, err, err);
   out << (o.json ? CheckSummaryJson(*model) : CheckSummaryText(*model));
   return kExitOk;
 }

@@ -227,13 +227,29 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
            "</span>";
     }
     o << Td(w.empty() ? "none" : w);
-    o << "<td class=\"pending\">not evaluated: limit checks are not built yet</td></tr>\n";
+    int failed = 0;
+    std::string failures;
+    for (const CheckResult& c : steps[i].checks) {
+      if (c.ok) continue;
+      ++failed;
+      failures += "<br><span class=\"fail\">" + EscapeXml(c.kind + " " + c.subject) + "</span>";
+    }
+    if (!s.converged) {
+      o << "<td class=\"pending\">not checked: no equilibrium</td></tr>\n";
+    } else if (failed == 0) {
+      o << "<td><span class=\"ok\">all " << steps[i].checks.size() << " pass</span></td></tr>\n";
+    } else {
+      o << "<td><span class=\"fail\">" << failed << " of " << steps[i].checks.size()
+        << " fail</span>" << failures << "</td></tr>\n";
+    }
   }
   o << "</table>\n";
   o << "<p class=\"meta\">Hook load: the resultant pull of the ropes on the hook (hook block, "
     << "rigging and load). Rope utilisation: line tension in one part over its minimum breaking "
-    << "load, without a safety factor; it is a figure, not a check. The limit checks (load "
-    << "charts, rope safety factors, clearances, actuator limits) will fill the last column.</p>\n";
+    << "load, without a safety factor; it is a figure, not a check. Limit checks: load charts "
+    << "(dynamic hook load = DAF x static hook load against the SWL at the radius), rope "
+    << "tension against MBL over the safety factor, slack ropes, clearance, load tilt and "
+    << "actuator ranges; each step lists them below.</p>\n";
 
   // Plots.
   o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
@@ -282,6 +298,17 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
       o << "</tr>\n";
     }
     o << "</table>\n";
+    if (!steps[i].checks.empty()) {
+      o << "<table>\n<tr>" << Th("Check") << Th("Subject") << Th("Result") << Th("Utilisation")
+        << Th("") << "</tr>\n";
+      for (const CheckResult& c : steps[i].checks) {
+        o << "<tr>" << Td(EscapeXml(c.kind)) << Td(EscapeXml(c.subject)) << Td(EscapeXml(c.text))
+          << Td(c.utilisation > 0.0 ? Fixed(100.0 * c.utilisation, 0) + " %" : "-", true)
+          << Td(c.ok ? "<span class=\"ok\">pass</span>" : "<span class=\"fail\">FAIL</span>")
+          << "</tr>\n";
+      }
+      o << "</table>\n";
+    }
   }
   o << "<h2>Files</h2>\n<p><a href=\"results.json\">results.json</a>: every step as "
     << "<code>liftplan solve --json</code> prints it. <a href=\"results.csv\">results.csv</a>: "
@@ -461,6 +488,14 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
     const std::string title = scene_title + "  |  step " + std::to_string(i + 1) + "/" +
                               std::to_string(steps.size()) + ": " + steps[i].name;
     states.push_back(MakeRenderState(model, steps[i].statics, title));
+    // What fails a check is drawn highlighted.
+    for (const CheckResult& c : steps[i].checks) {
+      if (c.ok) continue;
+      const int b = model.FindBody(c.subject);
+      if (b >= 0) states.back().body_highlight[b] = true;
+      const int r = model.FindRope(c.subject);
+      if (r >= 0) states.back().rope_highlight[r] = true;
+    }
     RenderOptions options;
     options.width = kImageWidth;
     options.height = kImageHeight;
@@ -491,7 +526,17 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   tmp.Release();
   progress << "report: wrote " << out.string() << "/index.html (" << steps.size()
            << (steps.size() == 1 ? " step)" : " steps)") << "\n";
-  return kExitOk;
+  // The report shows failed checks; the exit code says so too.
+  bool failed = false;
+  for (const StepResult& step : steps) {
+    for (const CheckResult& c : step.checks) {
+      if (c.ok) continue;
+      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
+          << ": " << c.text << "\n";
+      failed = true;
+    }
+  }
+  return failed ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace liftplan

@@ -34,7 +34,7 @@ TEST(Cli, HelpDescribesEveryOptionAndTheExitCodes) {
 }
 
 TEST(Cli, CommandsNotBuiltYetAreRefusedNotIgnored) {
-  for (const char* command : {"report", "gui"}) {
+  for (const char* command : {"gui"}) {
     const CliRun r = Cli({command, kE4});
     EXPECT_EQ(r.code, kExitBadInput) << command;
     EXPECT_NE(r.err.find("is not available in this build yet"), std::string::npos) << r.err;

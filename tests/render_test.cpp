@@ -202,9 +202,10 @@ TEST(RenderE4, JibTipAndHookLandWhereTheCameraPredicts) {
   const Eigen::Vector3d house_V = e4.step.statics.poses[house].Apply(Eigen::Vector3d(0, 0, 3));
   const Eigen::Vector2d house_px = Pinhole(o.camera, X_WV.Apply(house_V), o.width, o.height);
   EXPECT_GT(Share(im, house_px, 2, BodyColour(BodyRole::kCranePart), 0.12), 0.8);
-  // The load: its box centre, 4 m below the hook.
+  // The load: its box centre.
   const int load = e4.Body("payload");
-  const Eigen::Vector3d load_V = e4.step.statics.poses[load].Apply(Eigen::Vector3d(0, 0, -4));
+  const Eigen::Vector3d load_V =
+      e4.step.statics.poses[load].Apply(e4.model.bodies[load].shape.center);
   const Eigen::Vector2d load_px = Pinhole(o.camera, X_WV.Apply(load_V), o.width, o.height);
   EXPECT_GT(Share(im, load_px, 2, BodyColour(BodyRole::kLoad), 0.15), 0.5);
   // Sky at the top centre (bluish-grey and bright), water at the bottom corners (dark blue).

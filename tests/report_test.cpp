@@ -140,8 +140,10 @@ TEST_P(ReportScene, FolderIsCompleteAndSelfContained) {
   for (const PlanStep& step : model.plan) {
     EXPECT_NE(html.find(step.name), std::string::npos) << step.name;
   }
-  // The checks column is labelled as not built, and no check is claimed.
-  EXPECT_NE(html.find("limit checks are not built yet"), std::string::npos);
+  // Every step's checks are in the page: the shipped plans pass all of them.
+  EXPECT_NE(html.find("pass</span>"), std::string::npos);
+  EXPECT_EQ(html.find("FAIL</span>"), std::string::npos);
+  EXPECT_NE(html.find("load_tilt"), std::string::npos);
   EXPECT_NE(html.find("<svg"), std::string::npos);
 
   // results.json is exactly what `liftplan solve --json` prints.
@@ -166,10 +168,31 @@ TEST_P(ReportScene, FolderIsCompleteAndSelfContained) {
 
 INSTANTIATE_TEST_SUITE_P(ReportShipped, ReportScene,
                          ::testing::Values("e4_simple_crane.yaml", "fpso_crane.yaml",
-                                           "knuckle_boom.yaml", "sheer_leg_platform.yaml"),
+                                           "knuckle_boom.yaml", "sheer_leg_platform.yaml",
+                                           "tandem_heavy_lift.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return fs::path(info.param).stem().string();
                          });
+
+TEST(ReportChecks, AFailedCheckIsShownHighlightedAndIsExit1) {
+  const fs::path dir = fs::temp_directory_path() / "liftplan_report_failed_check";
+  fs::remove_all(dir);
+  std::ostringstream out, err;
+  const int code = RunCli({"report", std::string(LIFTPLAN_TEST_DATA_DIR) +
+                                         "/plan_e4_slew_into_column.yaml",
+                           "--out", dir.string()},
+                          out, err);
+  EXPECT_EQ(code, kExitCheckFailed) << err.str();
+  EXPECT_NE(err.str().find("check failed: step 'slew-to-port': clearance payload"),
+            std::string::npos)
+      << err.str();
+  std::ifstream in(dir / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("FAIL</span>"), std::string::npos);
+  EXPECT_NE(html.str().find("clashes with neighbour.column"), std::string::npos);
+  fs::remove_all(dir);
+}
 
 TEST(ReportScenes, EveryShippedSceneIsListed) {
   // The parameter list above must name every scene in scenes/.
@@ -177,8 +200,9 @@ TEST(ReportScenes, EveryShippedSceneIsListed) {
   for (const auto& e : fs::directory_iterator(kScenes)) {
     if (e.path().extension() == ".yaml") shipped.insert(e.path().filename().string());
   }
-  EXPECT_EQ(shipped, (std::set<std::string>{"e4_simple_crane.yaml", "fpso_crane.yaml",
-                                            "knuckle_boom.yaml", "sheer_leg_platform.yaml"}));
+  EXPECT_EQ(shipped,
+            (std::set<std::string>{"e4_simple_crane.yaml", "fpso_crane.yaml", "knuckle_boom.yaml",
+                                   "sheer_leg_platform.yaml", "tandem_heavy_lift.yaml"}));
 }
 
 // A pre-existing report folder with a file of its own.
