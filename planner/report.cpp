@@ -253,7 +253,8 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
 
   // Plots.
   o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
-    << StepTensionChart(m, steps) << StepReactionCharts(m, steps) << "</div>\n";
+    << StepUtilisationChart(steps) << StepTensionChart(m, steps) << StepReactionCharts(m, steps)
+    << "</div>\n";
 
   // Steps.
   o << "<h2>Steps</h2>\n";
@@ -392,6 +393,38 @@ std::string StepTensionChart(const SceneModel& m, const std::vector<StepResult>&
   c.width = 640;
   c.height = 340;
   return SvgLineChart(c);
+}
+
+std::string StepUtilisationChart(const std::vector<StepResult>& steps) {
+  LineChart c;
+  c.title = "Highest utilisation of each kind of limit check over the steps";
+  c.x_label = "plan step";
+  c.y_label = "utilisation [%] (100 % = at the limit)";
+  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+  const char* kinds[] = {"load_chart", "rope_mbl", "load_tilt"};
+  for (const char* kind : kinds) {
+    ChartSeries s;
+    s.name = kind;
+    bool any = false;
+    for (const StepResult& step : steps) {
+      double worst = NAN;
+      for (const CheckResult& check : step.checks) {
+        if (check.kind != kind) continue;
+        worst = std::isnan(worst) ? check.utilisation : std::max(worst, check.utilisation);
+      }
+      s.y.push_back(std::isnan(worst) ? NAN : 100.0 * worst);
+      any = any || !std::isnan(worst);
+    }
+    if (any) c.series.push_back(s);
+  }
+  ChartSeries limit;
+  limit.name = "limit";
+  limit.dashed = true;
+  limit.y.assign(steps.size(), 100.0);
+  if (!c.series.empty()) c.series.push_back(limit);
+  c.width = 640;
+  c.height = 340;
+  return c.series.empty() ? std::string() : SvgLineChart(c);
 }
 
 std::string StepReactionCharts(const SceneModel& m, const std::vector<StepResult>& steps) {

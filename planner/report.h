@@ -28,6 +28,9 @@ std::string StepsCsv(const SceneModel& model, const std::vector<StepResult>& ste
 // Inline SVG line charts over the plan steps: the line tension of every active rope (kN), and
 // the force (kN) and moment (kN*m) components of every crane base reaction.
 std::string StepTensionChart(const SceneModel& model, const std::vector<StepResult>& steps);
+// The highest utilisation per kind of check (load chart, rope MBL, tilt) over the steps, with
+// the 100 % line; empty when no step has such a check.
+std::string StepUtilisationChart(const std::vector<StepResult>& steps);
 std::string StepReactionCharts(const SceneModel& model, const std::vector<StepResult>& steps);
 
 // Inline SVG charts of a sweep: every crane base reaction (force components in kN, moment

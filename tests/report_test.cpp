@@ -144,6 +144,7 @@ TEST_P(ReportScene, FolderIsCompleteAndSelfContained) {
   EXPECT_NE(html.find("pass</span>"), std::string::npos);
   EXPECT_EQ(html.find("FAIL</span>"), std::string::npos);
   EXPECT_NE(html.find("load_tilt"), std::string::npos);
+  EXPECT_NE(html.find("Highest utilisation of each kind of limit check"), std::string::npos);
   EXPECT_NE(html.find("<svg"), std::string::npos);
 
   // results.json is exactly what `liftplan solve --json` prints.
@@ -178,10 +179,10 @@ TEST(ReportChecks, AFailedCheckIsShownHighlightedAndIsExit1) {
   const fs::path dir = fs::temp_directory_path() / "liftplan_report_failed_check";
   fs::remove_all(dir);
   std::ostringstream out, err;
-  const int code = RunCli({"report", std::string(LIFTPLAN_TEST_DATA_DIR) +
-                                         "/plan_e4_slew_into_column.yaml",
-                           "--out", dir.string()},
-                          out, err);
+  const int code =
+      RunCli({"report", std::string(LIFTPLAN_TEST_DATA_DIR) + "/plan_e4_slew_into_column.yaml",
+              "--out", dir.string()},
+             out, err);
   EXPECT_EQ(code, kExitCheckFailed) << err.str();
   EXPECT_NE(err.str().find("check failed: step 'slew-to-port': clearance payload"),
             std::string::npos)
