@@ -18,14 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 bool Tracked(BodyRole role) { return role == BodyRole::kHook || role == BodyRole::kLoad; }
 
-Eigen::Vector4d Quaternion(const Eigen::Matrix3d& R) {
-  Eigen::Quaterniond q(R);
-  q.normalize();
-  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
-  if (v[0] < 0.0) v = -v;
-  return v;
-}
-
 std::string Signed(double metres) { return (metres >= 0.0 ? "+" : "") + FormatFixed(metres, 3); }
 
 }  // namespace
@@ -54,7 +46,7 @@ std::string ExpectationJson(const SceneModel& m, const std::vector<StepResult>& 
         for (int i = 0; i < 3; ++i) w.Number(X.p[i]);
         w.EndArray();
         w.Key("quaternion").BeginArray();
-        const Eigen::Vector4d q = Quaternion(X.R);
+        const Eigen::Vector4d q = QuaternionWxyz(X.R);
         for (int i = 0; i < 4; ++i) w.Number(q[i]);
         w.EndArray();
         w.EndObject();
@@ -133,7 +125,7 @@ std::vector<std::string> CompareWithExpectation(const SceneModel& m,
                            ", dy " + Signed(d.y()) + ", dz " + Signed(d.z()) + " m), tolerance " +
                            FormatFixed(tol.position_mm, 1) + " mm");
           }
-          const double dot = std::min(1.0, std::abs(Quaternion(X.R).dot(q.normalized())));
+          const double dot = std::min(1.0, std::abs(QuaternionWxyz(X.R).dot(q.normalized())));
           const double angle = 2.0 * std::acos(dot) * 180.0 / kPi;
           if (angle > tol.angle_deg) {
             diff.push_back("step '" + name + "': " + what + " '" + body + "' turned " +

@@ -15,20 +15,12 @@ void Vec(JsonWriter& w, const Eigen::Vector3d& v) {
   w.EndArray();
 }
 
-Eigen::Vector4d Quaternion(const Eigen::Matrix3d& R) {
-  Eigen::Quaterniond q(R);
-  q.normalize();
-  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
-  if (v[0] < 0.0) v = -v;
-  return v;
-}
-
 void PoseJson(JsonWriter& w, const Pose& X) {
   w.BeginObject();
   w.Key("position");
   Vec(w, X.p);
   w.Key("quaternion").BeginArray();
-  const Eigen::Vector4d q = Quaternion(X.R);
+  const Eigen::Vector4d q = QuaternionWxyz(X.R);
   for (int i = 0; i < 4; ++i) w.Number(q[i]);
   w.EndArray();
   w.EndObject();

@@ -12,24 +12,6 @@ std::string BodyName(const SceneModel& m, int body) {
   return body == kVessel ? std::string("vessel") : m.bodies[body].name;
 }
 
-std::string RoleName(BodyRole role) {
-  switch (role) {
-    case BodyRole::kCranePart:
-      return "crane part";
-    case BodyRole::kHook:
-      return "hook";
-    case BodyRole::kLoad:
-      return "load";
-    case BodyRole::kSpreaderBar:
-      return "spreader bar";
-    case BodyRole::kShackle:
-      return "shackle";
-    case BodyRole::kRigging:
-      return "rigging";
-  }
-  return "body";
-}
-
 std::string JointText(const SceneModel& m, const Coupling& c) {
   int fixed = 0, free = 0;
   std::string actuated;
@@ -81,34 +63,6 @@ std::string PointText(const SceneModel& m, const RopePoint& p) {
     }
   }
   return "?";
-}
-
-std::string RopeKindName(Rope::Kind kind) {
-  switch (kind) {
-    case Rope::Kind::kRope:
-      return "rope";
-    case Rope::Kind::kSling:
-      return "sling";
-    case Rope::Kind::kGrommet:
-      return "grommet";
-    case Rope::Kind::kTugger:
-      return "tugger";
-  }
-  return "rope";
-}
-
-std::string ActuatorKindName(Actuator::Kind kind) {
-  switch (kind) {
-    case Actuator::Kind::kWinch:
-      return "winch";
-    case Actuator::Kind::kCylinder:
-      return "cylinder";
-    case Actuator::Kind::kSlewingGear:
-      return "slewing gear";
-    case Actuator::Kind::kJointDrive:
-      return "joint drive";
-  }
-  return "actuator";
 }
 
 std::string ControllerKindName(Controller::Kind kind) {
@@ -224,7 +178,7 @@ std::string CheckSummaryText(const SceneModel& m) {
   size_t width = 4;
   for (const Body& b : m.bodies) width = std::max(width, b.name.size());
   for (const Body& b : m.bodies) {
-    o << "  " << Padded(b.name, width) << "  " << Padded(RoleName(b.role), 12) << " "
+    o << "  " << Padded(b.name, width) << "  " << Padded(BodyRoleName(b.role), 12) << " "
       << Padded(FormatMass(b.mass), 9) << "  on " << BodyName(m, b.primary.parent) << ", "
       << JointText(m, b.primary);
     for (const Coupling& x : b.extra) {

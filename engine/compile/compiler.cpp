@@ -79,36 +79,9 @@ std::string PositiveNoun(Dimension d) {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
-std::string ActuatorNoun(Actuator::Kind kind) {
-  switch (kind) {
-    case Actuator::Kind::kWinch:
-      return "winch";
-    case Actuator::Kind::kCylinder:
-      return "cylinder";
-    case Actuator::Kind::kSlewingGear:
-      return "slewing gear";
-    case Actuator::Kind::kJointDrive:
-      return "joint drive";
-  }
-  return "actuator";
-}
-
+// In messages a crane part is just a body ("'crane.jib' is a body").
 std::string RoleNoun(BodyRole role) {
-  switch (role) {
-    case BodyRole::kCranePart:
-      return "body";
-    case BodyRole::kHook:
-      return "hook";
-    case BodyRole::kLoad:
-      return "load";
-    case BodyRole::kSpreaderBar:
-      return "spreader bar";
-    case BodyRole::kShackle:
-      return "shackle";
-    case BodyRole::kRigging:
-      return "rigging";
-  }
-  return "body";
+  return role == BodyRole::kCranePart ? "body" : BodyRoleName(role);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1748,7 +1721,7 @@ class Compiler {
         if (one == nullptr) one = &r.node().Find("actuators")->items[0];
         Error(one->loc, r.context() + ": expected one " + noun + " to drive, " +
                             Quote(model_.actuators[c.actuators[0]].name) + " is a " +
-                            ActuatorNoun(kind_of(c.actuators[0])));
+                            ActuatorKindName(kind_of(c.actuators[0])));
         return false;
       }
       return true;

@@ -13,6 +13,52 @@ int FindByName(const std::vector<T>& items, const std::string& name) {
 
 }  // namespace
 
+const char* BodyRoleName(BodyRole role) {
+  switch (role) {
+    case BodyRole::kCranePart:
+      return "crane part";
+    case BodyRole::kHook:
+      return "hook";
+    case BodyRole::kLoad:
+      return "load";
+    case BodyRole::kSpreaderBar:
+      return "spreader bar";
+    case BodyRole::kShackle:
+      return "shackle";
+    case BodyRole::kRigging:
+      return "rigging";
+  }
+  return "body";
+}
+
+const char* ActuatorKindName(Actuator::Kind kind) {
+  switch (kind) {
+    case Actuator::Kind::kWinch:
+      return "winch";
+    case Actuator::Kind::kCylinder:
+      return "cylinder";
+    case Actuator::Kind::kSlewingGear:
+      return "slewing gear";
+    case Actuator::Kind::kJointDrive:
+      return "joint drive";
+  }
+  return "actuator";
+}
+
+const char* RopeKindName(Rope::Kind kind) {
+  switch (kind) {
+    case Rope::Kind::kRope:
+      return "rope";
+    case Rope::Kind::kSling:
+      return "sling";
+    case Rope::Kind::kGrommet:
+      return "grommet";
+    case Rope::Kind::kTugger:
+      return "tugger";
+  }
+  return "rope";
+}
+
 int SceneModel::FindBody(const std::string& n) const { return FindByName(bodies, n); }
 int SceneModel::FindRope(const std::string& n) const { return FindByName(ropes, n); }
 int SceneModel::FindController(const std::string& n) const { return FindByName(controllers, n); }

@@ -244,6 +244,11 @@ struct CheckSettings {
   double hs = 0.0;                    // m, significant wave height for sea-state load charts
 };
 
+// Words for people: "crane part", "spreader bar"; "winch", "slewing gear"; "sling", "tugger".
+const char* BodyRoleName(BodyRole role);
+const char* ActuatorKindName(Actuator::Kind kind);
+const char* RopeKindName(Rope::Kind kind);
+
 struct SceneModel {
   std::string file;  // the scene file it was compiled from
   std::string name;

@@ -15,6 +15,14 @@ Eigen::Matrix3d RotationZYX(const Eigen::Vector3d& a) {
       .toRotationMatrix();
 }
 
+Eigen::Vector4d QuaternionWxyz(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
+  if (v[0] < 0.0) v = -v;
+  return v;
+}
+
 Eigen::Matrix3d VesselAttitude(double heel, double trim) {
   // Port (+y) down is a negative rotation about x; bow (+x) down is a positive one about y.
   return (Eigen::AngleAxisd(trim, Eigen::Vector3d::UnitY()) *

@@ -33,6 +33,9 @@ bool IsBall(const Coupling& c);
 
 Eigen::Matrix3d RotationZYX(const Eigen::Vector3d& angles);
 
+// The rotation as a unit quaternion (w, x, y, z) with w >= 0: one answer for results and files.
+Eigen::Vector4d QuaternionWxyz(const Eigen::Matrix3d& R);
+
 // Attitude of the vessel in a level world frame W: heel about x (port down positive), then trim
 // about y (bow down positive). R_WV.
 Eigen::Matrix3d VesselAttitude(double heel, double trim);
