@@ -11,6 +11,7 @@ add_executable(liftplan_tests
   statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
+  scene_world_motion_test.cpp
   simulate_test.cpp
   scenes_test.cpp
   units_test.cpp

@@ -1,0 +1,24 @@
+# SceneWorld fixture: a 6 t load on a 20 m sling (EA 5e8 N, no material damping) from a vessel
+# point on the yaw axis; the vessel yaws at 0.1 rad/s from the start (engine_roll_yaw_const.csv).
+liftplan: 1
+name: engine roll fixture, pendulum in a yawing vessel
+vessel:
+  vertices: {top: [0 m, 0 m, 30 m]}
+  motion: {file: engine_roll_yaw_const.csv}
+loads:
+  load:
+    parent: vessel
+    offset: [0 m, 0 m, 10 m]
+    mass: 6 t
+    shape: {sphere: 0.5 m}
+    vertices: {eye: [0 m, 0 m, 0 m]}
+rigging:
+  sling:
+    type: sling
+    from: {body: vessel, vertex: top}
+    to: {body: load, vertex: eye}
+    length: 20 m
+    ea: 5e8 N
+    damping: 0 %
+plan:
+  - name: hang
