@@ -110,13 +110,16 @@ constexpr const char* kReportUsage =
 
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
-    "                            [--set PATH=VALUE]... [--json]\n"
+    "                            [--report DIR] [--set PATH=VALUE]... [--json]\n"
     "\n"
     "Runs the plan up to step NAME (default: the last), then solves that step again for each\n"
     "value START, START+STEP, ... up to STOP of the controller's reference, each warm-started\n"
     "from the one before. START, STOP and STEP take units: --vary crane.slew=0deg:345deg:15deg.\n"
     "--json prints {\"vary\": {\"name\", \"values\"}, \"points\": [<step result as in solve>]}\n"
-    "with values in SI. Exit 3 when a point does not converge.\n";
+    "with values in SI. --report DIR also writes a report folder: the base reactions plotted\n"
+    "against the value, snapshots of the first, middle and last points, a table of every\n"
+    "point with its checks, results.json (written whole or not at all).\n"
+    "Exit 1 when a check failed at a point, 3 when a point does not converge.\n";
 
 struct Options {
   std::string command;
@@ -206,6 +209,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       o.vary = value;
     } else if (o.command == "sweep" && is_option(a, "--step")) {
       if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
+    } else if (o.command == "sweep" && is_option(a, "--report")) {
+      if (!value_of(i, a, "--report", o.out)) return kExitBadInput;
     } else if (o.command == "report" && is_option(a, "--out")) {
       if (!value_of(i, a, "--out", o.out)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--dt")) {
@@ -423,6 +428,11 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
   } catch (const std::invalid_argument& e) {
     err << "liftplan: error: sweep: " << e.what() << "\n";
     return kExitBadInput;
+  }
+  if (!o.out.empty() && points.back().statics.converged) {
+    const int code =
+        WriteSweepReport(model, controller, model.plan[last].name, values, points, o.out, err, err);
+    if (code != kExitOk) return code;
   }
   if (o.json) {
     JsonWriter w;

@@ -466,6 +466,30 @@ std::string SweepReactionCharts(const SceneModel& m, int controller,
   return out;
 }
 
+// Checks the output folder's name and place and creates the temporary sibling it is written
+// into. False, with `error`, when it cannot be written there.
+bool PrepareFolder(const std::string& out_dir, fs::path& out, TempDir& tmp, std::string& error) {
+  out = fs::path(out_dir).lexically_normal();
+  if (out.has_filename() == false) out = out.parent_path();
+  if (out.empty() || out.filename() == "." || out.filename() == "..") {
+    error = "expected an output folder name, got '" + out_dir + "'";
+    return false;
+  }
+  fs::path parent = out.parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    error = "the folder '" + parent.string() + "' that should hold '" + out.filename().string() +
+            "' does not exist";
+    return false;
+  }
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    error = "'" + out.string() + "' exists and is not a folder";
+    return false;
+  }
+  return tmp.Create(parent, out.filename().string(), error);
+}
+
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
                 std::ostream& err) {
   const auto fail = [&](const std::string& why, int code) {
@@ -473,25 +497,10 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
     return code;
   };
   if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
-  fs::path out = fs::path(out_dir).lexically_normal();
-  if (out.has_filename() == false) out = out.parent_path();
-  if (out.empty() || out.filename() == "." || out.filename() == "..") {
-    return fail("expected an output folder name, got '" + out_dir + "'", kExitBadInput);
-  }
-  fs::path parent = out.parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    return fail("the folder '" + parent.string() + "' that should hold '" +
-                    out.filename().string() + "' does not exist",
-                kExitBadInput);
-  }
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    return fail("'" + out.string() + "' exists and is not a folder", kExitBadInput);
-  }
+  fs::path out;
   std::string error;
   TempDir tmp;
-  if (!tmp.Create(parent, out.filename().string(), error)) return fail(error, kExitBadInput);
+  if (!PrepareFolder(out_dir, out, tmp, error)) return fail(error, kExitBadInput);
 
   // Statics.
   StaticPlan plan(model);
@@ -570,6 +579,121 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
     }
   }
   return failed ? kExitCheckFailed : kExitOk;
+}
+
+}  // namespace liftplan
+
+namespace liftplan {
+
+int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
+                     const std::vector<double>& values, const std::vector<StepResult>& points,
+                     const std::string& out_dir, std::ostream& progress, std::ostream& err) {
+  const auto fail = [&](const std::string& why, int code) {
+    err << "liftplan: error: sweep report: " << why << "; nothing was written\n";
+    return code;
+  };
+  fs::path out;
+  std::string error;
+  TempDir tmp;
+  if (!PrepareFolder(out_dir, out, tmp, error)) return fail(error, kExitBadInput);
+  const std::string name = model.controllers[controller].name;
+  const bool angle = IsAngle(model, controller);
+  const auto shown = [&](double v) { return angle ? FormatAngle(v) : FormatLength(v); };
+
+  // Snapshots of the first, middle and last points.
+  Renderer renderer(model);
+  std::vector<size_t> pictured;
+  for (size_t i : {size_t{0}, points.size() / 2, points.size() - 1}) {
+    if (points.empty() || (!pictured.empty() && pictured.back() == i)) continue;
+    pictured.push_back(i);
+  }
+  std::vector<std::string> images;
+  for (size_t i : pictured) {
+    const std::string title =
+        (model.name.empty() ? fs::path(model.file).stem().string() : model.name) + "  |  " + name +
+        " = " + shown(values[i]);
+    RenderState state = MakeRenderState(model, points[i].statics, title);
+    for (const CheckResult& c : points[i].checks) {
+      if (c.ok) continue;
+      const int b = model.FindBody(c.subject);
+      if (b >= 0) state.body_highlight[b] = true;
+      const int r = model.FindRope(c.subject);
+      if (r >= 0) state.rope_highlight[r] = true;
+    }
+    RenderOptions options;
+    options.width = kImageWidth;
+    options.height = kImageHeight;
+    Image image;
+    if (!renderer.Render(state, options, image, error)) return fail(error, kExitBadInput);
+    images.push_back("point_" + std::to_string(i + 1) + ".png");
+    if (!WritePng((tmp.path() / images.back()).string(), image, error)) {
+      return fail(error, kExitBadInput);
+    }
+    progress << "sweep report: " << name << " = " << shown(values[i]) << ", " << images.back()
+             << "\n";
+  }
+
+  std::ostringstream o;
+  const std::string title =
+      model.name.empty() ? fs::path(model.file).filename().string() : model.name;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<title>Sweep report: " << EscapeXml(title) << "</title>\n<style>" << kCss
+    << "</style>\n</head>\n<body>\n";
+  o << "<h1>Sweep report: " << EscapeXml(title) << "</h1>\n";
+  o << "<p class=\"meta\">Scene file: " << EscapeXml(model.file) << "<br>Step '"
+    << EscapeXml(step_name) << "' solved in statics for " << points.size() << " values of "
+    << EscapeXml(name) << " from " << shown(values.front()) << " to " << shown(values.back())
+    << ". Base reactions are what the vessel exerts on the crane, about the crane base point, "
+    << "in vessel axes.</p>\n";
+  o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
+    << SweepReactionCharts(model, controller, values, points) << "</div>\n";
+  o << "<h2>Snapshots</h2>\n";
+  for (size_t k = 0; k < images.size(); ++k) {
+    o << "<h3>" << EscapeXml(name) << " = " << shown(values[pictured[k]]) << "</h3>\n"
+      << "<img class=\"snapshot\" src=\"" << images[k] << "\" width=\"" << kImageWidth
+      << "\" height=\"" << kImageHeight << "\" alt=\"" << EscapeXml(name) << "\">\n";
+  }
+  o << "<h2>Points</h2>\n<table>\n<tr>" << Th(EscapeXml(name)) << Th("Crane base") << Th("Fx [kN]")
+    << Th("Fy [kN]") << Th("Fz [kN]") << Th("Mx [kN*m]") << Th("My [kN*m]") << Th("Mz [kN*m]")
+    << Th("Checks") << "</tr>\n";
+  for (size_t i = 0; i < points.size(); ++i) {
+    const StaticsResult& st = points[i].statics;
+    int failed = 0;
+    for (const CheckResult& c : points[i].checks) failed += c.ok ? 0 : 1;
+    for (size_t k = 0; k < model.cranes.size(); ++k) {
+      o << "<tr>" << Td(shown(values[i]), true) << Td(EscapeXml(model.cranes[k].name) + ".base");
+      for (int a = 0; a < 3; ++a) o << Td(Fixed(st.bases[k].force[a] / 1e3, 1), true);
+      for (int a = 0; a < 3; ++a) o << Td(Fixed(st.bases[k].moment[a] / 1e3, 1), true);
+      o << Td(!st.converged ? "<span class=\"fail\">no equilibrium</span>"
+              : failed == 0 ? "<span class=\"ok\">all pass</span>"
+                            : "<span class=\"fail\">" + std::to_string(failed) + " fail</span>")
+        << "</tr>\n";
+    }
+  }
+  o << "</table>\n<h2>Files</h2>\n<p><a href=\"results.json\">results.json</a>: the sweep as "
+    << "<code>liftplan sweep --json</code> prints it.</p>\n</body>\n</html>\n";
+
+  JsonWriter w;
+  w.BeginObject();
+  w.Key("vary").BeginObject();
+  w.Key("name").String(name);
+  w.Key("values").BeginArray();
+  for (double v : values) w.Number(v);
+  w.EndArray();
+  w.EndObject();
+  w.Key("points").BeginArray();
+  for (const StepResult& p : points) WriteStepJson(model, p, w);
+  w.EndArray();
+  w.EndObject();
+  if (!WriteText(tmp.path() / "results.json", w.str() + "\n", error) ||
+      !WriteText(tmp.path() / "index.html", o.str(), error)) {
+    return fail(error, kExitBadInput);
+  }
+  if (!CommitFolder(tmp.path(), out, error)) return fail(error, kExitBadInput);
+  tmp.Release();
+  progress << "sweep report: wrote " << out.string() << "/index.html (" << points.size()
+           << " points)\n";
+  return kExitOk;
 }
 
 }  // namespace liftplan

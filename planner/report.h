@@ -40,4 +40,11 @@ std::string SweepReactionCharts(const SceneModel& model, int controller,
                                 const std::vector<double>& values,
                                 const std::vector<StepResult>& points);
 
+// A sweep's report folder: index.html with the base reactions against the varied value,
+// snapshots of the first, middle and last points, a table of every point with its checks, and
+// results.json (as `liftplan sweep --json`). Written atomically like WriteReport.
+int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
+                     const std::vector<double>& values, const std::vector<StepResult>& points,
+                     const std::string& out_dir, std::ostream& progress, std::ostream& err);
+
 }  // namespace liftplan

@@ -195,6 +195,31 @@ TEST(ReportChecks, AFailedCheckIsShownHighlightedAndIsExit1) {
   fs::remove_all(dir);
 }
 
+TEST(ReportSweep, BaseReactionsAgainstTheSlewAngleInOneFolder) {
+  const fs::path dir = fs::temp_directory_path() / "liftplan_sweep_report";
+  fs::remove_all(dir);
+  std::ostringstream out, err;
+  ASSERT_EQ(RunCli({"sweep", kScenes + "/e4_simple_crane.yaml", "--vary",
+                    "crane.slew=0deg:360deg:30deg", "--report", dir.string()},
+                   out, err),
+            kExitOk)
+      << err.str();
+  std::ifstream in(dir / "index.html");
+  std::stringstream page;
+  page << in.rdbuf();
+  const std::string html = page.str();
+  EXPECT_NE(html.find("Base reaction forces against crane.slew"), std::string::npos);
+  EXPECT_NE(html.find("Base reaction moments against crane.slew"), std::string::npos);
+  EXPECT_NE(html.find("crane.slew [deg]"), std::string::npos);  // the x axis, in degrees
+  // Every file the page names is in the folder, and nothing else is needed.
+  for (const char* ref : {"point_1.png", "point_7.png", "point_13.png", "results.json"}) {
+    EXPECT_NE(html.find(ref), std::string::npos) << ref;
+    EXPECT_TRUE(fs::exists(dir / ref)) << ref;
+  }
+  EXPECT_EQ(html.find("http"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(ReportScenes, EveryShippedSceneIsListed) {
   // The parameter list above must name every scene in scenes/.
   std::set<std::string> shipped;
