@@ -279,9 +279,11 @@ class Problem {
     }
   }
 
-  // With `linearize`, a slack rope pushes back with a thousandth of its stiffness: only the
-  // Jacobian is evaluated so, which then still sees the direction that takes up the slack.
-  void Evaluate(const State& state, Evaluation& out, bool linearize = false) const {
+  // With `linearize` (the unperturbed evaluation the Jacobian is taken about), a slack rope and a
+  // support out of contact act as springs of a thousandth of their stiffness that are relaxed
+  // at that point: the Jacobian then still sees the direction that takes up the slack or makes
+  // the contact, without a made-up force of its own.
+  void Evaluate(const State& state, Evaluation& out, const Evaluation* linearize = nullptr) const {
     Configuration config = state.config;
     kin_.ApplyActuators(config);
     kin_.Poses(config, out.poses);
@@ -321,8 +323,8 @@ class Problem {
           const double strain = (path.length - rs.unstretched) / rs.unstretched;
           if (strain > 0.0) {
             T = rope.ea * strain;
-          } else if (linearize) {
-            T = 1e-3 * rope.ea * strain;
+          } else if (linearize != nullptr && !linearize->ropes[r].touched.empty()) {
+            T = 1e-3 * rope.ea * (path.length - linearize->ropes[r].length) / rs.unstretched;
           }
         }
       }
@@ -359,8 +361,10 @@ class Problem {
         if (depth > 0.0) {
           const Vector3d& at = support_anchor_[b][k];
           push = sup.stiffness * Vector3d(at.x() - p.x(), at.y() - p.y(), depth);
-        } else if (linearize) {
-          push.z() = 1e-3 * sup.stiffness * depth;
+        } else if (linearize != nullptr) {
+          const Vector3d p0 =
+              linearize->poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
+          push.z() = 1e-3 * sup.stiffness * (p0.z() - p.z());
         }
         if (push.isZero(0.0)) continue;
         out.forces.push_back({static_cast<int>(b), p, push, Vector3d::Zero()});
@@ -603,8 +607,8 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
       problem.Step(sp, dx);
       dx[j] = -h;
       problem.Step(sm, dx);
-      problem.Evaluate(sp, plus, true);
-      problem.Evaluate(sm, minus, true);
+      problem.Evaluate(sp, plus, &eval);
+      problem.Evaluate(sm, minus, &eval);
       J.col(j) = (plus.residual - minus.residual) / (2.0 * h);
     }
     const Eigen::MatrixXd Js = row_scale.asDiagonal() * J * col_scale.asDiagonal();
