@@ -311,30 +311,59 @@ TEST(RenderSvg, ChartIsSelfContained) {
 }
 
 // Writes review images of every shipped scene when LIFTPLAN_RENDER_REVIEW names a folder.
-TEST(RenderReview, WritesImagesWhenAsked) {
-  const char* dir = std::getenv("LIFTPLAN_RENDER_REVIEW");
-  if (dir == nullptr) GTEST_SKIP() << "set LIFTPLAN_RENDER_REVIEW=DIR to write review images";
-  std::filesystem::create_directories(dir);
+// Every camera preset frames the working area of every shipped scene: the crane's colour fills
+// a fair part of the picture, and the hooks are in it. With LIFTPLAN_RENDER_REVIEW=DIR the
+// pictures are also written there, full size, for a person to look at.
+TEST(RenderPresets, EveryPresetFramesTheCraneOfEveryShippedScene) {
+  const char* review = std::getenv("LIFTPLAN_RENDER_REVIEW");
+  if (review != nullptr) std::filesystem::create_directories(review);
   for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
     if (entry.path().extension() != ".yaml") continue;
     const SceneModel model = Load(entry.path().string());
     StaticPlan plan(model);
     const std::vector<StepResult> steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
+    ASSERT_TRUE(steps.back().statics.converged) << entry.path();
     Renderer renderer(model);
-    for (size_t i = 0; i < steps.size(); ++i) {
-      const RenderState state =
-          MakeRenderState(model, steps[i].statics,
-                          model.name + " - step " + std::to_string(i + 1) + ": " + steps[i].name);
-      for (CameraPreset preset : {CameraPreset::kIsometric, CameraPreset::kSide,
-                                  CameraPreset::kPlan, CameraPreset::kAlongHook}) {
-        if (i + 1 != steps.size() && preset != CameraPreset::kIsometric) continue;
-        RenderOptions o;
-        o.preset = preset;
-        Image im;
-        std::string error;
-        ASSERT_TRUE(renderer.Render(state, o, im, error)) << error;
-        const std::string path = std::string(dir) + "/" + entry.path().stem().string() + "_" +
-                                 std::to_string(i + 1) + "_" + CameraPresetName(preset) + ".png";
+    const RenderState state = MakeRenderState(model, steps.back().statics, model.name);
+    for (CameraPreset preset : {CameraPreset::kIsometric, CameraPreset::kSide, CameraPreset::kPlan,
+                                CameraPreset::kAlongHook}) {
+      RenderOptions o;
+      o.preset = preset;
+      if (review == nullptr) {
+        o.width = 320;
+        o.height = 180;
+        o.labels = false;
+      }
+      Image im;
+      std::string error;
+      ASSERT_TRUE(renderer.Render(state, o, im, error)) << error;
+      // Looking along the hook's rope shows the hook; the other presets show the crane.
+      const bool along = preset == CameraPreset::kAlongHook;
+      const Rgb wanted = BodyColour(along ? BodyRole::kHook : BodyRole::kCranePart);
+      int hits = 0;
+      for (int y = 0; y < im.height; ++y) {
+        for (int x = 0; x < im.width; ++x) {
+          if (ColourAngle(im.At(x, y), wanted) < 0.15) ++hits;
+        }
+      }
+      const double share = static_cast<double>(hits) / (im.width * im.height);
+      EXPECT_GT(share, along ? 0.001 : 0.005)
+          << entry.path().filename() << " " << CameraPresetName(preset);
+      for (size_t b = 0; b < model.bodies.size(); ++b) {
+        if (model.bodies[b].role != BodyRole::kHook) continue;
+        Eigen::Vector2d px;
+        const Camera camera = renderer.AutoCamera(state, o);
+        ASSERT_TRUE(
+            camera.Project(renderer.WorldFromVessel().Apply(steps.back().statics.poses[b].p),
+                           im.width, im.height, px))
+            << model.bodies[b].name;
+        EXPECT_TRUE(px.x() >= 0 && px.x() < im.width && px.y() >= 0 && px.y() < im.height)
+            << entry.path().filename() << " " << CameraPresetName(preset) << " "
+            << model.bodies[b].name << " at " << px.transpose();
+      }
+      if (review != nullptr) {
+        const std::string path = std::string(review) + "/" + entry.path().stem().string() + "_" +
+                                 CameraPresetName(preset) + ".png";
         ASSERT_TRUE(WritePng(path, im, error)) << error;
       }
     }
