@@ -5,7 +5,8 @@
 # two slings to the topside's pad eyes. The luffing tackles are modelled as joint drives at the
 # heel pins (A-frame and jib luff controlled on their own), each hook height by its own winch.
 # The plan: rig with the topside standing on its jacket (its supports carry what the slings do
-# not), lift it off, hoist it clear, luff the A-frame back, hold.
+# not), lift it off, hoist it clear, luff the A-frame back, and set it down on the grillage of a
+# transport barge, slings slack.
 # Vessel frame: origin on the keel at midship, x to the bow, y to port, z up; deck at 6 m.
 liftplan: 1
 name: Sheer leg lifting a 900 t topside on four hooks
@@ -269,5 +270,12 @@ plan:
   - name: luff-back
     set:
       sheer_leg.aframe_luff: 76 deg
-  - name: hold
+  - name: set-down-on-the-barge              # grillage on the transport barge at 18 m
+    supports: {topside: 18 m}
+    set:
+      sheer_leg.main_ps_height: 34.5 m
+      sheer_leg.main_sb_height: 34.5 m
+      sheer_leg.top_ps_height: 35.8 m
+      sheer_leg.top_sb_height: 35.8 m
+    tuggers: {tugger_ps: 0 kN, tugger_sb: 0 kN}  # slacked off as the topside lands
     wait: 60 s

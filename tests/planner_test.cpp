@@ -138,6 +138,31 @@ TEST(PlanSteps, ALoadOnItsSupportsIsLiftedOffByItsHooks) {
   EXPECT_EQ(steps[1].statics.support_reaction[topside], 0.0);
 }
 
+TEST(PlanSteps, ALoadIsSetDownUntilItsSlingsHangSlack) {
+  const SceneModel m = Load(kScenes + "/sheer_leg_platform.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
+  ASSERT_EQ(steps.size(), m.plan.size());
+  const StepResult& last = steps.back();
+  ASSERT_EQ(last.name, "set-down-on-the-barge");
+  ASSERT_TRUE(last.statics.converged) << last.statics.failure;
+  const int topside = m.FindBody("topside");
+  // The barge carries the whole topside and the lower halves of its slack slings.
+  double weight = m.bodies[topside].mass * m.gravity;
+  for (const char* name : {"sling_main_ps", "sling_main_sb", "sling_top_ps", "sling_top_sb"}) {
+    const int r = m.FindRope(name);
+    EXPECT_EQ(last.statics.ropes[r].line_tension, 0.0) << name;
+    weight += 0.5 * m.ropes[r].weight * last.statics.ropes[r].length * m.gravity;
+  }
+  EXPECT_NEAR(last.statics.support_reaction[topside], weight, 1e-6 * weight);
+  // On the barge's plane, and every check passes (slack slings on a landed load included).
+  const Eigen::Vector3d leg = last.statics.poses[topside].Apply(
+      m.bodies[topside].vertices[m.bodies[topside].supports.vertices[0]].p_B);
+  EXPECT_NEAR(leg.z(), 18.0, 1e-2);
+  for (const CheckResult& c : last.checks)
+    EXPECT_TRUE(c.ok) << c.kind << " " << c.subject << ": " << c.text;
+}
+
 TEST(PlanSteps, AMoveTakesItsDistanceOverTheSpeedLimit) {
   const SceneModel m = Load(kData + "/plan_e4_hoist.yaml");
   StaticPlan plan(m);

@@ -348,8 +348,9 @@ class Problem {
         }
       }
     }
-    // Support planes push up on the vertices that press into them, and hold them where they
-    // stood when the solve began (they stick: no sliding on the plane).
+    // Support planes push up on the vertices that press into them. A vertex that stood on its
+    // plane when the solve began sticks there; one that lands during the solve slides freely
+    // (it sticks from the next solve on).
     out.support_reaction.assign(model_.bodies.size(), 0.0);
     for (size_t b = 0; b < model_.bodies.size(); ++b) {
       const Body::Supports& sup = model_.bodies[b].supports;
@@ -360,7 +361,11 @@ class Problem {
         Vector3d push = Vector3d::Zero();
         if (depth > 0.0) {
           const Vector3d& at = support_anchor_[b][k];
-          push = sup.stiffness * Vector3d(at.x() - p.x(), at.y() - p.y(), depth);
+          push.z() = sup.stiffness * depth;
+          if (at.z() <= support_height_[b]) {  // stood on the plane already: it sticks there
+            push.x() = sup.stiffness * (at.x() - p.x());
+            push.y() = sup.stiffness * (at.y() - p.y());
+          }
         } else if (linearize != nullptr) {
           const Vector3d p0 =
               linearize->poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
