@@ -435,19 +435,7 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
     if (code != kExitOk) return code;
   }
   if (o.json) {
-    JsonWriter w;
-    w.BeginObject();
-    w.Key("vary").BeginObject();
-    w.Key("name").String(model.controllers[controller].name);
-    w.Key("values").BeginArray();
-    for (double v : values) w.Number(v);
-    w.EndArray();
-    w.EndObject();
-    w.Key("points").BeginArray();
-    for (const StepResult& s : points) WriteStepJson(model, s, w);
-    w.EndArray();
-    w.EndObject();
-    out << w.str() << "\n";
+    out << SweepJson(model, controller, values, points);
   } else {
     for (size_t i = 0; i < points.size(); ++i) {
       out << model.controllers[controller].name << " = " << values[i] << " (SI)\n"

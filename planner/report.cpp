@@ -673,19 +673,8 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
   o << "</table>\n<h2>Files</h2>\n<p><a href=\"results.json\">results.json</a>: the sweep as "
     << "<code>liftplan sweep --json</code> prints it.</p>\n</body>\n</html>\n";
 
-  JsonWriter w;
-  w.BeginObject();
-  w.Key("vary").BeginObject();
-  w.Key("name").String(name);
-  w.Key("values").BeginArray();
-  for (double v : values) w.Number(v);
-  w.EndArray();
-  w.EndObject();
-  w.Key("points").BeginArray();
-  for (const StepResult& p : points) WriteStepJson(model, p, w);
-  w.EndArray();
-  w.EndObject();
-  if (!WriteText(tmp.path() / "results.json", w.str() + "\n", error) ||
+  if (!WriteText(tmp.path() / "results.json", SweepJson(model, controller, values, points),
+                 error) ||
       !WriteText(tmp.path() / "index.html", o.str(), error)) {
     return fail(error, kExitBadInput);
   }

@@ -193,6 +193,23 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   w.EndObject();
 }
 
+std::string SweepJson(const SceneModel& m, int controller, const std::vector<double>& values,
+                      const std::vector<StepResult>& points) {
+  JsonWriter w;
+  w.BeginObject();
+  w.Key("vary").BeginObject();
+  w.Key("name").String(m.controllers[controller].name);
+  w.Key("values").BeginArray();
+  for (double v : values) w.Number(v);
+  w.EndArray();
+  w.EndObject();
+  w.Key("points").BeginArray();
+  for (const StepResult& p : points) WriteStepJson(m, p, w);
+  w.EndArray();
+  w.EndObject();
+  return w.str() + "\n";
+}
+
 std::string StepText(const SceneModel& m, int index, const StepResult& step) {
   const StaticsResult& s = step.statics;
   std::ostringstream o;

@@ -15,6 +15,10 @@ namespace liftplan {
 // (w, x, y, z, w >= 0).
 void WriteStepJson(const SceneModel& model, const StepResult& step, JsonWriter& w);
 
+// A sweep as {"vary": {"name", "values"}, "points": [step, ...]}, values in SI.
+std::string SweepJson(const SceneModel& model, int controller, const std::vector<double>& values,
+                      const std::vector<StepResult>& points);
+
 // The same as a readable block.
 std::string StepText(const SceneModel& model, int index, const StepResult& step);
 
