@@ -22,7 +22,9 @@ SceneModel Load(const std::string& name) {
 }
 
 void RunScene(benchmark::State& state, const std::string& name) {
-  const SceneModel model = Load(name);
+  SceneModel model = Load(name);
+  // The time domain does not model supports yet: the loads hang from their hooks only.
+  for (Body& b : model.bodies) b.supports.vertices.clear();
   const Kinematics kin(model);
   SceneWorld world(model, kin.Initial(), 1e-3);
   for (auto _ : state) world.Step();
@@ -40,7 +42,7 @@ BENCHMARK(BM_FpsoCrane);
 
 // Sheer leg: crane multibody (A-frame, jib, two motors), four hooks on 8- and 6-part tackles
 // over sheaves, two spreader bars on four pins, four slings to the 900 t topside, two tuggers,
-// rope weight on every span.
+// rope weight on every span (the topside hanging: its jacket supports left out).
 void BM_SheerLegPlatform(benchmark::State& state) { RunScene(state, "sheer_leg_platform.yaml"); }
 BENCHMARK(BM_SheerLegPlatform);
 

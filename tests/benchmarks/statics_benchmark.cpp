@@ -20,12 +20,16 @@ SceneModel Load(const std::string& name) {
   return *m;
 }
 
-// The sheer leg's four hooks, two spreader bars and four slings: the topside hoisted by 10 mm
-// and back, each solve warm-started from the one before.
+// The sheer leg's four hooks, two spreader bars and four slings, the topside hanging after the
+// plan's luff-back step: hoisted by 10 mm and back, each solve warm-started from the one before.
 void BM_FourHookEquilibriumWarmStart(benchmark::State& state) {
   const SceneModel m = Load("sheer_leg_platform.yaml");
   StaticPlan plan(m);
-  if (!plan.Run(static_cast<int>(m.plan.size()) - 1).back().statics.converged) {
+  int hanging = -1;
+  for (size_t i = 0; i < m.plan.size(); ++i) {
+    if (m.plan[i].name == "luff-back") hanging = static_cast<int>(i);
+  }
+  if (hanging < 0 || !plan.Run(hanging).back().statics.converged) {
     state.SkipWithError("plan did not converge");
     return;
   }
