@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,10 +126,20 @@ std::vector<std::string> CompareWithExpectation(const SceneModel& m,
                            ", dy " + Signed(d.y()) + ", dz " + Signed(d.z()) + " m), tolerance " +
                            FormatFixed(tol.position_mm, 1) + " mm");
           }
-          const double dot = std::min(1.0, std::abs(QuaternionWxyz(X.R).dot(q.normalized())));
-          const double angle = 2.0 * std::acos(dot) * 180.0 / kPi;
+          // A load's whole attitude counts. A hook is free to turn about its own rope (nothing
+          // holds that turn, so its value is not a result): only the tilt of its axis counts.
+          double angle = 0.0;
+          if (m.bodies[b].role == BodyRole::kHook) {
+            const Eigen::Quaterniond expected(q[0], q[1], q[2], q[3]);
+            const Eigen::Vector3d z = expected.normalized().toRotationMatrix().col(2);
+            angle = std::acos(std::clamp(z.dot(X.R.col(2)), -1.0, 1.0)) * 180.0 / kPi;
+          } else {
+            const double dot = std::min(1.0, std::abs(QuaternionWxyz(X.R).dot(q.normalized())));
+            angle = 2.0 * std::acos(dot) * 180.0 / kPi;
+          }
           if (angle > tol.angle_deg) {
-            diff.push_back("step '" + name + "': " + what + " '" + body + "' turned " +
+            diff.push_back("step '" + name + "': " + what + " '" + body + "' " +
+                           (m.bodies[b].role == BodyRole::kHook ? "tilted " : "turned ") +
                            FormatFixed(angle, 3) + " deg, tolerance " +
                            FormatFixed(tol.angle_deg, 3) + " deg");
           }
