@@ -348,9 +348,7 @@ class Problem {
         }
       }
     }
-    // Support planes push up on the vertices that press into them. A vertex that stood on its
-    // plane when the solve began sticks there; one that lands during the solve slides freely
-    // (it sticks from the next solve on).
+    // Support planes push up on the vertices that press into them, and hold them sideways.
     out.support_reaction.assign(model_.bodies.size(), 0.0);
     for (size_t b = 0; b < model_.bodies.size(); ++b) {
       const Body::Supports& sup = model_.bodies[b].supports;
@@ -362,14 +360,20 @@ class Problem {
         if (depth > 0.0) {
           const Vector3d& at = support_anchor_[b][k];
           push.z() = sup.stiffness * depth;
-          if (at.z() <= support_height_[b]) {  // stood on the plane already: it sticks there
-            push.x() = sup.stiffness * (at.x() - p.x());
-            push.y() = sup.stiffness * (at.y() - p.y());
-          }
+          // A vertex that stood on the plane already sticks there. One that lands during this
+          // solve is held softly (a thousandth of the stiffness) below where it hung: firm
+          // enough to make its place definite, soft enough not to fight the slings that still
+          // carry the load while it comes down.
+          const double k = at.z() <= support_height_[b] ? sup.stiffness : 1e-3 * sup.stiffness;
+          push.x() = k * (at.x() - p.x());
+          push.y() = k * (at.y() - p.y());
         } else if (linearize != nullptr) {
+          // Only a vertex close above its plane: one far above has no contact to make.
           const Vector3d p0 =
               linearize->poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
-          push.z() = 1e-3 * sup.stiffness * (p0.z() - p.z());
+          if (p0.z() - support_height_[b] < 1.0) {
+            push.z() = 1e-3 * sup.stiffness * (p0.z() - p.z());
+          }
         }
         if (push.isZero(0.0)) continue;
         out.forces.push_back({static_cast<int>(b), p, push, Vector3d::Zero()});
