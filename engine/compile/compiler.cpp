@@ -79,6 +79,16 @@ std::string PositiveNoun(Dimension d) {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
+// A mapping key read as a name where it was written (load charts, tuggers and supports are
+// keyed by the names of what they apply to).
+DocNode KeyAsNode(const DocNode::Entry& e) {
+  DocNode n;
+  n.kind = DocNode::Kind::kScalar;
+  n.scalar = e.key;
+  n.loc = e.key_loc;
+  return n;
+}
+
 // In messages a crane part is just a body ("'crane.jib' is a body").
 std::string RoleNoun(BodyRole role) {
   return role == BodyRole::kCranePart ? "body" : BodyRoleName(role);
@@ -1817,10 +1827,7 @@ class Compiler {
       const std::string context = crane_context + ", load chart " + Quote(e.key);
       LoadChart chart;
       chart.loc = e.key_loc;
-      DocNode key_node;
-      key_node.kind = DocNode::Kind::kScalar;
-      key_node.scalar = e.key;
-      key_node.loc = e.key_loc;
+      const DocNode key_node = KeyAsNode(e);
       if (!ResolveBody(&key_node, crane, context, false, chart.hook)) continue;
       if (model_.bodies[chart.hook].role != BodyRole::kHook ||
           model_.bodies[chart.hook].crane != crane) {
@@ -2054,10 +2061,7 @@ class Compiler {
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
-      DocNode key_node;
-      key_node.kind = DocNode::Kind::kScalar;
-      key_node.scalar = e.key;
-      key_node.loc = e.key_loc;
+      const DocNode key_node = KeyAsNode(e);
       PlanStep::SupportHeight s;
       if (!ResolveBody(&key_node, -1, what, false, s.body)) continue;
       if (model_.bodies[s.body].supports.vertices.empty()) {
@@ -2082,10 +2086,7 @@ class Compiler {
       return;
     }
     for (const DocNode::Entry& e : n->entries) {
-      DocNode key_node;
-      key_node.kind = DocNode::Kind::kScalar;
-      key_node.scalar = e.key;
-      key_node.loc = e.key_loc;
+      const DocNode key_node = KeyAsNode(e);
       int rope = -1;
       if (!ResolveRope(&key_node, -1, what, rope)) continue;
       if (model_.ropes[rope].kind != Rope::Kind::kTugger) {

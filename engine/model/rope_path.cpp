@@ -17,9 +17,11 @@ Eigen::Vector3d ProjectToPlane(const SheaveGeometry& s, const Eigen::Vector3d& p
   return p - s.axis * s.axis.dot(p - s.center);
 }
 
-// Where a rope coming from `from` meets the sheave to wrap right-handed about its axis.
-Eigen::Vector3d ArrivalPoint(const SheaveGeometry& s, const Eigen::Vector3d& from) {
-  const Eigen::Vector3d d = ProjectToPlane(s, from) - s.center;
+// The tangent point on the sheave's circle of the line to `p` (projected into the sheave plane):
+// side +1 where a rope coming from p meets the sheave to wrap right-handed about its axis, side
+// -1 where it leaves the sheave towards p.
+Eigen::Vector3d TangentPoint(const SheaveGeometry& s, const Eigen::Vector3d& p, double side) {
+  const Eigen::Vector3d d = ProjectToPlane(s, p) - s.center;
   const double D = d.norm();
   if (D < 1e-12) return s.center;
   const Eigen::Vector3d e1 = d / D;
@@ -27,20 +29,15 @@ Eigen::Vector3d ArrivalPoint(const SheaveGeometry& s, const Eigen::Vector3d& fro
   const Eigen::Vector3d e2 = s.axis.cross(e1);
   const double c = s.radius / D;
   const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
-  return s.center + s.radius * (c * e1 + sn * e2);
+  return s.center + s.radius * (c * e1 + side * sn * e2);
 }
 
-// Where the rope leaves the sheave towards `to`.
+Eigen::Vector3d ArrivalPoint(const SheaveGeometry& s, const Eigen::Vector3d& from) {
+  return TangentPoint(s, from, +1.0);
+}
+
 Eigen::Vector3d DeparturePoint(const SheaveGeometry& s, const Eigen::Vector3d& to) {
-  const Eigen::Vector3d d = ProjectToPlane(s, to) - s.center;
-  const double D = d.norm();
-  if (D < 1e-12) return s.center;
-  const Eigen::Vector3d e1 = d / D;
-  if (D <= s.radius) return s.center + s.radius * e1;
-  const Eigen::Vector3d e2 = s.axis.cross(e1);
-  const double c = s.radius / D;
-  const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
-  return s.center + s.radius * (c * e1 - sn * e2);
+  return TangentPoint(s, to, -1.0);
 }
 
 // Angle turned right-handed about the axis from arrival to departure, in [0, 2 pi).

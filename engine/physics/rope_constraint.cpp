@@ -56,17 +56,7 @@ void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   if (length < 1e-9) return;           // no direction: a rope folded onto itself carries nothing
   const btVector3 n_W = d_W / length;  // A -> B; a positive impulse pulls A and B together
 
-  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  row.m_orgConstraint = this;
-  row.m_orgDofIndex = 0;
-  row.m_relpos1CrossNormal.setZero();
-  row.m_contactNormal1.setZero();
-  row.m_relpos2CrossNormal.setZero();
-  row.m_contactNormal2.setZero();
-  row.m_angularComponentA.setZero();
-  row.m_angularComponentB.setZero();
-  row.m_solverBodyIdA = data.m_fixedBodyId;
-  row.m_solverBodyIdB = data.m_fixedBodyId;
+  btMultiBodySolverConstraint& row = AddRow(rows, this, data);
   // J_A = n at A, J_B = -n at B, so rel_vel = n.(v_A - v_B) = -Ldot (before the impulse; Bullet
   // has already added this step's gravity and external forces to the velocities).
   double rel_vel = fillMultiBodyConstraint(row, data, nullptr, nullptr, btVector3(0, 0, 0), n_W,
@@ -77,24 +67,46 @@ void RopeConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
     return;
   }
 
+  MakeImplicitSpringRow(row, info.m_timeStep, stiffness_, damping_ratio_, length - rest_length_,
+                        rel_vel, m_maxAppliedImpulse);
+}
+
+btMultiBodySolverConstraint& AddRow(btMultiBodyConstraintArray& rows, btMultiBodyConstraint* owner,
+                                    const btMultiBodyJacobianData& data) {
+  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+  row.m_orgConstraint = owner;
+  row.m_orgDofIndex = 0;
+  row.m_relpos1CrossNormal.setZero();
+  row.m_contactNormal1.setZero();
+  row.m_relpos2CrossNormal.setZero();
+  row.m_contactNormal2.setZero();
+  row.m_angularComponentA.setZero();
+  row.m_angularComponentB.setZero();
+  row.m_solverBodyIdA = data.m_fixedBodyId;
+  row.m_solverBodyIdB = data.m_fixedBodyId;
+  return row;
+}
+
+void MakeImplicitSpringRow(btMultiBodySolverConstraint& row, double time_step, double stiffness,
+                           double damping_ratio, double extension, double rel_vel,
+                           double max_impulse) {
   // lambda = h T, T = k (e + h Ldot+) + c Ldot+, Ldot+ = -(rel_vel + d lambda), d = J M^-1 J^T:
   //   lambda (1 + gamma d) = h k e - gamma rel_vel,  gamma = h (h k + c).
   // As a Bullet row (PGS: dlambda = D (rhs - cfm lambda - J v)) that is D = 1 / (d + 1/gamma),
   // cfm = D / gamma, rhs = (D / gamma) (h k e - gamma rel_vel), limits [0, large].
-  const double h = info.m_timeStep;
-  const double k = stiffness_;
+  const double h = time_step;
+  const double k = stiffness;
   const double effective_mass = row.m_jacDiagABInv;  // 1 / d
-  const double c = 2.0 * damping_ratio_ * std::sqrt(k * effective_mass);
-  const double e = length - rest_length_;  // extension at the start of the step
+  const double c = 2.0 * damping_ratio * std::sqrt(k * effective_mass);
   const double gamma = h * (h * k + c);
   const double d = 1.0 / effective_mass;
   const double big_d = 1.0 / (d + 1.0 / gamma);
   row.m_jacDiagABInv = big_d;
-  row.m_rhs = big_d / gamma * (h * k * e - gamma * rel_vel);
+  row.m_rhs = big_d / gamma * (h * k * extension - gamma * rel_vel);
   row.m_rhsPenetration = 0;
   row.m_cfm = big_d / gamma;
   row.m_lowerLimit = 0;  // tension only
-  row.m_upperLimit = m_maxAppliedImpulse;
+  row.m_upperLimit = max_impulse;
 }
 
 }  // namespace liftplan

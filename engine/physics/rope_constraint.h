@@ -1,7 +1,7 @@
 // Elastic, tension-only rope as one unilateral Bullet Featherstone constraint row. PRIVATE to the
 // engine target: only engine/physics/*.cpp include this header (it pulls in Bullet).
 //
-// The row is an implicit spring (backward Euler on the rope force, as in /work/proto/rope):
+// The row is an implicit spring (backward Euler on the rope force):
 //   impulse per step  lambda = h T >= 0,   T = k (e + h Ldot+) + c Ldot+,
 // where e is the extension at the start of the step and Ldot+ the length rate after the impulse,
 // which Bullet's PGS solves for (one row alone is solved exactly in one pass). It is L-stable for
@@ -21,6 +21,18 @@ struct RopeConstraintEnd {
   int link = -1;
   btVector3 pivot{0, 0, 0};  // m, link frame
 };
+
+// A new row of `owner` with Bullet's per-row fields cleared, ready for fillMultiBodyConstraint.
+btMultiBodySolverConstraint& AddRow(btMultiBodyConstraintArray& rows, btMultiBodyConstraint* owner,
+                                    const btMultiBodyJacobianData& data);
+
+// Turns a row that fillMultiBodyConstraint has filled (its jacDiagABInv the effective mass along
+// the rope) into the implicit tension-only spring above. stiffness: N/m; damping_ratio: fraction
+// of critical; extension: m at the start of the step; rel_vel: what fillMultiBodyConstraint
+// returned (-Ldot, plus any prescribed end velocity); max_impulse: N*s.
+void MakeImplicitSpringRow(btMultiBodySolverConstraint& row, double time_step, double stiffness,
+                           double damping_ratio, double extension, double rel_vel,
+                           double max_impulse);
 
 class RopeConstraint : public btMultiBodyConstraint {
  public:

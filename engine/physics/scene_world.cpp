@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "model/rope_path.h"
+#include "physics/rope_constraint.h"
 
 static_assert(
     std::is_same<btScalar, double>::value,
@@ -174,17 +175,7 @@ class PathRow : public btMultiBodyConstraint {
       for (size_t i = 0; i < jac.size(); ++i) jac[i] += scratch_[i];
     }
 
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_orgConstraint = this;
-    row.m_orgDofIndex = 0;
-    row.m_relpos1CrossNormal.setZero();
-    row.m_contactNormal1.setZero();
-    row.m_relpos2CrossNormal.setZero();
-    row.m_contactNormal2.setZero();
-    row.m_angularComponentA.setZero();
-    row.m_angularComponentB.setZero();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
+    btMultiBodySolverConstraint& row = AddRow(rows, this, data);
     const btVector3 zero(0, 0, 0);
     const bool rope = kind_ == Kind::kRope;
     const double rel_vel =
@@ -196,21 +187,8 @@ class PathRow : public btMultiBodyConstraint {
       return;
     }
     if (!rope) return;
-    // lambda = h T, T = k (e + h Ldot+) + c Ldot+, Ldot+ = -(rel_vel + d lambda): see
-    // rope_constraint.cpp for the derivation.
-    const double h = info.m_timeStep;
-    const double k = stiffness;
-    const double effective_mass = row.m_jacDiagABInv;
-    const double c = 2.0 * damping_ratio * std::sqrt(k * effective_mass);
-    const double gamma = h * (h * k + c);
-    const double d = 1.0 / effective_mass;
-    const double big_d = 1.0 / (d + 1.0 / gamma);
-    row.m_jacDiagABInv = big_d;
-    row.m_rhs = big_d / gamma * (h * k * extension - gamma * rel_vel);
-    row.m_rhsPenetration = 0;
-    row.m_cfm = big_d / gamma;
-    row.m_lowerLimit = 0;
-    row.m_upperLimit = m_maxAppliedImpulse;
+    MakeImplicitSpringRow(row, info.m_timeStep, stiffness, damping_ratio, extension, rel_vel,
+                          m_maxAppliedImpulse);
   }
 
  private:
