@@ -169,7 +169,7 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     std::vector<const Coupling*> couplings = {&b.primary};
     for (const Coupling& k : b.extra) couplings.push_back(&k);
     for (const Coupling* k : couplings) {
-      if (k->parent == kVessel || k->SuppressedCount() == 0) continue;
+      if (k->parent == kVessel || k->SuppressedCount() < 6) continue;  // pins are counted
       const Body& parent = model.bodies[k->parent];
       if (parent.role != BodyRole::kCranePart) continue;
       err << "liftplan: warning: simulate: the base reaction of crane '"

@@ -7,7 +7,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -162,8 +161,12 @@ class PathRow : public btMultiBodyConstraint {
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
-    internalSetAppliedImpulse(0, 0);
-    if (!active || points.empty()) return;
+    // The impulse stays until the solver writes this step's back: Bullet starts the row from it
+    // (articulated warm starting). No row this step: no force.
+    if (!active || points.empty()) {
+      internalSetAppliedImpulse(0, 0);
+      return;
+    }
     jac_a_.assign(static_cast<size_t>(6 + m_bodyA->getNumDofs()), 0.0);
     if (m_bodyB) jac_b_.assign(static_cast<size_t>(6 + m_bodyB->getNumDofs()), 0.0);
     for (const Point& p : points) {
@@ -184,11 +187,13 @@ class PathRow : public btMultiBodyConstraint {
                                 m_maxAppliedImpulse, false, 1, false, rope ? 0.0 : desired_rate);
     if (row.m_jacDiagABInv <= 0) {  // nothing movable
       rows.pop_back();
+      internalSetAppliedImpulse(0, 0);
       return;
     }
-    if (!rope) return;
-    MakeImplicitSpringRow(row, info.m_timeStep, stiffness, damping_ratio, extension, rel_vel,
-                          m_maxAppliedImpulse);
+    if (rope) {
+      MakeImplicitSpringRow(row, info.m_timeStep, stiffness, damping_ratio, extension, rel_vel,
+                            m_maxAppliedImpulse);
+    }
   }
 
  private:
@@ -250,6 +255,9 @@ struct SceneWorld::Impl {
       if (a.row) world.removeMultiBodyConstraint(a.row.get());
     }
     for (auto& c : couplings) world.removeMultiBodyConstraint(c.get());
+    for (auto& p : pins) {
+      for (auto& r : p.rows) world.removeMultiBodyConstraint(r.get());
+    }
     for (auto& m : multis) {
       for (auto& c : m.link_colliders) world.removeCollisionObject(c.get());
       world.removeCollisionObject(m.base_collider.get());
@@ -273,6 +281,14 @@ struct SceneWorld::Impl {
   int vessel_multi = -1;
   std::vector<BodyMap> bodies;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> couplings;
+  // A pinned coupling between two bodies (or a body and the vessel): three rows.
+  struct PinState {
+    int child = -1, parent = kVessel;
+    Eigen::Vector3d on_parent_B = Eigen::Vector3d::Zero();  // the pin on each body, body frame
+    Eigen::Vector3d on_child_B = Eigen::Vector3d::Zero();
+    std::array<std::unique_ptr<PathRow>, 3> rows;
+  };
+  std::vector<PinState> pins;
   std::vector<ActuatorState> actuators;
   std::vector<RopeState> ropes;
   std::vector<Pose> poses;  // current X_VB of every body
@@ -528,8 +544,17 @@ struct SceneWorld::Impl {
     const btVector3 pivot_b = LinkPoint(child, ChildVertex(child, k));
     std::unique_ptr<btMultiBodyConstraint> c;
     if (pinned) {
-      c = std::make_unique<btMultiBodyPoint2Point>(MultiOf(parent), LinkOf(parent), MultiOf(child),
-                                                   LinkOf(child), pivot_a, pivot_b);
+      // Three bilateral rows along the vessel axes (PathRow kLength), warm-started like the
+      // ropes: J v = n . (v_child - v_parent) at the pin, driven to close the pin's gap.
+      PinState pin;
+      pin.child = child;
+      pin.parent = parent;
+      pin.on_parent_B = pivot_P;
+      pin.on_child_B = ChildVertex(child, k);
+      const std::vector<int> movable = MovableMultis({parent, child});
+      for (auto& row : pin.rows) row = MakeRow(movable, PathRow::Kind::kLength);
+      pins.push_back(std::move(pin));
+      return;
     } else {
       const Eigen::Matrix3d frame_a = R_BLOf(parent).transpose() * RotationZYX(k.rotation);
       const Eigen::Matrix3d frame_b = R_BLOf(child).transpose();
@@ -814,6 +839,22 @@ struct SceneWorld::Impl {
       }
     }
 
+    // Pins: each row closes its share of the gap at the rate Bullet's own joints use (erp).
+    const double erp = world.getSolverInfo().m_erp;
+    for (PinState& pin : pins) {
+      const Eigen::Vector3d p_c = poses[pin.child].Apply(pin.on_child_B);
+      const Eigen::Vector3d p_p =
+          pin.parent == kVessel ? pin.on_parent_B : poses[pin.parent].Apply(pin.on_parent_B);
+      for (int i = 0; i < 3; ++i) {
+        PathRow& row = *pin.rows[static_cast<size_t>(i)];
+        const Eigen::Vector3d n = Eigen::Vector3d::Unit(i);
+        row.points.clear();
+        AddRowPoint(row, pin.child, p_c, n);
+        AddRowPoint(row, pin.parent, p_p, -n);
+        row.desired_rate = -erp * n.dot(p_c - p_p) / h;
+      }
+    }
+
     // Ropes: rows over the current paths, weights, tuggers.
     for (size_t r = 0; r < ropes.size(); ++r) {
       RopeState& s = ropes[r];
@@ -973,6 +1014,9 @@ struct SceneWorld::Impl {
     for (ActuatorState& s : actuators) {
       if (s.row) add_row(*s.row);
     }
+    for (PinState& pin : pins) {
+      for (auto& row : pin.rows) add_row(*row);
+    }
     std::vector<CraneLink> after;
     CraneLinks(after);
     for (size_t c = 0; c < base_reactions.size(); ++c) {
@@ -1053,10 +1097,16 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   }
   w.UpdateVessel(0.0);
   w.world.setGravity(ToBt(w.gravity_V));
-  // PGS: up to 30 sweeps, stopping once no row's impulse changes by more than 1e-5 N s in a
-  // sweep (1e-5 N s / h = 0.01 N at 1 ms); deterministic, since the test is on the state only.
+  // PGS: up to 30 sweeps, stopping once no row's velocity changes by more than 1e-4 m/s in a
+  // sweep (Bullet's test is on the largest squared change, in (m/s)^2; on an implicit rope row
+  // the "velocity" is the rate of extension, so 1e-4 m/s is a tension change of 1e-4 k h).
+  // Every row starts from its impulse of the last step (articulated warm starting, factor 1):
+  // a lift changes little from one millisecond to the next, so a few sweeps suffice.
+  // Deterministic: the test and the start are on the state only.
   w.world.getSolverInfo().m_numIterations = 30;
-  w.world.getSolverInfo().m_leastSquaresResidualThreshold = 1e-10;
+  w.world.getSolverInfo().m_leastSquaresResidualThreshold = 1e-8;
+  w.world.getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  w.world.getSolverInfo().m_articulatedWarmstartingFactor = 1.0;
 
   w.bodies.resize(n);
   w.ropes.resize(m.ropes.size());
@@ -1201,6 +1251,8 @@ void SceneWorld::SetTuggerTension(int rope, double tension_newton) {
   if (!(std::isfinite(tension_newton) && tension_newton >= 0)) Refuse("tension must be >= 0 N");
   impl_->ropes[rope].tugger_tension = tension_newton;
 }
+
+int SceneWorld::SolverSweeps() const { return impl_->solver.m_analyticsData.m_numIterationsUsed; }
 
 void SceneWorld::SetSettlingDamping(double rate_per_sec) {
   if (!(std::isfinite(rate_per_sec) && rate_per_sec >= 0)) Refuse("damping must be >= 0 1/s");

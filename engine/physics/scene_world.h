@@ -18,8 +18,10 @@
 //   the end of every step. Its read-out (impulse / h) is the held moment (N*m; N for a prismatic).
 // - Hooks, loads, spreader bars, shackles, rigging: a floating single-body btMultiBody each (zero
 //   damping). A coupling between them (or to a crane part or the vessel) with the translations
-//   suppressed and the rotations free is a btMultiBodyPoint2Point, all six suppressed a
-//   btMultiBodyFixedConstraint, all free nothing; anything else (or an actuated DOF) is refused.
+//   suppressed and the rotations free (a pin) is three bilateral rows along the vessel axes,
+//   n . (v_child - v_parent) at the pin driven to close the pin's gap at Bullet's erp; all six
+//   suppressed a btMultiBodyFixedConstraint; all free nothing; anything else (or an actuated
+//   DOF) is refused.
 // - Ropes (not tuggers): one unilateral row each. Every step the path is found again over the
 //   sheaves the rope touches (ComputeRopePath, warm-started from the last step's contacts); the
 //   row's Jacobian is the sum over spans of multiplicity x (unit span vector) at both span ends,
@@ -62,11 +64,15 @@
 // rates are the step's velocity changes over h (m (v+ - v) / h; I (w+ - w) / h + w+ x I w+, at
 // the start-of-step COG and inertia), so the read-out is exact at rest and O(h) in motion.
 // Winches and cylinders standing on the vessel act through their rope or cylinder, not the
-// base, as in statics. Not counted yet: a pinned or fixed coupling from a hook, load or rigging
-// body to a crane part (none in the shipped scenes).
+// base, as in statics; so do pins from a hook, load or rigging body to a crane part (their rows'
+// forces at the pin). Not counted yet: a fixed coupling from such a body to a crane part (none
+// in the shipped scenes).
 //
 // Integration: one Bullet step of time_step_sec per Step() (semi-implicit Euler, implicit rope
-// springs), no damping unless SetSettlingDamping asks for it. Determinism: the same model,
+// springs), no damping unless SetSettlingDamping asks for it. The constraint rows are solved by
+// Bullet's projected Gauss-Seidel, every row started from its impulse of the last step
+// (articulated warm starting), until no row's velocity changes by more than 1e-4 m/s in a sweep
+// (at most 30 sweeps; SolverSweeps()). Determinism: the same model,
 // configuration and calls give bit-identical results on one build.
 #pragma once
 
@@ -136,6 +142,10 @@ class SceneWorld {
   // (N*m) the vessel exerts on the crane, V axes, about Crane::base (the wrench's point); zero
   // before the first step. See "Base reactions" above.
   Wrench BaseReaction(int crane) const;
+
+  // Gauss-Seidel sweeps the constraint solver took in the last step (at most 30; it stops when
+  // no row's velocity changes by more than 1e-4 m/s in a sweep).
+  int SolverSweeps() const;
 
   // Viscous damping for settling into a static state: a force -m c v and a moment -I c w on every
   // floating body (relative to the vessel), c in 1/s; 0 (the default) turns it off.

@@ -5,7 +5,7 @@ target_link_libraries(rope_benchmark PRIVATE liftplan_engine benchmark::benchmar
                       liftplan_options)
 
 add_executable(scene_world_benchmark scene_world_benchmark.cpp)
-target_link_libraries(scene_world_benchmark PRIVATE liftplan_engine benchmark::benchmark
+target_link_libraries(scene_world_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
 target_compile_definitions(scene_world_benchmark PRIVATE
                            LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
