@@ -79,6 +79,31 @@ double UnstretchedLength(const Rope& rope, double winch_payout) {
 RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const Rope& rope,
                          const std::vector<Pose>& poses, const std::vector<bool>& touched_hint) {
   const size_t n = rope.path.size();
+  const auto body_of = [&](const RopePoint& p) {
+    return p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
+  };
+  const auto end_point = [&](const RopePoint& p) {
+    if (p.kind == RopePoint::Kind::kWinch) {
+      const Actuator& a = model.actuators[p.index];
+      return kin.VertexPosition(poses, a.body, a.vertex);
+    }
+    return kin.VertexPosition(poses, p.body, p.index);
+  };
+  // A sling or tugger: one straight span between its two ends.
+  if (n == 2 && rope.path[0].kind != RopePoint::Kind::kSheave &&
+      rope.path[1].kind != RopePoint::Kind::kSheave) {
+    RopePath path;
+    path.parts = rope.parts;
+    path.touched.assign(2, true);
+    RopeSpan& span = path.spans.emplace_back();
+    span.body_a = body_of(rope.path[0]);
+    span.body_b = body_of(rope.path[1]);
+    span.p_a = end_point(rope.path[0]);
+    span.p_b = end_point(rope.path[1]);
+    span.multiplicity = rope.parts;
+    path.length = span.multiplicity * span.Length();
+    return path;
+  }
   std::vector<Eigen::Vector3d> fixed(n);  // end points
   std::vector<SheaveGeometry> sheave(n);
   for (size_t i = 0; i < n; ++i) {
@@ -115,7 +140,11 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
   // neighbours' current contact points. Spans are long against the radii, so a few sweeps do.
   const auto solve_tangents = [&]() {
     for (size_t i = 0; i < n; ++i) arrival[i] = departure[i] = fixed[i];
-    for (int sweep = 0; sweep < 50; ++sweep) {
+    // One touched sheave between fixed ends: its tangents are exact after one sweep.
+    int touched_sheaves = 0;
+    for (size_t i = 1; i + 1 < n; ++i) touched_sheaves += is_sheave(i) && path.touched[i];
+    const int sweeps = touched_sheaves <= 1 ? 1 : 50;
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
       double change = 0.0;
       size_t prev = 0;
       for (size_t i = 1; i + 1 < n; ++i) {

@@ -120,6 +120,15 @@ double InterpolateSpeed(const SpeedLimit& s, double load) {
 // One constraint row on up to two multibodies whose Jacobian is a sum of point Jacobians:
 // J v = sum_i dir_i . v(p_i). kRope: the implicit, tension-only spring of rope_constraint.h with
 // J v = -dL/dt. kLength: a bilateral row driving J v = dL/dt to a desired rate (cylinders).
+// Nothing in the world touches anything (every collider has mask 0; clearances are measured
+// apart, physics/clearance.h): Bullet's broadphase and narrowphase would find no pair, so they
+// are not run. The colliders stay for the island tags and the link frames.
+class NoContactWorld : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  void performDiscreteCollisionDetection() override {}
+};
+
 class PathRow : public btMultiBodyConstraint {
  public:
   enum class Kind { kRope, kLength };
@@ -169,13 +178,26 @@ class PathRow : public btMultiBodyConstraint {
     }
     jac_a_.assign(static_cast<size_t>(6 + m_bodyA->getNumDofs()), 0.0);
     if (m_bodyB) jac_b_.assign(static_cast<size_t>(6 + m_bodyB->getNumDofs()), 0.0);
-    for (const Point& p : points) {
+    // One Jacobian per link: sum_i d_i . v(p_i) = (sum_i d_i) . v(p_0) + w . sum_i (p_i - p_0) x
+    // d_i over the points p_i on one link.
+    done_.assign(points.size(), 0);
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (done_[i]) continue;
+      const Point& p = points[i];
+      btVector3 lin = p.dir_W, ang(0, 0, 0);
+      for (size_t j = i + 1; j < points.size(); ++j) {
+        const Point& q = points[j];
+        if (done_[j] || q.which != p.which || q.link != p.link) continue;
+        lin += q.dir_W;
+        ang += (q.p_W - p.p_W).cross(q.dir_W);
+        done_[j] = 1;
+      }
       btMultiBody* mb = p.which == 0 ? m_bodyA : m_bodyB;
       std::vector<btScalar>& jac = p.which == 0 ? jac_a_ : jac_b_;
       scratch_.assign(jac.size(), 0.0);
-      mb->fillContactJacobianMultiDof(p.link, p.p_W, p.dir_W, scratch_.data(), data.scratch_r,
-                                      data.scratch_v, data.scratch_m);
-      for (size_t i = 0; i < jac.size(); ++i) jac[i] += scratch_[i];
+      mb->fillConstraintJacobianMultiDof(p.link, p.p_W, ang, lin, scratch_.data(), data.scratch_r,
+                                         data.scratch_v, data.scratch_m);
+      for (size_t k = 0; k < jac.size(); ++k) jac[k] += scratch_[k];
     }
 
     btMultiBodySolverConstraint& row = AddRow(rows, this, data);
@@ -201,6 +223,7 @@ class PathRow : public btMultiBodyConstraint {
   const btCollisionObject* island_a_;
   const btCollisionObject* island_b_;
   std::vector<btScalar> jac_a_, jac_b_, scratch_;
+  std::vector<char> done_;
 };
 
 }  // namespace
@@ -227,7 +250,16 @@ struct SceneWorld::Impl {
     Eigen::Vector3d cog_B = Eigen::Vector3d::Zero();
     Eigen::Vector3d inertia_L = Eigen::Vector3d::Ones();
     double mass = 0;
+    // A link's joint to its parent in the multibody tree: the parent body (kVessel for a crane
+    // part on the vessel; -2 for a multibody's base) and the coupling it models (coupling
+    // `joint_index` of `joint_body`: 0 primary, i + 1 extra i), whose parent is this body's
+    // child when reversed.
+    int joint_parent = -2;
+    int joint_body = -1;
+    int joint_index = 0;
+    bool joint_reversed = false;
   };
+
   struct ActuatorState {
     double value = 0;
     double target = 0;
@@ -274,7 +306,7 @@ struct SceneWorld::Impl {
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  NoContactWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btSphereShape collider_shape{0.1};  // never collides (mask 0); carries the island tag
 
   std::vector<Multi> multis;
@@ -289,6 +321,7 @@ struct SceneWorld::Impl {
     std::array<std::unique_ptr<PathRow>, 3> rows;
   };
   std::vector<PinState> pins;
+  std::vector<std::vector<bool>> tree_edge;  // per body and coupling index: a tree joint
   std::vector<ActuatorState> actuators;
   std::vector<RopeState> ropes;
   std::vector<Pose> poses;  // current X_VB of every body
@@ -306,6 +339,8 @@ struct SceneWorld::Impl {
   std::vector<int> multi_crane;  // per multibody: its crane, or -1
   std::vector<Eigen::Vector3d> crane_force, crane_moment;
   std::vector<Wrench> base_reactions;
+  struct CraneLink;
+  std::vector<CraneLink> crane_links;  // the state of every crane link now
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
@@ -434,6 +469,8 @@ struct SceneWorld::Impl {
       BodyMap map = MapFor(body);
       map.multi = multi;
       map.link = link;
+      map.joint_parent = k.parent;
+      map.joint_body = b;
       bodies[b] = map;
 
       // Parent link frame: the base (vessel frame at the origin) or the parent's link frame.
@@ -489,20 +526,134 @@ struct SceneWorld::Impl {
     Finish(added);
   }
 
-  void BuildFloating(int b, const std::vector<Pose>& initial) {
-    const Body& body = model.bodies[b];
-    BodyMap map = MapFor(body);
-    Multi m;
-    m.floating = true;
-    m.mb = std::make_unique<btMultiBody>(0, map.mass, ToBt(map.inertia_L), false, false);
-    const Pose& X = initial[b];
-    m.mb->setBasePos(ToBt(X.Apply(map.cog_B)));
-    m.mb->setWorldToBaseRot(ToBtQuat(X.R * map.R_BL).inverse());
-    map.multi = static_cast<int>(multis.size());
-    map.link = -1;
-    bodies[b] = map;
-    multis.push_back(std::move(m));
-    Finish(multis.back());
+  // How a hook's, load's or rigging body's coupling is modelled: nothing (all DOF free), a pin
+  // (translations suppressed, rotations free) or fixed (all six suppressed); anything else is
+  // refused.
+  enum class Joint { kFree, kPinned, kFixed };
+  Joint ClassifyCoupling(int child, const Coupling& k) const {
+    const std::string who = "body '" + model.bodies[child].name + "'";
+    int suppressed = 0;
+    for (int d = 0; d < 6; ++d) {
+      if (k.dofs[d].kind == DofMode::Kind::kActuated) {
+        Refuse(who + ": an actuated DOF (" + std::string(kDofNames[d]) +
+               ") on a hook, load or rigging coupling is not supported");
+      }
+      suppressed += k.dofs[d].Suppressed() ? 1 : 0;
+    }
+    if (suppressed == 0) return Joint::kFree;
+    const bool pinned = k.dofs[kX].Suppressed() && k.dofs[kY].Suppressed() &&
+                        k.dofs[kZ].Suppressed() && !k.dofs[kRx].Suppressed() &&
+                        !k.dofs[kRy].Suppressed() && !k.dofs[kRz].Suppressed();
+    if (!pinned && suppressed != 6) {
+      Refuse(who + ": coupling '" + k.name +
+             "' suppresses a mix of DOF other than 'pinned' or 'fixed'; not supported yet");
+    }
+    return pinned ? Joint::kPinned : Joint::kFixed;
+  }
+
+  const Coupling& CouplingOf(int body, int index) const {
+    return index == 0 ? model.bodies[body].primary
+                      : model.bodies[body].extra[static_cast<size_t>(index - 1)];
+  }
+
+  // Hooks, loads and rigging joined by pins or fixed couplings form trees: each tree is one
+  // floating multibody whose base is the tree's first body in coupling order, with a spherical
+  // (pin) or fixed link per coupling. A coupling that would close a loop, or that joins a body
+  // to the vessel or a crane part, is a constraint (BuildCoupling).
+  void BuildFloatingTrees(const std::vector<Pose>& X) {
+    struct Edge {
+      int body, index, parent;
+      bool fixed;
+    };
+    std::vector<Edge> edges;
+    for (int b : kin.order()) {
+      const Body& body = model.bodies[b];
+      if (body.role == BodyRole::kCranePart) continue;
+      for (int i = 0; i <= static_cast<int>(body.extra.size()); ++i) {
+        const Coupling& k = CouplingOf(b, i);
+        const Joint j = ClassifyCoupling(b, k);
+        if (j == Joint::kFree || k.parent == kVessel) continue;
+        if (model.bodies[k.parent].role == BodyRole::kCranePart) continue;
+        edges.push_back({b, i, k.parent, j == Joint::kFixed});
+      }
+    }
+    std::vector<bool> placed(model.bodies.size(), false), used(edges.size(), false);
+    for (int root : kin.order()) {
+      if (model.bodies[root].role == BodyRole::kCranePart || placed[root]) continue;
+      placed[root] = true;
+      std::vector<int> members = {root}, via = {-1}, up = {-1};
+      for (size_t q = 0; q < members.size(); ++q) {
+        const int u = members[q];
+        for (size_t e = 0; e < edges.size(); ++e) {
+          if (used[e]) continue;
+          int v = -1;
+          if (edges[e].body == u) v = edges[e].parent;
+          if (edges[e].parent == u) v = edges[e].body;
+          if (v < 0 || placed[v]) continue;
+          placed[v] = used[e] = true;
+          members.push_back(v);
+          via.push_back(static_cast<int>(e));
+          up.push_back(static_cast<int>(q));
+        }
+      }
+      BodyMap base = MapFor(model.bodies[root]);
+      Multi m;
+      m.floating = true;
+      m.mb = std::make_unique<btMultiBody>(static_cast<int>(members.size()) - 1, base.mass,
+                                           ToBt(base.inertia_L), false, false);
+      m.mb->setBasePos(ToBt(X[root].Apply(base.cog_B)));
+      m.mb->setWorldToBaseRot(ToBtQuat(X[root].R * base.R_BL).inverse());
+      const int multi = static_cast<int>(multis.size());
+      base.multi = multi;
+      base.link = -1;
+      bodies[root] = base;
+      std::vector<int> spherical;
+      for (size_t i = 1; i < members.size(); ++i) {
+        const int c = members[i];
+        const int p = members[static_cast<size_t>(up[i])];
+        const Edge& edge = edges[static_cast<size_t>(via[i])];
+        const Coupling& k = CouplingOf(edge.body, edge.index);
+        const bool reversed = edge.body != c;  // the tree child is the coupling's parent
+        const Eigen::Vector3d on_parent = ParentVertex(k) + k.translation;
+        const Eigen::Vector3d pivot_p = reversed ? ChildVertex(p, k) : on_parent;
+        const Eigen::Vector3d pivot_c = reversed ? on_parent : ChildVertex(c, k);
+        BodyMap map = MapFor(model.bodies[c]);
+        map.multi = multi;
+        map.link = static_cast<int>(i) - 1;
+        map.joint_parent = p;
+        map.joint_body = edge.body;
+        map.joint_index = edge.index;
+        map.joint_reversed = reversed;
+        const BodyMap& pm = bodies[p];
+        const Eigen::Matrix3d R_LpLc = (X[p].R * pm.R_BL).transpose() * (X[c].R * map.R_BL);
+        const btQuaternion rot_parent_to_this = ToBtQuat(R_LpLc.transpose());
+        const Eigen::Vector3d e = pm.R_BL.transpose() * (pivot_p - pm.cog_B);
+        const Eigen::Vector3d d = map.R_BL.transpose() * (map.cog_B - pivot_c);
+        if (edge.fixed) {
+          m.mb->setupFixed(map.link, map.mass, ToBt(map.inertia_L), pm.link, rot_parent_to_this,
+                           ToBt(e), ToBt(d));
+        } else {
+          m.mb->setupSpherical(map.link, map.mass, ToBt(map.inertia_L), pm.link, rot_parent_to_this,
+                               ToBt(e), ToBt(d), true);
+          spherical.push_back(map.link);
+        }
+        bodies[c] = map;
+      }
+      multis.push_back(std::move(m));
+      Multi& added = multis.back();
+      for (int link : spherical) {
+        const btScalar identity[4] = {0, 0, 0, 1};
+        added.mb->setJointPosMultiDof(link, identity);
+      }
+      Finish(added);
+    }
+    tree_edge.assign(model.bodies.size(), {});
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      tree_edge[b].assign(model.bodies[b].extra.size() + 1, false);
+    }
+    for (size_t e = 0; e < edges.size(); ++e) {
+      if (used[e]) tree_edge[static_cast<size_t>(edges[e].body)][edges[e].index] = true;
+    }
   }
 
   // Point of body b (body frame) in its link frame; the vessel's frame is the vessel base's.
@@ -519,25 +670,12 @@ struct SceneWorld::Impl {
     return b == kVessel ? Eigen::Matrix3d::Identity() : bodies[b].R_BL;
   }
 
-  void BuildCoupling(int child, const Coupling& k) {
-    const Body& body = model.bodies[child];
-    const std::string who = "body '" + body.name + "'";
-    int suppressed = 0;
-    for (int d = 0; d < 6; ++d) {
-      if (k.dofs[d].kind == DofMode::Kind::kActuated) {
-        Refuse(who + ": an actuated DOF (" + std::string(kDofNames[d]) +
-               ") on a hook, load or rigging coupling is not supported");
-      }
-      suppressed += k.dofs[d].Suppressed() ? 1 : 0;
-    }
-    if (suppressed == 0) return;  // free: the parent only gave the initial pose
-    const bool pinned = k.dofs[kX].Suppressed() && k.dofs[kY].Suppressed() &&
-                        k.dofs[kZ].Suppressed() && !k.dofs[kRx].Suppressed() &&
-                        !k.dofs[kRy].Suppressed() && !k.dofs[kRz].Suppressed();
-    if (!pinned && suppressed != 6) {
-      Refuse(who + ": coupling '" + k.name +
-             "' suppresses a mix of DOF other than 'pinned' or 'fixed'; not supported yet");
-    }
+  // A pinned or fixed coupling that is not a tree joint: rows or a Bullet constraint.
+  void BuildCoupling(int child, int index) {
+    const Coupling& k = CouplingOf(child, index);
+    const Joint joint = ClassifyCoupling(child, k);
+    if (joint == Joint::kFree || tree_edge[child][index]) return;
+    const bool pinned = joint == Joint::kPinned;
     const int parent = k.parent;
     const Eigen::Vector3d pivot_P = ParentVertex(k) + k.translation;
     const btVector3 pivot_a = parent == kVessel ? ToBt(pivot_P) : LinkPoint(parent, pivot_P);
@@ -679,19 +817,18 @@ struct SceneWorld::Impl {
 
   // ---- state -----------------------------------------------------------------------------
 
-  void LinkFrame(int b, Eigen::Matrix3d& R_VL, Eigen::Vector3d& p_VL) const {
+  // The world frame of a body's link (at its COG): its collider's, which Bullet sets at the end
+  // of every step (and Finish at construction); no walk down the tree.
+  const btTransform& LinkTransform(int b) const {
     const BodyMap& m = bodies[b];
-    const btMultiBody& mb = *multis[m.multi].mb;
-    if (m.link < 0) {
-      R_VL = Eigen::Quaterniond(mb.getWorldToBaseRot().w(), mb.getWorldToBaseRot().x(),
-                                mb.getWorldToBaseRot().y(), mb.getWorldToBaseRot().z())
-                 .toRotationMatrix()
-                 .transpose();
-      p_VL = ToEigen(mb.getBasePos());
-    } else {
-      R_VL = ToEigen(mb.localFrameToWorld(m.link, btMatrix3x3::getIdentity()));
-      p_VL = ToEigen(mb.localPosToWorld(m.link, btVector3(0, 0, 0)));
-    }
+    const Multi& multi = multis[m.multi];
+    return m.link < 0 ? multi.base_collider->getWorldTransform()
+                      : multi.link_colliders[static_cast<size_t>(m.link)]->getWorldTransform();
+  }
+  void LinkFrame(int b, Eigen::Matrix3d& R_VL, Eigen::Vector3d& p_VL) const {
+    const btTransform& tr = LinkTransform(b);
+    R_VL = ToEigen(tr.getBasis());
+    p_VL = ToEigen(tr.getOrigin());
   }
 
   void UpdatePoses() {
@@ -731,8 +868,9 @@ struct SceneWorld::Impl {
           v[b] = ToEigen(mb.getBaseVel());
           w[b] = ToEigen(mb.getBaseOmega());
         } else {
-          v[b] = ToEigen(mb.localDirToWorld(link, vel[static_cast<size_t>(link + 1)]));
-          w[b] = ToEigen(mb.localDirToWorld(link, omega[static_cast<size_t>(link + 1)]));
+          const btMatrix3x3& R = LinkTransform(static_cast<int>(b)).getBasis();
+          v[b] = ToEigen(R * vel[static_cast<size_t>(link + 1)]);
+          w[b] = ToEigen(R * omega[static_cast<size_t>(link + 1)]);
         }
       }
     }
@@ -747,7 +885,7 @@ struct SceneWorld::Impl {
       mb.addBaseForce(ToBt(f_V));
       mb.addBaseTorque(ToBt((p_V - ToEigen(mb.getBasePos())).cross(f_V)));
     } else {
-      const Eigen::Vector3d com = ToEigen(mb.localPosToWorld(m.link, btVector3(0, 0, 0)));
+      const Eigen::Vector3d com = ToEigen(LinkTransform(b).getOrigin());
       mb.addLinkForce(m.link, ToBt(f_V));
       mb.addLinkTorque(m.link, ToBt((p_V - com).cross(f_V)));
       AccumulateOnCrane(m.multi, p_V, f_V);
@@ -938,7 +1076,7 @@ struct SceneWorld::Impl {
     }
 
     std::vector<CraneLink> links_before;
-    CraneLinks(links_before);
+    links_before.swap(crane_links);  // the state at the start of this step
     world.stepSimulation(h, /*maxSubSteps=*/0, h);
     ++step_count;
 
@@ -979,11 +1117,12 @@ struct SceneWorld::Impl {
         CraneLink l;
         l.crane = multi_crane[i];
         l.mass = mb.getLinkMass(link);
-        const Eigen::Matrix3d R_VL =
-            ToEigen(mb.localFrameToWorld(link, btMatrix3x3::getIdentity()));
-        l.r = ToEigen(mb.localPosToWorld(link, btVector3(0, 0, 0)));
-        l.v = ToEigen(mb.localDirToWorld(link, vel[static_cast<size_t>(link + 1)]));
-        l.w = ToEigen(mb.localDirToWorld(link, omega[static_cast<size_t>(link + 1)]));
+        const btTransform& tr =
+            multis[i].link_colliders[static_cast<size_t>(link)]->getWorldTransform();
+        const Eigen::Matrix3d R_VL = ToEigen(tr.getBasis());
+        l.r = ToEigen(tr.getOrigin());
+        l.v = ToEigen(tr.getBasis() * vel[static_cast<size_t>(link + 1)]);
+        l.w = ToEigen(tr.getBasis() * omega[static_cast<size_t>(link + 1)]);
         l.I = R_VL * ToEigen(mb.getLinkInertia(link)).asDiagonal() * R_VL.transpose();
         out.push_back(l);
       }
@@ -1017,8 +1156,8 @@ struct SceneWorld::Impl {
     for (PinState& pin : pins) {
       for (auto& row : pin.rows) add_row(*row);
     }
-    std::vector<CraneLink> after;
-    CraneLinks(after);
+    CraneLinks(crane_links);
+    const std::vector<CraneLink>& after = crane_links;
     for (size_t c = 0; c < base_reactions.size(); ++c) {
       base_reactions[c] = Wrench{};
       base_reactions[c].point = model.cranes[c].base;
@@ -1114,12 +1253,11 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   w.BuildVessel();
   for (size_t c = 0; c < m.cranes.size(); ++c) w.BuildCrane(static_cast<int>(c), config);
   for (int b : w.kin.order()) {
-    if (m.bodies[b].role == BodyRole::kCranePart) {
-      if (m.bodies[b].crane < 0) Refuse("crane part '" + m.bodies[b].name + "' has no crane");
-      continue;
+    if (m.bodies[b].role == BodyRole::kCranePart && m.bodies[b].crane < 0) {
+      Refuse("crane part '" + m.bodies[b].name + "' has no crane");
     }
-    w.BuildFloating(b, X);
   }
+  w.BuildFloatingTrees(X);
   w.multi_crane.assign(w.multis.size(), -1);
   for (size_t b = 0; b < n; ++b) {
     if (m.bodies[b].role == BodyRole::kCranePart && w.bodies[b].multi >= 0) {
@@ -1132,8 +1270,9 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   for (size_t c = 0; c < m.cranes.size(); ++c) w.base_reactions[c].point = m.cranes[c].base;
   for (size_t b = 0; b < n; ++b) {
     if (m.bodies[b].role == BodyRole::kCranePart) continue;
-    w.BuildCoupling(static_cast<int>(b), m.bodies[b].primary);
-    for (const Coupling& k : m.bodies[b].extra) w.BuildCoupling(static_cast<int>(b), k);
+    for (size_t i = 0; i <= m.bodies[b].extra.size(); ++i) {
+      w.BuildCoupling(static_cast<int>(b), static_cast<int>(i));
+    }
   }
   w.UpdatePoses();
   for (size_t a = 0; a < m.actuators.size(); ++a) w.BuildActuator(static_cast<int>(a), config);
@@ -1143,6 +1282,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     w.BuildRope(static_cast<int>(r));
   }
   w.UpdatePaths();
+  w.CraneLinks(w.crane_links);
 }
 
 SceneWorld::~SceneWorld() = default;
@@ -1213,9 +1353,14 @@ void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen
     Refuse("body '" + impl_->model.bodies[body].name + "' is a crane part: set its actuators");
   }
   if (!v.allFinite() || !w.allFinite()) Refuse("velocities must be finite");
+  // The body's whole tree moves with it as one rigid body: the base's COG at v + w x (r_base -
+  // r_body), every joint at rest relative to its parent.
   btMultiBody& mb = *impl_->multis[m.multi].mb;
-  mb.setBaseVel(ToBt(v));
+  const Eigen::Vector3d r_body = ToEigen(impl_->LinkTransform(body).getOrigin());
+  const Eigen::Vector3d r_base = ToEigen(mb.getBasePos());
+  mb.setBaseVel(ToBt(Eigen::Vector3d(v + w.cross(r_base - r_body))));
   mb.setBaseOmega(ToBt(w));
+  for (int i = 0; i < mb.getNumDofs(); ++i) mb.getJointVelMultiDof(0)[i] = 0;
 }
 
 double SceneWorld::RopeLineTension(int rope) const {

@@ -16,12 +16,17 @@
 // - Joint drives and slewing gears: a btMultiBodyJointMotor per DOF with kp = kd = 1, erp = 1 and
 //   an unbounded impulse: a hard velocity row that puts the joint on the ramped actuator value at
 //   the end of every step. Its read-out (impulse / h) is the held moment (N*m; N for a prismatic).
-// - Hooks, loads, spreader bars, shackles, rigging: a floating single-body btMultiBody each (zero
-//   damping). A coupling between them (or to a crane part or the vessel) with the translations
-//   suppressed and the rotations free (a pin) is three bilateral rows along the vessel axes,
-//   n . (v_child - v_parent) at the pin driven to close the pin's gap at Bullet's erp; all six
-//   suppressed a btMultiBodyFixedConstraint; all free nothing; anything else (or an actuated
-//   DOF) is refused.
+// - Hooks, loads, spreader bars, shackles, rigging: floating multibodies (zero damping). Those
+//   joined by pins (translations suppressed, rotations free) or fixed couplings form trees, each
+//   tree one multibody: its base the tree's first body in coupling order, a spherical link per
+//   pin and a fixed link per fixed coupling (a spreader bar pinned to two hooks is one
+//   three-body multibody: the pins are exact joints, not constraint rows). A body built at a
+//   pose its joint does not quite allow (Kinematics::Initial() of a loop) is placed where its
+//   joint puts it. A pin that would close a loop, or that joins such a body to a crane part or
+//   the vessel, is three bilateral rows along the vessel axes, n . (v_child - v_parent) at the
+//   pin driven to close the pin's gap at Bullet's erp; such a fixed coupling is a
+//   btMultiBodyFixedConstraint; a coupling with all DOF free is nothing; anything else (or an
+//   actuated DOF) is refused.
 // - Ropes (not tuggers): one unilateral row each. Every step the path is found again over the
 //   sheaves the rope touches (ComputeRopePath, warm-started from the last step's contacts); the
 //   row's Jacobian is the sum over spans of multiplicity x (unit span vector) at both span ends,
@@ -123,7 +128,8 @@ class SceneWorld {
   Eigen::Vector3d BodyAngularVelocity(int body) const;  // rad/s, V axes
 
   // Sets a hook's, load's or rigging body's COG velocity (m/s) and angular velocity (rad/s), V
-  // axes: to start on a known motion. Refused for crane parts.
+  // axes: to start on a known motion. The bodies pinned to it (its tree) move with it as one
+  // rigid body. Refused for crane parts.
   void SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w);
 
   // Ropes, by index into SceneModel::ropes. Tension is that of the last step (0 before the first
