@@ -163,20 +163,6 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     err << "liftplan: error: simulate: " << e.what() << "\n";
     return kExitBadInput;
   }
-  // What the base reaction read-out leaves out (scene_world.h): say so rather than mislead.
-  for (const Body& b : model.bodies) {
-    if (b.role == BodyRole::kCranePart) continue;
-    std::vector<const Coupling*> couplings = {&b.primary};
-    for (const Coupling& k : b.extra) couplings.push_back(&k);
-    for (const Coupling* k : couplings) {
-      if (k->parent == kVessel || k->SuppressedCount() < 6) continue;  // pins are counted
-      const Body& parent = model.bodies[k->parent];
-      if (parent.role != BodyRole::kCranePart) continue;
-      err << "liftplan: warning: simulate: the base reaction of crane '"
-          << model.cranes[parent.crane].name << "' leaves out the coupling of '" << b.name
-          << "' to '" << parent.name << "'\n";
-    }
-  }
   if (csv) CsvHeader(model, *csv);
   Runner runner(model, *world, sample_every, csv);
 

@@ -136,6 +136,7 @@ class PathRow : public btMultiBodyConstraint {
     int which = 0;   // 0: body A, 1: body B
     int multi = -1;  // index into SceneWorld::Impl::multis
     int link = -1;
+    int body = -1;  // the scene body
     btVector3 p_W{0, 0, 0};
     btVector3 dir_W{0, 0, 0};
   };
@@ -286,7 +287,7 @@ struct SceneWorld::Impl {
       if (a.motor) world.removeMultiBodyConstraint(a.motor.get());
       if (a.row) world.removeMultiBodyConstraint(a.row.get());
     }
-    for (auto& c : couplings) world.removeMultiBodyConstraint(c.get());
+    for (auto& f : fixed_loops) world.removeMultiBodyConstraint(f.constraint.get());
     for (auto& p : pins) {
       for (auto& r : p.rows) world.removeMultiBodyConstraint(r.get());
     }
@@ -312,10 +313,16 @@ struct SceneWorld::Impl {
   std::vector<Multi> multis;
   int vessel_multi = -1;
   std::vector<BodyMap> bodies;
-  std::vector<std::unique_ptr<btMultiBodyConstraint>> couplings;
+  // A fixed coupling that closes a loop or joins a body to a crane part or the vessel.
+  struct FixedLoop {
+    int child = -1, index = 0, parent = kVessel;
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // the coupling's, parent axes
+    std::unique_ptr<btMultiBodyFixedConstraint> constraint;
+  };
+  std::vector<FixedLoop> fixed_loops;
   // A pinned coupling between two bodies (or a body and the vessel): three rows.
   struct PinState {
-    int child = -1, parent = kVessel;
+    int child = -1, index = 0, parent = kVessel;
     Eigen::Vector3d on_parent_B = Eigen::Vector3d::Zero();  // the pin on each body, body frame
     Eigen::Vector3d on_child_B = Eigen::Vector3d::Zero();
     std::array<std::unique_ptr<PathRow>, 3> rows;
@@ -336,11 +343,18 @@ struct SceneWorld::Impl {
   // Base reactions (see scene_world.h): per crane, the loads on its parts from everything but
   // the vessel, accumulated over the current step (force, moment about the base point), and
   // the last step's result.
-  std::vector<int> multi_crane;  // per multibody: its crane, or -1
-  std::vector<Eigen::Vector3d> crane_force, crane_moment;
+  std::vector<std::vector<int>> multi_bodies;  // per multibody: its bodies, base first
+  // Per body over the current step: the loads added to it (V axes, moment about the V origin).
+  std::vector<Eigen::Vector3d> load_force, load_moment;
+  // Per body over the last step: what its parent in its multibody tree exerted on it through
+  // its joint (moment about the V origin; nothing for a base).
+  std::vector<Wrench> joint_wrench;
   std::vector<Wrench> base_reactions;
-  struct CraneLink;
-  std::vector<CraneLink> crane_links;  // the state of every crane link now
+  struct BodyState;
+  std::vector<BodyState> state_before;  // at the start of the current step
+  std::vector<BodyState> state_after;   // scratch
+  mutable std::vector<btVector3> scratch_omega, scratch_vel;
+  mutable std::vector<Eigen::Vector3d> scratch_v, scratch_w;
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
@@ -680,12 +694,12 @@ struct SceneWorld::Impl {
     const Eigen::Vector3d pivot_P = ParentVertex(k) + k.translation;
     const btVector3 pivot_a = parent == kVessel ? ToBt(pivot_P) : LinkPoint(parent, pivot_P);
     const btVector3 pivot_b = LinkPoint(child, ChildVertex(child, k));
-    std::unique_ptr<btMultiBodyConstraint> c;
     if (pinned) {
       // Three bilateral rows along the vessel axes (PathRow kLength), warm-started like the
       // ropes: J v = n . (v_child - v_parent) at the pin, driven to close the pin's gap.
       PinState pin;
       pin.child = child;
+      pin.index = index;
       pin.parent = parent;
       pin.on_parent_B = pivot_P;
       pin.on_child_B = ChildVertex(child, k);
@@ -693,17 +707,21 @@ struct SceneWorld::Impl {
       for (auto& row : pin.rows) row = MakeRow(movable, PathRow::Kind::kLength);
       pins.push_back(std::move(pin));
       return;
-    } else {
-      const Eigen::Matrix3d frame_a = R_BLOf(parent).transpose() * RotationZYX(k.rotation);
-      const Eigen::Matrix3d frame_b = R_BLOf(child).transpose();
-      c = std::make_unique<btMultiBodyFixedConstraint>(MultiOf(parent), LinkOf(parent),
-                                                       MultiOf(child), LinkOf(child), pivot_a,
-                                                       pivot_b, ToBt(frame_a), ToBt(frame_b));
     }
-    c->setMaxAppliedImpulse(BT_LARGE_FLOAT);
-    c->finalizeMultiDof();
-    world.addMultiBodyConstraint(c.get());
-    couplings.push_back(std::move(c));
+    FixedLoop loop;
+    loop.child = child;
+    loop.index = index;
+    loop.parent = parent;
+    loop.rotation = RotationZYX(k.rotation);
+    const Eigen::Matrix3d frame_a = R_BLOf(parent).transpose() * loop.rotation;
+    const Eigen::Matrix3d frame_b = R_BLOf(child).transpose();
+    loop.constraint = std::make_unique<btMultiBodyFixedConstraint>(
+        MultiOf(parent), LinkOf(parent), MultiOf(child), LinkOf(child), pivot_a, pivot_b,
+        ToBt(frame_a), ToBt(frame_b));
+    loop.constraint->setMaxAppliedImpulse(BT_LARGE_FLOAT);
+    loop.constraint->finalizeMultiDof();
+    world.addMultiBodyConstraint(loop.constraint.get());
+    fixed_loops.push_back(std::move(loop));
   }
 
   // The body a rope point sits on.
@@ -855,7 +873,8 @@ struct SceneWorld::Impl {
   void Velocities(std::vector<Eigen::Vector3d>& v, std::vector<Eigen::Vector3d>& w) const {
     v.assign(model.bodies.size(), Eigen::Vector3d::Zero());
     w.assign(model.bodies.size(), Eigen::Vector3d::Zero());
-    std::vector<btVector3> omega, vel;
+    std::vector<btVector3>& omega = scratch_omega;
+    std::vector<btVector3>& vel = scratch_vel;
     for (size_t i = 0; i < multis.size(); ++i) {
       const btMultiBody& mb = *multis[i].mb;
       omega.assign(static_cast<size_t>(mb.getNumLinks() + 1), btVector3(0, 0, 0));
@@ -878,6 +897,8 @@ struct SceneWorld::Impl {
 
   void AddForce(int b, const Eigen::Vector3d& p_V, const Eigen::Vector3d& f_V) {
     if (b == kVessel) return;
+    load_force[b] += f_V;
+    load_moment[b] += p_V.cross(f_V);
     const BodyMap& m = bodies[b];
     btMultiBody& mb = *multis[m.multi].mb;
     if (m.link < 0) {
@@ -888,25 +909,16 @@ struct SceneWorld::Impl {
       const Eigen::Vector3d com = ToEigen(LinkTransform(b).getOrigin());
       mb.addLinkForce(m.link, ToBt(f_V));
       mb.addLinkTorque(m.link, ToBt((p_V - com).cross(f_V)));
-      AccumulateOnCrane(m.multi, p_V, f_V);
     }
   }
-  // A force at p_V (and a moment) on a link of a crane multibody, for its base reaction.
-  void AccumulateOnCrane(int multi, const Eigen::Vector3d& p_V, const Eigen::Vector3d& f_V,
-                         const Eigen::Vector3d& moment_V = Eigen::Vector3d::Zero()) {
-    const int c = multi_crane[static_cast<size_t>(multi)];
-    if (c < 0) return;
-    crane_force[c] += f_V;
-    crane_moment[c] += (p_V - model.cranes[c].base).cross(f_V) + moment_V;
-  }
   void AddTorque(int b, const Eigen::Vector3d& t_V) {
+    load_moment[b] += t_V;
     const BodyMap& m = bodies[b];
     btMultiBody& mb = *multis[m.multi].mb;
     if (m.link < 0) {
       if (multis[m.multi].floating) mb.addBaseTorque(ToBt(t_V));
     } else {
       mb.addLinkTorque(m.link, ToBt(t_V));
-      AccumulateOnCrane(m.multi, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), t_V);
     }
   }
 
@@ -949,10 +961,8 @@ struct SceneWorld::Impl {
     UpdateVessel(Time());
     world.setGravity(ToBt(gravity_V));
     for (Multi& m : multis) m.mb->clearForcesAndTorques();
-    for (size_t c = 0; c < crane_force.size(); ++c) {
-      crane_force[c].setZero();
-      crane_moment[c].setZero();
-    }
+    load_force.assign(model.bodies.size(), Eigen::Vector3d::Zero());
+    load_moment.assign(model.bodies.size(), Eigen::Vector3d::Zero());
 
     // Actuators: ramp towards the target within the speed limit, to the value at t_n+1.
     for (size_t a = 0; a < actuators.size(); ++a) {
@@ -1075,8 +1085,6 @@ struct SceneWorld::Impl {
       }
     }
 
-    std::vector<CraneLink> links_before;
-    links_before.swap(crane_links);  // the state at the start of this step
     world.stepSimulation(h, /*maxSubSteps=*/0, h);
     ++step_count;
 
@@ -1091,60 +1099,44 @@ struct SceneWorld::Impl {
       if (s.row) s.load = s.row->Force(h);
       if (s.rope >= 0) s.load = ropes[static_cast<size_t>(s.rope)].tension;
     }
-    UpdateBaseReactions(links_before);
     UpdatePaths();
+    UpdateJointWrenches();
   }
 
-  // The state of every crane link (a crane part), V axes: COG r, velocity v, angular velocity
-  // w, inertia I about the COG.
-  struct CraneLink {
-    int crane = -1;
-    double mass = 0;
+  // Every body's COG r, velocity v, angular velocity w and inertia I about the COG, V axes.
+  struct BodyState {
     Eigen::Vector3d r, v, w;
     Eigen::Matrix3d I;
   };
-  void CraneLinks(std::vector<CraneLink>& out) const {
-    out.clear();
-    std::vector<btVector3> omega, vel;
-    for (size_t i = 0; i < multis.size(); ++i) {
-      if (multi_crane[i] < 0) continue;
-      const btMultiBody& mb = *multis[i].mb;
-      const int n = mb.getNumLinks();
-      omega.assign(static_cast<size_t>(n + 1), btVector3(0, 0, 0));
-      vel.assign(omega.size(), btVector3(0, 0, 0));
-      mb.compTreeLinkVelocities(omega.data(), vel.data());
-      for (int link = 0; link < n; ++link) {
-        CraneLink l;
-        l.crane = multi_crane[i];
-        l.mass = mb.getLinkMass(link);
-        const btTransform& tr =
-            multis[i].link_colliders[static_cast<size_t>(link)]->getWorldTransform();
-        const Eigen::Matrix3d R_VL = ToEigen(tr.getBasis());
-        l.r = ToEigen(tr.getOrigin());
-        l.v = ToEigen(tr.getBasis() * vel[static_cast<size_t>(link + 1)]);
-        l.w = ToEigen(tr.getBasis() * omega[static_cast<size_t>(link + 1)]);
-        l.I = R_VL * ToEigen(mb.getLinkInertia(link)).asDiagonal() * R_VL.transpose();
-        out.push_back(l);
-      }
+  void BodyStates(std::vector<BodyState>& out) const {
+    std::vector<Eigen::Vector3d>& v = scratch_v;
+    std::vector<Eigen::Vector3d>& w = scratch_w;
+    Velocities(v, w);
+    out.resize(model.bodies.size());
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      BodyState& s = out[b];
+      s.r = ToEigen(LinkTransform(static_cast<int>(b)).getOrigin());
+      s.v = v[b];
+      s.w = w[b];
+      s.I = InertiaV(static_cast<int>(b));
     }
   }
 
-  // Newton-Euler over each crane's links across the step just taken: what the vessel exerts on
-  // the crane is the rate of the crane's momentum less every other load on its links (gravity,
-  // rope and cylinder rows, the forces added to links). Joint drives between two parts are
-  // internal and drop out; a drive between the vessel and a part is part of the reaction.
-  void UpdateBaseReactions(const std::vector<CraneLink>& before) {
+  // Newton-Euler over the step just taken (see "Joint and base reactions" in scene_world.h):
+  // what each body's parent in its multibody tree exerts on it through its joint is the rate
+  // of the momentum of the body and everything below it, less every other load on them. Loads:
+  // the forces added to the body this step (rope weights, tuggers, inertial loads, damping),
+  // the rows' forces at their points, the fixed loop constraints, and gravity.
+  void UpdateJointWrenches() {
     const double h = time_step;
-    std::vector<Eigen::Vector3d> f = crane_force, m = crane_moment;
+    std::vector<Eigen::Vector3d> f = load_force, m = load_moment;
     const auto add_row = [&](PathRow& row) {
       const double force = row.Force(h);
       if (force == 0.0) return;
       for (const PathRow::Point& p : row.points) {
-        const int c = multi_crane[static_cast<size_t>(p.multi)];
-        if (c < 0) continue;
         const Eigen::Vector3d fp = force * ToEigen(p.dir_W);
-        f[c] += fp;
-        m[c] += (ToEigen(p.p_W) - model.cranes[c].base).cross(fp);
+        f[static_cast<size_t>(p.body)] += fp;
+        m[static_cast<size_t>(p.body)] += ToEigen(p.p_W).cross(fp);
       }
     };
     for (RopeState& s : ropes) {
@@ -1156,27 +1148,106 @@ struct SceneWorld::Impl {
     for (PinState& pin : pins) {
       for (auto& row : pin.rows) add_row(*row);
     }
-    CraneLinks(crane_links);
-    const std::vector<CraneLink>& after = crane_links;
+    for (const FixedLoop& loop : fixed_loops) {
+      const Wrench w = FixedLoopWrench(loop);  // on the child, about the V origin
+      f[static_cast<size_t>(loop.child)] += w.force;
+      m[static_cast<size_t>(loop.child)] += w.moment;
+      if (loop.parent != kVessel) {
+        f[static_cast<size_t>(loop.parent)] -= w.force;
+        m[static_cast<size_t>(loop.parent)] -= w.moment;
+      }
+    }
+    std::vector<BodyState>& after = state_after;
+    BodyStates(after);
+    const size_t n = model.bodies.size();
+    joint_wrench.assign(n, Wrench{});
+    for (size_t b = 0; b < n; ++b) {
+      const BodyState& a = state_before[b];
+      const double mass = bodies[b].mass;
+      const Eigen::Vector3d dp = mass * (after[b].v - a.v) / h;
+      const Eigen::Vector3d dl = a.I * (after[b].w - a.w) / h + after[b].w.cross(a.I * after[b].w);
+      const Eigen::Vector3d weight = mass * gravity_V;
+      joint_wrench[b].force += dp - weight - f[b];
+      joint_wrench[b].moment += a.r.cross(dp) + dl - a.r.cross(weight) - m[b];
+    }
+    // Children before parents: links in decreasing order within each multibody.
+    for (const std::vector<int>& members : multi_bodies) {
+      for (size_t i = members.size(); i-- > 0;) {
+        const int b = members[i];
+        const int p = bodies[b].joint_parent;
+        if (p < 0) continue;  // the vessel or a multibody's base
+        joint_wrench[p].force += joint_wrench[b].force;
+        joint_wrench[p].moment += joint_wrench[b].moment;
+      }
+    }
     for (size_t c = 0; c < base_reactions.size(); ++c) {
       base_reactions[c] = Wrench{};
       base_reactions[c].point = model.cranes[c].base;
     }
-    for (size_t i = 0; i < before.size() && i < after.size(); ++i) {
-      const CraneLink& a = before[i];
-      const CraneLink& b = after[i];
-      const Eigen::Vector3d r = a.r - model.cranes[a.crane].base;
-      const Eigen::Vector3d dp = a.mass * (b.v - a.v) / h;
-      const Eigen::Vector3d dl = a.I * (b.w - a.w) / h + b.w.cross(a.I * b.w);
-      const Eigen::Vector3d weight = a.mass * gravity_V;
-      Wrench& w = base_reactions[static_cast<size_t>(a.crane)];
-      w.force += dp - weight;
-      w.moment += r.cross(dp) + dl - r.cross(weight);
+    for (size_t b = 0; b < n; ++b) {
+      if (model.bodies[b].role != BodyRole::kCranePart || bodies[b].joint_parent != kVessel) {
+        continue;
+      }
+      Wrench& w = base_reactions[static_cast<size_t>(model.bodies[b].crane)];
+      w.force += joint_wrench[b].force;
+      w.moment += joint_wrench[b].moment - w.point.cross(joint_wrench[b].force);
     }
-    for (size_t c = 0; c < base_reactions.size(); ++c) {
-      base_reactions[c].force -= f[c];
-      base_reactions[c].moment -= m[c];
+    state_before.swap(state_after);  // the start of the next step
+  }
+
+  // What a fixed loop constraint exerted on its child over the last step, moment about the V
+  // origin. Bullet's rows (btMultiBodyFixedConstraint): three along the vessel axes at the
+  // pivots, +e_i on the parent and -e_i on the child per unit impulse, and three about the
+  // parent's coupling axes, +n_i on the parent and -n_i on the child.
+  Wrench FixedLoopWrench(const FixedLoop& loop) const {
+    const double h = time_step;
+    const Coupling& k = CouplingOf(loop.child, loop.index);
+    const Eigen::Vector3d p = poses[loop.child].Apply(ChildVertex(loop.child, k));
+    const Eigen::Matrix3d R_V =
+        (loop.parent == kVessel ? Eigen::Matrix3d::Identity() : poses[loop.parent].R) *
+        loop.rotation;
+    Wrench w;
+    for (int i = 0; i < 3; ++i) {
+      w.force -= loop.constraint->getAppliedImpulse(i) / h * Eigen::Vector3d::Unit(i);
+      w.moment -= loop.constraint->getAppliedImpulse(3 + i) / h * R_V.col(i);
     }
+    w.moment += p.cross(w.force);
+    return w;
+  }
+
+  // What coupling `index` of `body` (0 primary, i + 1 extra i) exerted on the body over the last
+  // step: from its parent, at the coupling point, V axes.
+  Wrench CouplingWrench(int body, int index) const {
+    const Coupling& k = CouplingOf(body, index);
+    Wrench w;  // moment about the V origin until the end
+    bool found = false;
+    for (size_t c = 0; c < bodies.size() && !found; ++c) {
+      const BodyMap& m = bodies[c];
+      if (m.joint_parent == -2 || m.joint_body != body || m.joint_index != index) continue;
+      if (joint_wrench.empty()) break;
+      const Wrench& j = joint_wrench[c];
+      w.force = m.joint_reversed ? Eigen::Vector3d(-j.force) : j.force;
+      w.moment = m.joint_reversed ? Eigen::Vector3d(-j.moment) : j.moment;
+      found = true;
+    }
+    for (const PinState& pin : pins) {
+      if (found || pin.child != body || pin.index != index) continue;
+      for (int i = 0; i < 3; ++i) {
+        PathRow& row = *pin.rows[static_cast<size_t>(i)];
+        w.force += row.getAppliedImpulse(0) / time_step * Eigen::Vector3d::Unit(i);
+      }
+      if (!pin.rows[0]->points.empty())
+        w.moment = ToEigen(pin.rows[0]->points[0].p_W).cross(w.force);
+      found = true;
+    }
+    for (const FixedLoop& loop : fixed_loops) {
+      if (found || loop.child != body || loop.index != index) continue;
+      w = FixedLoopWrench(loop);
+      found = true;
+    }
+    w.point = poses[body].Apply(ChildVertex(body, k));
+    w.moment -= w.point.cross(w.force);
+    return w;
   }
 
   void AddRowPoint(PathRow& row, int body, const Eigen::Vector3d& p_V,
@@ -1187,6 +1258,7 @@ struct SceneWorld::Impl {
     p.which = mb == row.getMultiBodyA() ? 0 : 1;
     p.multi = bodies[body].multi;
     p.link = bodies[body].link;
+    p.body = body;
     p.p_W = ToBt(p_V);
     p.dir_W = ToBt(dir_V);
     row.points.push_back(p);
@@ -1258,14 +1330,19 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     }
   }
   w.BuildFloatingTrees(X);
-  w.multi_crane.assign(w.multis.size(), -1);
+  w.multi_bodies.assign(w.multis.size(), {});
   for (size_t b = 0; b < n; ++b) {
-    if (m.bodies[b].role == BodyRole::kCranePart && w.bodies[b].multi >= 0) {
-      w.multi_crane[static_cast<size_t>(w.bodies[b].multi)] = m.bodies[b].crane;
+    if (w.bodies[b].multi >= 0) {
+      w.multi_bodies[static_cast<size_t>(w.bodies[b].multi)].push_back(static_cast<int>(b));
     }
   }
-  w.crane_force.assign(m.cranes.size(), Eigen::Vector3d::Zero());
-  w.crane_moment.assign(m.cranes.size(), Eigen::Vector3d::Zero());
+  for (std::vector<int>& members : w.multi_bodies) {
+    std::sort(members.begin(), members.end(),
+              [&](int a, int b) { return w.bodies[a].link < w.bodies[b].link; });
+  }
+
+  w.load_force.assign(n, Eigen::Vector3d::Zero());
+  w.load_moment.assign(n, Eigen::Vector3d::Zero());
   w.base_reactions.assign(m.cranes.size(), Wrench{});
   for (size_t c = 0; c < m.cranes.size(); ++c) w.base_reactions[c].point = m.cranes[c].base;
   for (size_t b = 0; b < n; ++b) {
@@ -1282,7 +1359,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     w.BuildRope(static_cast<int>(r));
   }
   w.UpdatePaths();
-  w.CraneLinks(w.crane_links);
+  w.BodyStates(w.state_before);
 }
 
 SceneWorld::~SceneWorld() = default;
@@ -1315,6 +1392,21 @@ double SceneWorld::ActuatorValue(int actuator) const {
 double SceneWorld::ActuatorTarget(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
   return impl_->actuators[actuator].target;
+}
+
+Wrench SceneWorld::CouplingReaction(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  return impl_->CouplingWrench(body, 0);
+}
+
+Wrench SceneWorld::ExtraCouplingReaction(int index) const {
+  int i = index;
+  for (size_t b = 0; b < impl_->model.bodies.size(); ++b) {
+    const int extra = static_cast<int>(impl_->model.bodies[b].extra.size());
+    if (i >= 0 && i < extra) return impl_->CouplingWrench(static_cast<int>(b), i + 1);
+    i -= extra;
+  }
+  Refuse("unknown extra coupling");
 }
 
 Wrench SceneWorld::BaseReaction(int crane) const {
@@ -1361,6 +1453,7 @@ void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen
   mb.setBaseVel(ToBt(Eigen::Vector3d(v + w.cross(r_base - r_body))));
   mb.setBaseOmega(ToBt(w));
   for (int i = 0; i < mb.getNumDofs(); ++i) mb.getJointVelMultiDof(0)[i] = 0;
+  impl_->BodyStates(impl_->state_before);
 }
 
 double SceneWorld::RopeLineTension(int rope) const {

@@ -61,17 +61,18 @@
 // or at a zero of acceleration). Before the first and after the last sample the vessel holds the
 // end values. Crane joint loads therefore include the vessel's inertial loads.
 //
-// Base reactions: Newton-Euler over each crane's parts (its multibody's links) across every
-// step. What the vessel exerts on the crane (through the couplings of the parts whose parent is
-// the vessel, drives on those couplings included) is the rate of the links' momentum, less
-// their weight and every other load on them: the rope and cylinder rows (each row point's
-// direction x the row force, at the point), rope weights and the vessel's inertial loads. The
-// rates are the step's velocity changes over h (m (v+ - v) / h; I (w+ - w) / h + w+ x I w+, at
-// the start-of-step COG and inertia), so the read-out is exact at rest and O(h) in motion.
-// Winches and cylinders standing on the vessel act through their rope or cylinder, not the
-// base, as in statics; so do pins from a hook, load or rigging body to a crane part (their rows'
-// forces at the pin). Not counted yet: a fixed coupling from such a body to a crane part (none
-// in the shipped scenes).
+// Joint and base reactions: Newton-Euler over every multibody tree across every step. What a
+// body's parent in its tree exerts on it through its joint (a crane part's coupling, drives
+// included; a pin or fixed link of a floating tree) is the rate of the momentum of the body and
+// everything below it in the tree, less their weight and every other load on them: the rope,
+// cylinder and pin rows (each row point's direction x the row force, at the point), the fixed
+// loop constraints, rope weights, tuggers, the vessel's inertial loads and settling damping.
+// The rates are the step's velocity changes over h (m (v+ - v) / h; I (w+ - w) / h + w+ x I w+,
+// at the start-of-step COG and inertia), so the read-outs are exact at rest and O(h) in
+// motion. A pin or fixed coupling that is a row or a constraint is read from its impulses. A
+// crane's base reaction is the sum over its parts whose parent is the vessel. Winches and
+// cylinders standing on the vessel act through their rope or cylinder, not the base, as in
+// statics; so do pins and fixed couplings from a hook, load or rigging body to a crane part.
 //
 // Integration: one Bullet step of time_step_sec per Step() (semi-implicit Euler, implicit rope
 // springs), no damping unless SetSettlingDamping asks for it. The constraint rows are solved by
@@ -152,6 +153,14 @@ class SceneWorld {
   // Gauss-Seidel sweeps the constraint solver took in the last step (at most 30; it stops when
   // no row's velocity changes by more than 1e-4 m/s in a sweep).
   int SolverSweeps() const;
+
+  // What a body's primary coupling exerted on it over the last step, from its parent, at the
+  // coupling point, V axes (N, N*m); zero for a coupling with every DOF free and before the
+  // first step. Joint drives and slewing gears are part of their coupling's wrench.
+  Wrench CouplingReaction(int body) const;
+  // The same for the extra couplings, numbered in body order (StaticsResult::extra_couplings):
+  // what `to` exerted on the body.
+  Wrench ExtraCouplingReaction(int index) const;
 
   // Viscous damping for settling into a static state: a force -m c v and a moment -I c w on every
   // floating body (relative to the vessel), c in 1/s; 0 (the default) turns it off.
