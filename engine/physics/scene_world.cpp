@@ -127,6 +127,10 @@ class NoContactWorld : public btMultiBodyDynamicsWorld {
  public:
   using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
   void performDiscreteCollisionDetection() override {}
+
+ protected:
+  // The predicted transforms serve continuous collision detection only.
+  void predictUnconstraintMotion(btScalar) override {}
 };
 
 class PathRow : public btMultiBodyConstraint {
