@@ -98,6 +98,16 @@ TEST(SceneWorldReactions, SheerLegPinsDrivesAndBaseMatchStatics) {
                 100 * Relative(w.force, s.force), s.force.norm() / 1e3);
     EXPECT_LT(Relative(w.force, s.force), 2e-3);
   }
+  // The A-frame and jib drives (the crane is driven: its parts move by their drives alone) hold
+  // the moments statics finds.
+  for (const char* name : {"sheer_leg.aframe_luff", "sheer_leg.jib_luff"}) {
+    const int a = m.FindActuator(name);
+    ASSERT_GE(a, 0) << name;
+    const double statics = st.actuator_load[static_cast<size_t>(a)];
+    std::printf("[measured] %s: %.1f kN*m vs statics %.1f kN*m\n", name,
+                world.ActuatorLoad(a) / 1e3, statics / 1e3);
+    EXPECT_LT(std::abs(world.ActuatorLoad(a) - statics), 2e-3 * std::abs(statics)) << name;
+  }
   const Wrench base = world.BaseReaction(0);
   const Wrench& sb = st.bases[0];
   EXPECT_LT(Relative(base.force, sb.force), 2e-3);

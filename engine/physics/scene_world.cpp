@@ -140,7 +140,8 @@ class PathRow : public btMultiBodyConstraint {
     int which = 0;   // 0: body A, 1: body B
     int multi = -1;  // index into SceneWorld::Impl::multis
     int link = -1;
-    int body = -1;  // the scene body
+    int body = -1;           // the scene body
+    bool kinematic = false;  // on a driven crane part: in kinematic_rate, not in the Jacobian
     btVector3 p_W{0, 0, 0};
     btVector3 dir_W{0, 0, 0};
   };
@@ -158,10 +159,11 @@ class PathRow : public btMultiBodyConstraint {
   // Set before every step.
   std::vector<Point> points;
   bool active = true;
-  double stiffness = 0;      // kRope: N/m
-  double extension = 0;      // kRope: m, at the start of the step
-  double damping_ratio = 0;  // kRope
-  double desired_rate = 0;   // kLength: m/s
+  double stiffness = 0;       // kRope: N/m
+  double extension = 0;       // kRope: m, at the start of the step
+  double damping_ratio = 0;   // kRope
+  double desired_rate = 0;    // kLength: m/s
+  double kinematic_rate = 0;  // J v of the points on driven crane parts, whose motion is given
 
   double Force(double h) { return getAppliedImpulse(0) / h; }
 
@@ -187,12 +189,12 @@ class PathRow : public btMultiBodyConstraint {
     // d_i over the points p_i on one link.
     done_.assign(points.size(), 0);
     for (size_t i = 0; i < points.size(); ++i) {
-      if (done_[i]) continue;
+      if (done_[i] || points[i].kinematic) continue;
       const Point& p = points[i];
       btVector3 lin = p.dir_W, ang(0, 0, 0);
       for (size_t j = i + 1; j < points.size(); ++j) {
         const Point& q = points[j];
-        if (done_[j] || q.which != p.which || q.link != p.link) continue;
+        if (done_[j] || q.kinematic || q.which != p.which || q.link != p.link) continue;
         lin += q.dir_W;
         ang += (q.p_W - p.p_W).cross(q.dir_W);
         done_[j] = 1;
@@ -211,7 +213,9 @@ class PathRow : public btMultiBodyConstraint {
     const double rel_vel =
         fillMultiBodyConstraint(row, data, jac_a_.data(), m_bodyB ? jac_b_.data() : nullptr, zero,
                                 zero, zero, zero, 0, info, rope ? 0.0 : -m_maxAppliedImpulse,
-                                m_maxAppliedImpulse, false, 1, false, rope ? 0.0 : desired_rate);
+                                m_maxAppliedImpulse, false, 1, false,
+                                rope ? 0.0 : desired_rate - kinematic_rate) +
+        kinematic_rate;
     if (row.m_jacDiagABInv <= 0) {  // nothing movable
       rows.pop_back();
       internalSetAppliedImpulse(0, 0);
@@ -260,6 +264,7 @@ struct SceneWorld::Impl {
     // `joint_index` of `joint_body`: 0 primary, i + 1 extra i), whose parent is this body's
     // child when reversed.
     int joint_parent = -2;
+    bool kinematic = false;  // a part of a driven crane: moved by its drives, not by Bullet
     int joint_body = -1;
     int joint_index = 0;
     bool joint_reversed = false;
@@ -272,6 +277,8 @@ struct SceneWorld::Impl {
     std::unique_ptr<btMultiBodyJointMotor> motor;
     std::unique_ptr<PathRow> row;  // cylinders
     int rope = -1;                 // winches: the rope it pays out
+    int drive_body = -1;           // joint drives and slewing gears of driven cranes: the part
+    int drive_dof = -1;            // and the DOF they move
   };
   struct RopeState {
     std::unique_ptr<PathRow> row;  // null for tuggers
@@ -332,6 +339,13 @@ struct SceneWorld::Impl {
     std::array<std::unique_ptr<PathRow>, 3> rows;
   };
   std::vector<PinState> pins;
+  // Driven cranes (see scene_world.h): their parts' poses follow from the actuator values
+  // through the kinematics; velocities are the step's displacement over h.
+  std::vector<bool> kinematic_crane;
+  std::vector<int> kinematic_parts;  // in coupling order
+  Configuration kin_config;
+  std::vector<Pose> kin_poses;  // at the end of the current step
+  std::vector<Eigen::Vector3d> kin_v, kin_w;
   std::vector<std::vector<bool>> tree_edge;  // per body and coupling index: a tree joint
   std::vector<ActuatorState> actuators;
   std::vector<RopeState> ropes;
@@ -449,6 +463,22 @@ struct SceneWorld::Impl {
       }
     }
     if (parts.empty()) return;
+    if (kinematic_crane[static_cast<size_t>(crane)]) {
+      for (int b : parts) {
+        const Body& body = model.bodies[b];
+        if (!body.extra.empty()) {
+          Refuse("crane part '" + body.name +
+                 "': extra couplings on crane parts (closed loops) are not supported yet");
+        }
+        BodyMap map = MapFor(body);
+        map.kinematic = true;
+        map.joint_parent = body.primary.parent;
+        map.joint_body = b;
+        bodies[b] = map;
+        kinematic_parts.push_back(b);
+      }
+      return;
+    }
     Multi m;
     m.mb = std::make_unique<btMultiBody>(static_cast<int>(parts.size()), 1.0, btVector3(1, 1, 1),
                                          true, false);
@@ -542,6 +572,93 @@ struct SceneWorld::Impl {
     Multi& added = multis.back();
     for (const auto& [link, q] : joint_values) added.mb->setJointPos(link, q);
     Finish(added);
+  }
+
+  // A crane is driven when every DOF of its parts is fixed or moved by a joint drive or slewing
+  // gear (none free, none held by a rope or cylinder) and nothing would be left between driven
+  // parts and the vessel alone: a rope or cylinder needs a body Bullet moves, a fixed coupling
+  // from a hook, load or rigging body a multibody to hold.
+  bool IsDriven(int crane) const {
+    const auto on_crane_or_vessel = [&](int b) {
+      return b == kVessel ||
+             (model.bodies[b].role == BodyRole::kCranePart && model.bodies[b].crane == crane);
+    };
+    bool any = false;
+    for (const Body& body : model.bodies) {
+      if (body.role != BodyRole::kCranePart || body.crane != crane) continue;
+      any = true;
+      if (!body.extra.empty()) return false;
+      for (const DofMode& d : body.primary.dofs) {
+        if (d.kind == DofMode::Kind::kFree) return false;
+        if (d.kind != DofMode::Kind::kActuated) continue;
+        const Actuator::Kind k = model.actuators[d.actuator].kind;
+        if (k != Actuator::Kind::kJointDrive && k != Actuator::Kind::kSlewingGear) return false;
+      }
+    }
+    if (!any) return false;
+    for (const Rope& rope : model.ropes) {
+      if (rope.kind == Rope::Kind::kTugger) continue;
+      bool moved = false;
+      for (const RopePoint& p : rope.path) moved = moved || !on_crane_or_vessel(PointBody(p));
+      if (!moved) return false;
+    }
+    for (const Actuator& a : model.actuators) {
+      if (a.kind == Actuator::Kind::kCylinder && on_crane_or_vessel(a.body) &&
+          on_crane_or_vessel(a.to_body)) {
+        return false;
+      }
+    }
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      const Body& body = model.bodies[b];
+      if (body.role == BodyRole::kCranePart) continue;
+      for (size_t i = 0; i <= body.extra.size(); ++i) {
+        const Coupling& k = CouplingOf(static_cast<int>(b), static_cast<int>(i));
+        if (k.SuppressedCount() == 6 && k.parent != kVessel && on_crane_or_vessel(k.parent)) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // The poses of the driven cranes' parts at the end of the step (actuators at their ramped
+  // values) and their velocities over it.
+  void MoveDrivenCranes() {
+    if (kinematic_parts.empty()) return;
+    const double h = time_step;
+    for (size_t a = 0; a < actuators.size(); ++a) kin_config.actuator[a] = actuators[a].value;
+    kin.ApplyActuators(kin_config);
+    kin.Poses(kin_config, kin_poses);
+    for (int b : kinematic_parts) {
+      const Eigen::Vector3d& cog = bodies[b].cog_B;
+      kin_v[b] = (kin_poses[b].Apply(cog) - poses[b].Apply(cog)) / h;
+      const Eigen::AngleAxisd turn(kin_poses[b].R * poses[b].R.transpose());
+      kin_w[b] = turn.axis() * (turn.angle() / h);
+    }
+  }
+
+  // The moment (force for a prismatic DOF) a driven crane's drive applies to its part: the
+  // part's joint wrench about the coupling point, along the DOF's axis.
+  double DriveLoad(const ActuatorState& s) const {
+    const int b = s.drive_body;
+    const Coupling& k = model.bodies[b].primary;
+    const Eigen::Matrix3d R_P =
+        k.parent == kVessel ? Eigen::Matrix3d::Identity() : poses[k.parent].R;
+    const Eigen::Vector3d& angles = kin_config.angles[b];
+    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(angles.z(), Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(angles.y(), Eigen::Vector3d::UnitY()).matrix();
+    const Wrench& j = joint_wrench[b];
+    const Eigen::Vector3d o = poses[b].Apply(ChildVertex(b, k));
+    switch (s.drive_dof) {
+      case kRz:
+        return (j.moment - o.cross(j.force)).dot(R_P.col(2));
+      case kRy:
+        return (j.moment - o.cross(j.force)).dot(R_P * Rz.col(1));
+      case kRx:
+        return (j.moment - o.cross(j.force)).dot(R_P * Rz * Ry.col(0));
+      default:
+        return j.force.dot(R_P.col(s.drive_dof));
+    }
   }
 
   // How a hook's, load's or rigging body's coupling is modelled: nothing (all DOF free), a pin
@@ -737,7 +854,7 @@ struct SceneWorld::Impl {
   std::vector<int> MovableMultis(const std::vector<int>& on) const {
     std::vector<int> out;
     for (int b : on) {
-      if (b == kVessel) continue;
+      if (b == kVessel || bodies[b].kinematic) continue;
       const int m = bodies[b].multi;
       if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
     }
@@ -823,6 +940,14 @@ struct SceneWorld::Impl {
           Refuse("actuator '" + act.name + "': drives body '" + model.bodies[body].name +
                  "', which is not a crane part");
         }
+        if (bodies[body].kinematic) {
+          s.drive_body = body;
+          for (int d = 0; d < 6; ++d) {
+            const DofMode& mode = model.bodies[body].primary.dofs[d];
+            if (mode.kind == DofMode::Kind::kActuated && mode.actuator == a) s.drive_dof = d;
+          }
+          break;
+        }
         btMultiBody* mb = multis[bodies[body].multi].mb.get();
         s.motor =
             std::make_unique<btMultiBodyJointMotor>(mb, bodies[body].link, 0.0, BT_LARGE_FLOAT);
@@ -848,14 +973,28 @@ struct SceneWorld::Impl {
                       : multi.link_colliders[static_cast<size_t>(m.link)]->getWorldTransform();
   }
   void LinkFrame(int b, Eigen::Matrix3d& R_VL, Eigen::Vector3d& p_VL) const {
+    if (bodies[b].kinematic) {
+      R_VL = poses[b].R * bodies[b].R_BL;
+      p_VL = poses[b].Apply(bodies[b].cog_B);
+      return;
+    }
     const btTransform& tr = LinkTransform(b);
     R_VL = ToEigen(tr.getBasis());
     p_VL = ToEigen(tr.getOrigin());
   }
 
+  Eigen::Vector3d CogOf(int b) const {
+    return bodies[b].kinematic ? poses[b].Apply(bodies[b].cog_B)
+                               : ToEigen(LinkTransform(b).getOrigin());
+  }
+
   void UpdatePoses() {
     poses.resize(model.bodies.size());
     for (size_t b = 0; b < model.bodies.size(); ++b) {
+      if (bodies[b].kinematic) {
+        poses[b] = kin_poses[b];
+        continue;
+      }
       Eigen::Matrix3d R_VL;
       Eigen::Vector3d p_VL;
       LinkFrame(static_cast<int>(b), R_VL, p_VL);
@@ -897,12 +1036,17 @@ struct SceneWorld::Impl {
         }
       }
     }
+    for (int b : kinematic_parts) {
+      v[static_cast<size_t>(b)] = kin_v[static_cast<size_t>(b)];
+      w[static_cast<size_t>(b)] = kin_w[static_cast<size_t>(b)];
+    }
   }
 
   void AddForce(int b, const Eigen::Vector3d& p_V, const Eigen::Vector3d& f_V) {
     if (b == kVessel) return;
     load_force[b] += f_V;
     load_moment[b] += p_V.cross(f_V);
+    if (bodies[b].kinematic) return;
     const BodyMap& m = bodies[b];
     btMultiBody& mb = *multis[m.multi].mb;
     if (m.link < 0) {
@@ -917,6 +1061,7 @@ struct SceneWorld::Impl {
   }
   void AddTorque(int b, const Eigen::Vector3d& t_V) {
     load_moment[b] += t_V;
+    if (bodies[b].kinematic) return;
     const BodyMap& m = bodies[b];
     btMultiBody& mb = *multis[m.multi].mb;
     if (m.link < 0) {
@@ -975,6 +1120,10 @@ struct SceneWorld::Impl {
       const double step = std::clamp(s.target - s.value, -speed * h, speed * h);
       s.value += step;
       if (s.motor) s.motor->setPositionTarget(s.value, 1.0);
+    }
+    MoveDrivenCranes();
+    for (size_t a = 0; a < actuators.size(); ++a) {
+      ActuatorState& s = actuators[a];
       if (s.row) {
         const Actuator& act = model.actuators[a];
         const Eigen::Vector3d p_a = kin.VertexPosition(poses, act.body, act.vertex);
@@ -982,6 +1131,7 @@ struct SceneWorld::Impl {
         const Eigen::Vector3d d = p_b - p_a;
         const double length = d.norm();
         s.row->points.clear();
+        s.row->kinematic_rate = 0;
         if (length > 1e-9) {
           const Eigen::Vector3d u = d / length;
           AddRowPoint(*s.row, act.body, p_a, -u);
@@ -1001,6 +1151,7 @@ struct SceneWorld::Impl {
         PathRow& row = *pin.rows[static_cast<size_t>(i)];
         const Eigen::Vector3d n = Eigen::Vector3d::Unit(i);
         row.points.clear();
+        row.kinematic_rate = 0;
         AddRowPoint(row, pin.child, p_c, n);
         AddRowPoint(row, pin.parent, p_p, -n);
         row.desired_rate = -erp * n.dot(p_c - p_p) / h;
@@ -1048,6 +1199,7 @@ struct SceneWorld::Impl {
       PathRow& row = *s.row;
       row.active = true;
       row.points.clear();
+      row.kinematic_rate = 0;
       for (const RopeSpan& span : s.path.spans) {
         const Eigen::Vector3d d = span.p_b - span.p_a;
         const double length = d.norm();
@@ -1069,7 +1221,8 @@ struct SceneWorld::Impl {
       Velocities(v, w);
       for (size_t b = 0; b < model.bodies.size(); ++b) {
         const int bi = static_cast<int>(b);
-        if (bodies[b].link < 0 && !multis[bodies[b].multi].floating) continue;
+        const bool floating = !bodies[b].kinematic && multis[bodies[b].multi].floating;
+        if (!bodies[b].kinematic && bodies[b].link < 0 && !floating) continue;
         const double m = bodies[b].mass;
         const Eigen::Vector3d r = poses[b].Apply(bodies[b].cog_B);
         const Eigen::Matrix3d I = InertiaV(bi);
@@ -1082,7 +1235,7 @@ struct SceneWorld::Impl {
           AddForce(bi, r, f);
           AddTorque(bi, tau);
         }
-        if (settling_rate > 0 && multis[bodies[b].multi].floating) {
+        if (settling_rate > 0 && floating) {
           AddForce(bi, r, -m * settling_rate * v[b]);
           AddTorque(bi, -settling_rate * (I * w[b]));
         }
@@ -1105,6 +1258,9 @@ struct SceneWorld::Impl {
     }
     UpdatePaths();
     UpdateJointWrenches();
+    for (ActuatorState& s : actuators) {
+      if (s.drive_body >= 0) s.load = DriveLoad(s);
+    }
   }
 
   // Every body's COG r, velocity v, angular velocity w and inertia I about the COG, V axes.
@@ -1119,7 +1275,7 @@ struct SceneWorld::Impl {
     out.resize(model.bodies.size());
     for (size_t b = 0; b < model.bodies.size(); ++b) {
       BodyState& s = out[b];
-      s.r = ToEigen(LinkTransform(static_cast<int>(b)).getOrigin());
+      s.r = CogOf(static_cast<int>(b));
       s.v = v[b];
       s.w = w[b];
       s.I = InertiaV(static_cast<int>(b));
@@ -1183,6 +1339,13 @@ struct SceneWorld::Impl {
         joint_wrench[p].force += joint_wrench[b].force;
         joint_wrench[p].moment += joint_wrench[b].moment;
       }
+    }
+    for (size_t i = kinematic_parts.size(); i-- > 0;) {
+      const int b = kinematic_parts[i];
+      const int p = bodies[b].joint_parent;
+      if (p < 0) continue;  // on the vessel
+      joint_wrench[p].force += joint_wrench[b].force;
+      joint_wrench[p].moment += joint_wrench[b].moment;
     }
     for (size_t c = 0; c < base_reactions.size(); ++c) {
       base_reactions[c] = Wrench{};
@@ -1257,8 +1420,18 @@ struct SceneWorld::Impl {
   void AddRowPoint(PathRow& row, int body, const Eigen::Vector3d& p_V,
                    const Eigen::Vector3d& dir_V) {
     if (body == kVessel) return;
-    btMultiBody* mb = multis[bodies[body].multi].mb.get();
     PathRow::Point p;
+    p.body = body;
+    p.p_W = ToBt(p_V);
+    p.dir_W = ToBt(dir_V);
+    if (bodies[body].kinematic) {
+      const Eigen::Vector3d u = kin_v[body] + kin_w[body].cross(p_V - CogOf(body));
+      row.kinematic_rate += dir_V.dot(u);
+      p.kinematic = true;
+      row.points.push_back(p);
+      return;
+    }
+    btMultiBody* mb = multis[bodies[body].multi].mb.get();
     p.which = mb == row.getMultiBodyA() ? 0 : 1;
     p.multi = bodies[body].multi;
     p.link = bodies[body].link;
@@ -1327,6 +1500,13 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   w.ropes.resize(m.ropes.size());
   w.actuators.resize(m.actuators.size());
   w.BuildVessel();
+  w.kinematic_crane.assign(m.cranes.size(), false);
+  for (size_t c = 0; c < m.cranes.size(); ++c)
+    w.kinematic_crane[c] = w.IsDriven(static_cast<int>(c));
+  w.kin_config = config;
+  w.kin_poses = X;
+  w.kin_v.assign(n, Eigen::Vector3d::Zero());
+  w.kin_w.assign(n, Eigen::Vector3d::Zero());
   for (size_t c = 0; c < m.cranes.size(); ++c) w.BuildCrane(static_cast<int>(c), config);
   for (int b : w.kin.order()) {
     if (m.bodies[b].role == BodyRole::kCranePart && m.bodies[b].crane < 0) {
@@ -1445,7 +1625,7 @@ Eigen::Vector3d SceneWorld::BodyAngularVelocity(int body) const {
 void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
   CheckIndex(body, impl_->poses.size(), "body");
   const Impl::BodyMap& m = impl_->bodies[body];
-  if (!impl_->multis[m.multi].floating) {
+  if (m.kinematic || !impl_->multis[m.multi].floating) {
     Refuse("body '" + impl_->model.bodies[body].name + "' is a crane part: set its actuators");
   }
   if (!v.allFinite() || !w.allFinite()) Refuse("velocities must be finite");

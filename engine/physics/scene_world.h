@@ -16,6 +16,16 @@
 // - Joint drives and slewing gears: a btMultiBodyJointMotor per DOF with kp = kd = 1, erp = 1 and
 //   an unbounded impulse: a hard velocity row that puts the joint on the ramped actuator value at
 //   the end of every step. Its read-out (impulse / h) is the held moment (N*m; N for a prismatic).
+// - Driven cranes: a crane whose every part DOF is fixed or moved by a joint drive or slewing
+//   gear (a sheer leg, a crane luffed and slewed by drives) has no dynamic DOF: with hard drives
+//   its parts follow the ramped actuator values exactly, so it is not a multibody at all. Its
+//   parts' poses at the end of each step come from the kinematics at the ramped values, their
+//   velocities are the step's displacement over h, and the rows see the motion of their points
+//   on those parts as a given rate (J v = J_Bullet v + the parts' share). The drive's moment is
+//   the part's joint wrench (below) about the coupling point along the DOF's axis. A crane is not
+//   driven when a part has a free DOF (a wire-luffed jib, a boom on a cylinder), when a rope or
+//   cylinder would touch only its parts and the vessel, or when a hook, load or rigging body is
+//   fixed to one of its parts.
 // - Hooks, loads, spreader bars, shackles, rigging: floating multibodies (zero damping). Those
 //   joined by pins (translations suppressed, rotations free) or fixed couplings form trees, each
 //   tree one multibody: its base the tree's first body in coupling order, a spherical link per
