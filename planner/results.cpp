@@ -257,10 +257,13 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
   }
   for (size_t a = 0; a < m.actuators.size(); ++a) {
     const Actuator& act = m.actuators[a];
-    o << "  " << Pad(act.name, width)
-      << Pad(IsLinear(act) ? FormatLength(s.actuator_value[a]) : FormatAngle(s.actuator_value[a]),
-             12)
-      << (IsLinear(act) ? FormatForce(s.actuator_load[a]) : FormatMoment(s.actuator_load[a]))
+    const bool tension = act.kind == Actuator::Kind::kTuggerWinch;  // value and load in N
+    const std::string value = tension         ? FormatForce(s.actuator_value[a])
+                              : IsLinear(act) ? FormatLength(s.actuator_value[a])
+                                              : FormatAngle(s.actuator_value[a]);
+    o << "  " << Pad(act.name, width) << Pad(value, 12)
+      << (IsLinear(act) || tension ? FormatForce(s.actuator_load[a])
+                                   : FormatMoment(s.actuator_load[a]))
       << "\n";
   }
   if (step.duration > 0.0) {

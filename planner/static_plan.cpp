@@ -82,7 +82,8 @@ StaticsResult StaticPlan::SolveTowards(const std::vector<StaticsTarget>& previou
   const std::vector<double> start_forces = constraint_forces_;
   StaticsResult result = solver_.Solve(config_, targets_, rope_active_, tugger_tension_,
                                        constraint_forces_, support_height_);
-  for (int parts = 4; !result.converged && parts <= 64; parts *= 4) {
+  // An infeasible step (a tugger that would have to push) is no matter of the way there.
+  for (int parts = 4; !result.converged && !result.infeasible && parts <= 64; parts *= 4) {
     config_ = start_config;
     constraint_forces_ = start_forces;
     for (int k = 1; k <= parts; ++k) {

@@ -208,6 +208,11 @@ std::string CheckSummaryText(const SceneModel& m) {
 
   o << "\nactuators " << c.actuators << "\n";
   for (const Actuator& a : m.actuators) {
+    if (a.kind == Actuator::Kind::kTuggerWinch) {
+      o << "  " << a.name << " (tugger winch of " << m.ropes[a.rope].name
+        << ", tension set at once)\n";
+      continue;
+    }
     o << "  " << a.name << " (" << ActuatorKindName(a.kind) << ", speed ";
     const bool linear = a.kind == Actuator::Kind::kWinch || a.kind == Actuator::Kind::kCylinder;
     for (size_t i = 0; i < a.speed.speed.size(); ++i) {

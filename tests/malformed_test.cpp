@@ -129,7 +129,7 @@ const MalformedCase kCases[] = {
      "body 'jib': unknown key 'cogg'; did you mean 'cog'?"},
     {"malformed_unknown_key_controller.yaml", "", 42, 53,
      "controller 'slew': unknown key 'limit' (known keys: actuator, actuators, body, hook, "
-     "sheave, type)"},
+     "sheave, tugger, tuggers, type)"},
     {"malformed_unknown_key_crane.yaml", "", 44, 5,
      "crane 'crane': unknown key 'load_chart'; did you mean 'load_charts'?"},
     {"malformed_unknown_key_plan_step.yaml", "", 53, 5,

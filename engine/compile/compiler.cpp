@@ -1437,6 +1437,8 @@ class Compiler {
         ReadSpeed(speed, r.What("speed"), Dimension::kAngularSpeed, Dimension::kMoment, a.speed);
         break;
       }
+      case Actuator::Kind::kTuggerWinch:  // made for a tugger, never written in `actuators`
+        break;
     }
     r.Finish();
   }
@@ -1666,33 +1668,37 @@ class Compiler {
                                     Quote(type) + Suggest(type, names));
         }
       }
-      // Actuators: `actuator: NAME` or `actuators: [NAME, ...]`.
+      // Actuators: `actuator: NAME` or `actuators: [NAME, ...]`; a spreader_yaw controller names
+      // the tuggers whose winch tension it sets: `tugger: NAME` or `tuggers: [NAME, ...]`.
       const DocNode* one = r.Get("actuator");
       const DocNode* many = r.Get("actuators");
-      if ((one == nullptr) == (many == nullptr)) {
-        Error(e.value.loc, context + ": expected exactly one of 'actuator' or 'actuators'");
-        ok = false;
-      } else if (one != nullptr) {
-        int a = -1;
-        if (ResolveActuator(one, crane, r.What("actuator"), a))
-          c.actuators.push_back(a);
-        else
+      const DocNode* one_tugger = r.Get("tugger");
+      const DocNode* many_tuggers = r.Get("tuggers");
+      const bool yaw = ok && c.kind == Controller::Kind::kSpreaderYaw;
+      if (yaw) {
+        if (one != nullptr || many != nullptr) {
+          const DocNode* n = one != nullptr ? one : many;
+          Error(n->loc, r.What(one != nullptr ? "actuator" : "actuators") +
+                            ": a spreader_yaw controller turns the bar by tugger winches; name "
+                            "the tuggers it drives with 'tugger' or 'tuggers'");
           ok = false;
-      } else if (!many->IsSequence() || many->items.empty()) {
-        Error(many->loc, r.What("actuators") +
-                             ": expected a non-empty list of actuator names, "
-                             "found " +
-                             many->Describe());
-        ok = false;
+        } else if (!ReadControllerList(one_tugger, many_tuggers, r, "tugger", c)) {
+          ok = false;
+        }
       } else {
-        for (size_t i = 0; i < many->items.size(); ++i) {
-          int a = -1;
-          if (ResolveActuator(&many->items[i], crane,
-                              r.What("actuators") + "[" + std::to_string(i) + "]", a)) {
-            c.actuators.push_back(a);
-          } else {
+        const bool type_known = ok;
+        for (const char* key : {"tugger", "tuggers"}) {
+          const DocNode* n = r.node().Find(key);
+          if (n != nullptr && type_known) {
+            Error(n->loc, r.What(key) +
+                              ": only a spreader_yaw controller drives tugger winches; "
+                              "remove it");
             ok = false;
           }
+        }
+        if ((one != nullptr || many != nullptr || type_known) &&
+            !ReadControllerList(one, many, r, "actuator", c)) {
+          ok = false;
         }
       }
       const DocNode* body = r.Get("body");
@@ -1707,6 +1713,126 @@ class Compiler {
     }
   }
 
+  // What fixes a body's turn about the vertical, for people, or "" when nothing does: a second
+  // coupling (a bar pinned to two hooks: it turns only as far as the hooks swing apart), or a
+  // chain of couplings that fix rz up to the vessel or a crane part.
+  std::string YawHeldBy(int body) const {
+    for (int b = body;;) {
+      const Body& x = model_.bodies[b];
+      if (!x.extra.empty()) {
+        std::string to;
+        for (const Coupling& k : x.extra) to += " and " + Quote(BodyName(k.parent));
+        return "its couplings to " + Quote(BodyName(x.primary.parent)) + to;
+      }
+      for (const Body& other : model_.bodies) {
+        for (const Coupling& k : other.extra) {
+          if (k.parent == b) return "the coupling of " + Quote(other.name) + " to it";
+        }
+      }
+      if (!x.primary.dofs[kRz].Suppressed()) return "";
+      const int p = x.primary.parent;
+      if (p == kVessel || model_.bodies[p].role == BodyRole::kCranePart) {
+        return "its coupling to " + Quote(BodyName(p)) + " (rz " +
+               (x.primary.dofs[kRz].kind == DofMode::Kind::kFixed ? "fixed" : "actuated") + ")";
+      }
+      b = p;
+    }
+  }
+
+  // `KEY: NAME` or `KEYs: [NAME, ...]`: the actuators (or, for KEY "tugger", the tuggers'
+  // winches) that a controller drives. Several must be distinct and of one kind: they move
+  // together by one unknown.
+  bool ReadControllerList(const DocNode* one, const DocNode* many, MapReader& r,
+                          const std::string& key, Controller& c) {
+    const std::string keys = key + "s";
+    const std::string noun = key == "tugger" ? "tugger" : "actuator";
+    if ((one == nullptr) == (many == nullptr)) {
+      Error(r.node().loc,
+            r.context() + ": expected exactly one of '" + key + "' or '" + keys + "'");
+      return false;
+    }
+    std::vector<std::pair<const DocNode*, std::string>> items;
+    if (one != nullptr) {
+      items.push_back({one, r.What(key)});
+    } else if (!many->IsSequence() || many->items.empty()) {
+      Error(many->loc, r.What(keys) + ": expected a non-empty list of " + noun + " names, found " +
+                           many->Describe());
+      return false;
+    } else {
+      for (size_t i = 0; i < many->items.size(); ++i) {
+        items.push_back({&many->items[i], r.What(keys) + "[" + std::to_string(i) + "]"});
+      }
+    }
+    bool ok = true;
+    for (const auto& [n, what] : items) {
+      int a = -1;
+      if (key == "tugger") {
+        if (!ResolveTuggerWinch(n, what, a)) {
+          ok = false;
+          continue;
+        }
+      } else if (!ResolveActuator(n, c.crane, what, a)) {
+        ok = false;
+        continue;
+      } else if (model_.actuators[a].kind == Actuator::Kind::kTuggerWinch) {
+        Error(n->loc, what + ": " + Quote(model_.actuators[a].name) +
+                          " is a tugger winch, which only a spreader_yaw controller drives");
+        ok = false;
+        continue;
+      }
+      if (std::find(c.actuators.begin(), c.actuators.end(), a) != c.actuators.end()) {
+        Error(n->loc,
+              what + ": " + Quote(n->scalar) + " is named twice; name each " + noun + " once");
+        ok = false;
+        continue;
+      }
+      if (!c.actuators.empty() &&
+          model_.actuators[a].kind != model_.actuators[c.actuators[0]].kind) {
+        Error(n->loc, what + ": expected actuators of one kind, which move together; " +
+                          Quote(model_.actuators[c.actuators[0]].name) + " is a " +
+                          ActuatorKindName(model_.actuators[c.actuators[0]].kind) + ", " +
+                          Quote(model_.actuators[a].name) + " a " +
+                          ActuatorKindName(model_.actuators[a].kind));
+        ok = false;
+        continue;
+      }
+      c.actuators.push_back(a);
+    }
+    return ok;
+  }
+
+  // The winch of a tugger line, made the first time a controller names the tugger.
+  bool ResolveTuggerWinch(const DocNode* n, const std::string& what, int& out) {
+    int rope = -1;
+    if (!ResolveRope(n, -1, what, rope)) return false;
+    const Rope& t = model_.ropes[rope];
+    if (t.kind != Rope::Kind::kTugger) {
+      Error(n->loc, what + ": expected a tugger (tuggers.NAME), " + Quote(t.name) + " is a " +
+                        RopeKindName(t.kind));
+      return false;
+    }
+    for (size_t a = 0; a < model_.actuators.size(); ++a) {
+      if (model_.actuators[a].kind == Actuator::Kind::kTuggerWinch &&
+          model_.actuators[a].rope == rope) {
+        out = static_cast<int>(a);
+        return true;
+      }
+    }
+    Actuator a;
+    a.name = t.name;
+    a.kind = Actuator::Kind::kTuggerWinch;
+    a.rope = rope;
+    if (!t.path.empty()) {
+      a.body = t.path.front().body;
+      a.vertex = t.path.front().index;
+    }
+    a.loc = t.loc;
+    model_.actuators.push_back(a);
+    actuator_decls_.push_back({rope_decls_[rope].node, rope_decls_[rope].context, t.name});
+    out = static_cast<int>(model_.actuators.size()) - 1;
+    return true;
+  }
+
   bool ReadControllerTargets(Controller& c, MapReader& r, const DocNode* body, const DocNode* hook,
                              const DocNode* sheave) {
     const auto kind_of = [&](int a) { return model_.actuators[a].kind; };
@@ -1717,35 +1843,27 @@ class Compiler {
       }
       return true;
     };
-    const auto need_one_actuator = [&](std::initializer_list<Actuator::Kind> kinds,
-                                       const std::string& noun) {
-      if (c.actuators.size() != 1) {
-        const DocNode* many = r.node().Find("actuators");
-        Error(many != nullptr ? many->loc : r.node().loc, r.context() + ": expected one " + noun +
-                                                              " to drive, found " +
-                                                              std::to_string(c.actuators.size()));
-        return false;
+    // Every actuator of one of `kinds` (they are of one kind already).
+    const auto need_kind = [&](std::initializer_list<Actuator::Kind> kinds, const std::string& noun,
+                               const std::string& plural) {
+      if (std::find(kinds.begin(), kinds.end(), kind_of(c.actuators[0])) != kinds.end()) {
+        return true;
       }
-      if (std::find(kinds.begin(), kinds.end(), kind_of(c.actuators[0])) == kinds.end()) {
-        const DocNode* one = r.node().Find("actuator");
-        if (one == nullptr) one = &r.node().Find("actuators")->items[0];
-        Error(one->loc, r.context() + ": expected one " + noun + " to drive, " +
-                            Quote(model_.actuators[c.actuators[0]].name) + " is a " +
-                            ActuatorKindName(kind_of(c.actuators[0])));
-        return false;
-      }
-      return true;
+      const DocNode* one = r.node().Find("actuator");
+      const bool single = one != nullptr;
+      if (one == nullptr) one = &r.node().Find("actuators")->items[0];
+      Error(one->loc, r.context() + ": expected " + (single ? "one " + noun : plural) +
+                          " to drive, " + Quote(model_.actuators[c.actuators[0]].name) + " is a " +
+                          ActuatorKindName(kind_of(c.actuators[0])));
+      return false;
     };
     switch (c.kind) {
       case Controller::Kind::kSlewAngle:
         return refuse(body, "body") && refuse(hook, "hook") && refuse(sheave, "sheave") &&
-               need_one_actuator({Actuator::Kind::kSlewingGear, Actuator::Kind::kJointDrive},
-                                 "slewing gear or joint drive");
+               need_kind({Actuator::Kind::kSlewingGear, Actuator::Kind::kJointDrive},
+                         "slewing gear or joint drive", "slewing gears or joint drives");
       case Controller::Kind::kActuator:
-        return refuse(body, "body") && refuse(hook, "hook") && refuse(sheave, "sheave") &&
-               need_one_actuator({Actuator::Kind::kWinch, Actuator::Kind::kCylinder,
-                                  Actuator::Kind::kSlewingGear, Actuator::Kind::kJointDrive},
-                                 "actuator");
+        return refuse(body, "body") && refuse(hook, "hook") && refuse(sheave, "sheave");
       case Controller::Kind::kLuffAngle:
       case Controller::Kind::kSpreaderYaw: {
         if (!refuse(hook, "hook") || !refuse(sheave, "sheave")) return false;
@@ -1762,6 +1880,16 @@ class Compiler {
                                Quote(model_.bodies[c.body].name) + " is a " +
                                RoleNoun(model_.bodies[c.body].role));
           return false;
+        }
+        if (c.kind == Controller::Kind::kSpreaderYaw) {
+          const std::string held = YawHeldBy(c.body);
+          if (!held.empty()) {
+            Error(body->loc, r.What("body") + ": the yaw of " + Quote(model_.bodies[c.body].name) +
+                                 " is fixed by " + held +
+                                 ", not by tuggers; a spreader_yaw controller needs a bar that "
+                                 "hangs from one hook and turns freely about it");
+            return false;
+          }
         }
         return true;
       }
@@ -1965,6 +2093,7 @@ class Compiler {
       return;
     }
     std::vector<int> state(model_.ropes.size(), 0);  // 0 unseen, 1 attached, 2 detached
+    controller_in_force_.assign(model_.controllers.size(), false);
     for (size_t i = 0; i < n->items.size(); ++i) {
       const DocNode& item = n->items[i];
       std::string context = "plan step " + std::to_string(i + 1);
@@ -1981,6 +2110,7 @@ class Compiler {
         }
       }
       if (const DocNode* set = r.Get("set")) ReadStepSettings(set, r.What("set"), step);
+      for (const PlanStep::Setting& set : step.set) controller_in_force_[set.controller] = true;
       if (const DocNode* a = r.Get("attach")) ReadStepRopes(a, r.What("attach"), step.attach);
       if (const DocNode* d = r.Get("detach")) ReadStepRopes(d, r.What("detach"), step.detach);
       if (const DocNode* t = r.Get("tuggers")) ReadStepTuggers(t, r.What("tuggers"), step);
@@ -2079,6 +2209,20 @@ class Compiler {
     }
   }
 
+  // The controller in force whose tugger winch sets this tugger's tension, or -1.
+  int TuggerDriverInForce(int rope) const {
+    for (size_t k = 0; k < model_.controllers.size(); ++k) {
+      if (!controller_in_force_[k]) continue;
+      for (int a : model_.controllers[k].actuators) {
+        if (model_.actuators[a].kind == Actuator::Kind::kTuggerWinch &&
+            model_.actuators[a].rope == rope) {
+          return static_cast<int>(k);
+        }
+      }
+    }
+    return -1;
+  }
+
   void ReadStepTuggers(const DocNode* n, const std::string& what, PlanStep& step) {
     if (!n->IsMap()) {
       Error(n->loc,
@@ -2094,6 +2238,15 @@ class Compiler {
                              (model_.ropes[rope].kind == Rope::Kind::kRope    ? "crane rope"
                               : model_.ropes[rope].kind == Rope::Kind::kSling ? "sling"
                                                                               : "grommet"));
+        continue;
+      }
+      // A tugger whose tension a spreader_yaw controller solves is not set by hand as well.
+      const int driver = TuggerDriverInForce(rope);
+      if (driver >= 0) {
+        Error(e.key_loc, what + ": the tension of " + Quote(e.key) + " is solved by controller " +
+                             Quote(model_.controllers[driver].name) +
+                             " from the step that first sets it on; set the yaw, or drive "
+                             "another tugger");
         continue;
       }
       PlanStep::TuggerTension t;
@@ -2242,6 +2395,7 @@ class Compiler {
   std::vector<DofUse> dof_users_;
   // Declared, but with an error already reported: not "unknown" when named later.
   std::vector<std::string> rejected_controllers_;
+  std::vector<bool> controller_in_force_;  // per controller, while reading the plan
   std::vector<std::string> rejected_bodies_;
 };
 

@@ -41,6 +41,8 @@ const char* ActuatorKindName(Actuator::Kind kind) {
       return "slewing gear";
     case Actuator::Kind::kJointDrive:
       return "joint drive";
+    case Actuator::Kind::kTuggerWinch:
+      return "tugger winch";
   }
   return "actuator";
 }

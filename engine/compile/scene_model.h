@@ -100,7 +100,9 @@ struct SpeedLimit {
 };
 
 struct Actuator {
-  enum class Kind { kWinch, kCylinder, kSlewingGear, kJointDrive };
+  // kTuggerWinch: the constant-tension winch of a tugger line, whose value is its tension (N).
+  // It is made for each tugger that a spreader_yaw controller names, and is named as the tugger.
+  enum class Kind { kWinch, kCylinder, kSlewingGear, kJointDrive, kTuggerWinch };
   std::string name;  // qualified: "crane.hoist_winch"
   Kind kind = Kind::kWinch;
   int crane = -1;  // or -1 for a vessel winch (tuggers)
@@ -111,11 +113,12 @@ struct Actuator {
   int to_body = kVessel;
   int to_vertex = -1;
   double diameter = 0.0;  // winch drum, m (0: not given)
+  int rope = -1;          // tugger winch: the tugger rope whose tension it sets
   // Stroke or range: cylinder length (m), joint drive or slewing gear angle (rad). min < max;
   // both 0 means "no limit given".
   double min = 0.0;
   double max = 0.0;
-  SpeedLimit speed;  // required
+  SpeedLimit speed;  // required, but for tugger winches (their tension is set at once)
   SourceLoc loc;
 };
 
@@ -160,9 +163,13 @@ struct Controller {
   std::string name;  // qualified: "crane.slew"
   Kind kind = Kind::kActuator;
   int crane = -1;
-  std::vector<int> actuators;  // what it drives
-  int body = -1;               // luff angle: the body; hook controllers: the hook; yaw: the bar
-  int sheave = -1;             // hook below tip: sheave index on `sheave_body`
+  // What it drives, all of one kind. Several actuators move together: a controller solved with
+  // the equilibrium keeps each one's offset from the scene's initial value (value = initial +
+  // s, one unknown s); slew_angle and actuator controllers set each one to the reference.
+  // spreader_yaw drives tugger winches.
+  std::vector<int> actuators;
+  int body = -1;    // luff angle: the body; hook controllers: the hook; yaw: the bar
+  int sheave = -1;  // hook below tip: sheave index on `sheave_body`
   int sheave_body = -1;
   SourceLoc loc;
 };

@@ -84,6 +84,10 @@ Configuration Kinematics::Initial() const {
       c.actuator[r.path.front().index] = r.length;
     }
   }
+  for (size_t a = 0; a < model_.actuators.size(); ++a) {
+    const Actuator& act = model_.actuators[a];
+    if (act.kind == Actuator::Kind::kTuggerWinch) c.actuator[a] = model_.ropes[act.rope].tension;
+  }
   return c;
 }
 

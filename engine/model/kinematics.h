@@ -25,7 +25,8 @@ struct Configuration {
   std::vector<Eigen::Vector3d> angles;       // per body, rad (not for ball couplings)
   std::vector<Eigen::Matrix3d> ball;         // per body, R_PC (ball couplings only)
   std::vector<double> actuator;              // per actuator: joint angle (rad) or position (m),
-                                             // winch payout (m), cylinder length (m)
+                                             // winch payout (m), cylinder length (m), tugger
+                                             // winch tension (N)
 };
 
 // True when a coupling's three rotational DOF are all free.
@@ -48,7 +49,8 @@ class Kinematics {
   explicit Kinematics(const SceneModel& model);
 
   // The scene's initial values: offsets as written, actuators from the DOF they drive, winch
-  // payouts from the rope lengths (0 where the scene leaves it to the geometry).
+  // payouts from the rope lengths (0 where the scene leaves it to the geometry), tugger winches
+  // at their tugger's tension.
   Configuration Initial() const;
 
   // Writes actuator values into the DOF they drive.

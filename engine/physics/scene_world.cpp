@@ -648,6 +648,8 @@ struct SceneWorld::Impl {
         world.addMultiBodyConstraint(s.motor.get());
         break;
       }
+      case Actuator::Kind::kTuggerWinch:  // its value is its tugger's tension (SetActuatorTarget)
+        break;
     }
     s.target = s.value;
   }
@@ -1113,17 +1115,23 @@ void SceneWorld::SetActuatorTarget(int actuator, double value) {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
   if (!std::isfinite(value)) Refuse("actuator target must be finite");
   const Actuator& a = impl_->model.actuators[actuator];
+  // A tugger winch holds the tension it is set to, at once.
+  if (a.kind == Actuator::Kind::kTuggerWinch) return SetTuggerTension(a.rope, value);
   if (a.min != 0.0 || a.max != 0.0) value = std::clamp(value, a.min, a.max);
   impl_->actuators[actuator].target = value;
 }
 
 double SceneWorld::ActuatorValue(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  const Actuator& a = impl_->model.actuators[actuator];
+  if (a.kind == Actuator::Kind::kTuggerWinch) return impl_->ropes[a.rope].tugger_tension;
   return impl_->actuators[actuator].value;
 }
 
 double SceneWorld::ActuatorTarget(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  const Actuator& a = impl_->model.actuators[actuator];
+  if (a.kind == Actuator::Kind::kTuggerWinch) return impl_->ropes[a.rope].tugger_tension;
   return impl_->actuators[actuator].target;
 }
 
@@ -1134,6 +1142,8 @@ Wrench SceneWorld::BaseReaction(int crane) const {
 
 double SceneWorld::ActuatorLoad(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  const Actuator& a = impl_->model.actuators[actuator];
+  if (a.kind == Actuator::Kind::kTuggerWinch) return RopeLineTension(a.rope);
   return impl_->actuators[actuator].load;
 }
 

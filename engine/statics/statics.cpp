@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "model/rope_path.h"
@@ -15,15 +16,18 @@ using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 constexpr double kLengthScale = 10.0;  // m: moments are compared with forces over this arm
+constexpr double kPi = 3.14159265358979323846;
 
 // One unknown of the Newton system.
+// kActuator is one controller's s: every actuator it drives moves by it (value = initial + s).
 struct Unknown {
   enum class Kind { kTranslation, kAngle, kBall, kActuator, kLambda };
   Kind kind = Kind::kTranslation;
-  int body = -1;      // coupling coordinates
-  int axis = 0;       // 0..2
-  int actuator = -1;  // kActuator
-  int lambda = -1;    // kLambda: index into the constraint list
+  int body = -1;        // coupling coordinates
+  int axis = 0;         // 0..2
+  int actuator = -1;    // kActuator: the controller's first actuator
+  int lambda = -1;      // kLambda: index into the constraint list
+  int controller = -1;  // kActuator
 };
 
 // One kinematic constraint row: a suppressed DOF of an extra coupling, or a cylinder.
@@ -106,14 +110,14 @@ class Problem {
       const Coupling& c = model.bodies[b].primary;
       for (int d = 0; d < 3; ++d) {
         if (!c.dofs[d].Suppressed()) {
-          unknowns_.push_back({Unknown::Kind::kTranslation, b, d, -1, -1});
+          unknowns_.push_back({Unknown::Kind::kTranslation, b, d, -1, -1, -1});
         }
       }
       const bool ball = IsBall(c);
       for (int d = 3; d < 6; ++d) {
         if (!c.dofs[d].Suppressed()) {
           unknowns_.push_back(
-              {ball ? Unknown::Kind::kBall : Unknown::Kind::kAngle, b, d - 3, -1, -1});
+              {ball ? Unknown::Kind::kBall : Unknown::Kind::kAngle, b, d - 3, -1, -1, -1});
         }
       }
     }
@@ -136,35 +140,41 @@ class Problem {
       }
     }
 
-    // Controllers that need the equilibrium: their actuator becomes an unknown.
-    std::vector<int> driven(model.actuators.size(), -1);
+    // Controllers. slew_angle and actuator controllers set each of their actuators to the
+    // reference. The others need the equilibrium: one unknown s per controller, and every
+    // actuator it drives moves by s, keeping its offset from the scene's initial value
+    // (value = initial + s; Synchronise). spreader_yaw drives tugger winches: s is a tension.
+    driven_.assign(model.actuators.size(), -1);
     for (const StaticsTarget& t : targets) {
       const Controller& c = model.controllers.at(t.controller);
-      if (c.actuators.size() != 1) {
-        throw std::invalid_argument("controller '" + c.name + "' drives " +
-                                    std::to_string(c.actuators.size()) +
-                                    " actuators; statics resolves controllers of one actuator");
+      for (int a : c.actuators) {
+        if (driven_[a] >= 0 && driven_[a] != t.controller) {
+          throw std::invalid_argument("controllers '" + model.controllers[driven_[a]].name +
+                                      "' and '" + c.name + "' both drive '" +
+                                      model.actuators[a].name + "'");
+        }
+        driven_[a] = t.controller;
+        const Actuator& act = model.actuators[a];
+        if (act.kind == Actuator::Kind::kTuggerWinch && !rope_active_[act.rope]) {
+          throw std::invalid_argument("controller '" + c.name + "' turns its bar by tugger '" +
+                                      act.name + "', which is not attached in this step");
+        }
       }
-      if (c.kind == Controller::Kind::kSpreaderYaw) {
-        throw std::invalid_argument("controller '" + c.name +
-                                    "': spreader-bar yaw is not solved by statics yet");
-      }
-      const int a = c.actuators[0];
-      if (driven[a] >= 0 && driven[a] != t.controller) {
-        throw std::invalid_argument("controllers '" + model.controllers[driven[a]].name +
-                                    "' and '" + c.name + "' both drive '" +
-                                    model.actuators[a].name + "'");
-      }
-      driven[a] = t.controller;
       if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kActuator) {
         direct_.push_back(t);
       } else {
         equations_.push_back({t.controller, t.value});
-        unknowns_.push_back({Unknown::Kind::kActuator, -1, 0, a, -1});
+        unknowns_.push_back({Unknown::Kind::kActuator, -1, 0, c.actuators[0], -1, t.controller});
+      }
+    }
+    tugger_winch_.assign(model.ropes.size(), -1);
+    for (size_t a = 0; a < model.actuators.size(); ++a) {
+      if (model.actuators[a].kind == Actuator::Kind::kTuggerWinch) {
+        tugger_winch_[model.actuators[a].rope] = static_cast<int>(a);
       }
     }
     for (size_t i = 0; i < rows_.size(); ++i) {
-      unknowns_.push_back({Unknown::Kind::kLambda, -1, 0, -1, static_cast<int>(i)});
+      unknowns_.push_back({Unknown::Kind::kLambda, -1, 0, -1, static_cast<int>(i), -1});
     }
     g_ = GravityInVessel(model);
   }
@@ -192,8 +202,57 @@ class Problem {
 
   void ApplyDirect(Configuration& config) const {
     for (const StaticsTarget& t : direct_) {
-      config.actuator[model_.controllers[t.controller].actuators[0]] = t.value;
+      for (int a : model_.controllers[t.controller].actuators) config.actuator[a] = t.value;
     }
+  }
+
+  // Puts the warm start on the rule: the actuators of one controller keep their offsets from
+  // `initial` (the first one's offset is s), and a tugger winch that no controller drives
+  // holds its tugger's set tension.
+  void Synchronise(Configuration& config, const std::vector<double>& initial) const {
+    for (const Unknown& u : unknowns_) {
+      if (u.kind != Unknown::Kind::kActuator) continue;
+      const std::vector<int>& acts = model_.controllers[u.controller].actuators;
+      const int first = acts[0];
+      // A cylinder length of 0 is one that nothing has set yet: start at the initial lengths.
+      const bool unset = model_.actuators[first].kind == Actuator::Kind::kCylinder &&
+                         !(config.actuator[first] > 0);
+      const double s = unset ? 0.0 : config.actuator[first] - initial[first];
+      for (int a : acts) config.actuator[a] = initial[a] + s;
+    }
+    for (size_t a = 0; a < model_.actuators.size(); ++a) {
+      const Actuator& act = model_.actuators[a];
+      if (act.kind == Actuator::Kind::kTuggerWinch && driven_[a] < 0) {
+        config.actuator[a] = tugger_tension_[act.rope];
+      }
+    }
+  }
+
+  bool IsTension(int j) const {
+    const Unknown& u = unknowns_[j];
+    return u.kind == Unknown::Kind::kActuator &&
+           model_.actuators[u.actuator].kind == Actuator::Kind::kTuggerWinch;
+  }
+
+  // After convergence: why the equilibrium cannot be had (a tugger that would have to push),
+  // or "".
+  std::string Infeasible(const Configuration& config) const {
+    for (size_t i = 0; i < equations_.size(); ++i) {
+      const Controller& c = model_.controllers[equations_[i].controller];
+      for (int a : c.actuators) {
+        const Actuator& act = model_.actuators[a];
+        if (act.kind != Actuator::Kind::kTuggerWinch || config.actuator[a] >= 0.0) continue;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "controller '%s' at %.2f deg needs tugger '%s' to push with %.1f kN; a "
+                      "tugger line only pulls (command a smaller yaw, or change the tension of "
+                      "the tuggers that hold against it)",
+                      c.name.c_str(), equations_[i].value * 180.0 / kPi, act.name.c_str(),
+                      -config.actuator[a] / 1000.0);
+        return text;
+      }
+    }
+    return "";
   }
 
   // Row scale: what a unit of each equation is worth.
@@ -215,7 +274,7 @@ class Problem {
   VectorXd ColumnScale() const {
     VectorXd s(size());
     for (int i = 0; i < size(); ++i) {
-      s[i] = unknowns_[i].kind == Unknown::Kind::kLambda ? weight_ : 1.0;
+      s[i] = unknowns_[i].kind == Unknown::Kind::kLambda || IsTension(i) ? weight_ : 1.0;
     }
     return s;
   }
@@ -235,6 +294,8 @@ class Problem {
             return 20.0;
           case Actuator::Kind::kCylinder:
             return 2.0;
+          case Actuator::Kind::kTuggerWinch:
+            return 1.0;  // of the total weight (the column scale)
           default:
             return 0.2;
         }
@@ -260,13 +321,18 @@ class Problem {
           state.config.ball[u.body] = state.config.ball[u.body] * ExpRotation(w);
           break;
         }
-        case Unknown::Kind::kActuator:
-          state.config.actuator[u.actuator] += dx[i];
-          // A winch cannot pay out less than nothing.
-          if (model_.actuators[u.actuator].kind == Actuator::Kind::kWinch) {
-            state.config.actuator[u.actuator] = std::max(state.config.actuator[u.actuator], 1e-3);
+        case Unknown::Kind::kActuator: {
+          // The controller's actuators move together. A winch cannot pay out less than nothing.
+          const std::vector<int>& acts = model_.controllers[u.controller].actuators;
+          double d = dx[i];
+          for (int a : acts) {
+            if (model_.actuators[a].kind == Actuator::Kind::kWinch) {
+              d = std::max(d, 1e-3 - state.config.actuator[a]);
+            }
           }
+          for (int a : acts) state.config.actuator[a] += d;
           break;
+        }
         case Unknown::Kind::kLambda:
           state.lambda[u.lambda] += dx[i];
           break;
@@ -312,7 +378,8 @@ class Problem {
       rs.length = path.length;
       double T = 0.0;
       if (rope.kind == Rope::Kind::kTugger) {
-        T = tugger_tension_[r];
+        // A tugger winch holds the tension it is set to, or the one a controller solves for.
+        T = tugger_winch_[r] >= 0 ? config.actuator[tugger_winch_[r]] : tugger_tension_[r];
         rs.unstretched = path.length;
       } else {
         const double payout = rope.path.front().kind == RopePoint::Kind::kWinch
@@ -469,8 +536,13 @@ class Problem {
     }
     int k = coordinate_count_;
     for (int i = 0; i < row_count(); ++i) out.residual[k++] = c[i];
-    for (const Equation& e : equations_)
-      out.residual[k++] = ControllerValue(e.controller, poses, config) - e.value;
+    for (const Equation& e : equations_) {
+      double d = ControllerValue(e.controller, poses, config) - e.value;
+      if (model_.controllers[e.controller].kind == Controller::Kind::kSpreaderYaw) {
+        d = std::remainder(d, 2.0 * kPi);  // a turn either way is no error
+      }
+      out.residual[k++] = d;
+    }
   }
 
   double ControllerValue(int controller, const std::vector<Pose>& poses,
@@ -491,6 +563,11 @@ class Problem {
       case Controller::Kind::kOutreach: {
         const Vector3d d = poses[c.body].p - model_.cranes[c.crane].base;
         return std::hypot(d.x(), d.y());
+      }
+      case Controller::Kind::kSpreaderYaw: {
+        // The heading of the bar's x axis in the vessel's x-y plane, positive towards y.
+        const Matrix3d& R = poses[c.body].R;
+        return std::atan2(R(1, 0), R(0, 0));
       }
       default:
         return config.actuator[c.actuators[0]];
@@ -543,6 +620,8 @@ class Problem {
   std::vector<ConstraintRow> rows_;
   std::vector<Equation> equations_;
   std::vector<StaticsTarget> direct_;
+  std::vector<int> driven_;        // per actuator: the controller in force that drives it, or -1
+  std::vector<int> tugger_winch_;  // per rope: its tugger winch actuator, or -1
   Vector3d g_ = Vector3d::Zero();
   double weight_ = 1.0;
 };
@@ -551,7 +630,24 @@ bool AllFinite(const VectorXd& v) { return v.allFinite(); }
 
 }  // namespace
 
-StaticsSolver::StaticsSolver(const SceneModel& model) : model_(model), kin_(model) {}
+StaticsSolver::StaticsSolver(const SceneModel& model) : model_(model), kin_(model) {
+  // The scene's initial actuator values, the origin of the offsets that several actuators of
+  // one controller keep: as written, winch payouts and cylinder lengths from the geometry.
+  Configuration c = kin_.Initial();
+  InitializeWinchPayouts(model_, kin_, c);
+  std::vector<Pose> poses;
+  kin_.ApplyActuators(c);
+  kin_.Poses(c, poses);
+  for (size_t a = 0; a < model_.actuators.size(); ++a) {
+    const Actuator& act = model_.actuators[a];
+    if (act.kind == Actuator::Kind::kCylinder && !(c.actuator[a] > 0.0)) {
+      c.actuator[a] = (kin_.VertexPosition(poses, act.to_body, act.to_vertex) -
+                       kin_.VertexPosition(poses, act.body, act.vertex))
+                          .norm();
+    }
+  }
+  initial_actuator_ = c.actuator;
+}
 
 StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                                    const std::vector<bool>& rope_active,
@@ -568,6 +664,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   state.config = config;
   problem.ApplyDirect(state.config);
   InitializeWinchPayouts(model_, kin_, state.config);
+  problem.Synchronise(state.config, initial_actuator_);
   problem.AnchorSupports(state.config);
   state.lambda = VectorXd::Zero(problem.row_count());
   if (static_cast<int>(constraint_forces.size()) == problem.row_count()) {
@@ -607,7 +704,8 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
     // Central differences of the exact balances.
     for (int j = 0; j < n; ++j) {
       const Unknown& u = problem.unknowns()[j];
-      const double h = u.kind == Unknown::Kind::kLambda ? problem.weight() * 1e-6
+      const double h = u.kind == Unknown::Kind::kLambda || problem.IsTension(j)
+                           ? problem.weight() * 1e-6
                        : (u.kind == Unknown::Kind::kAngle || u.kind == Unknown::Kind::kBall) ? 1e-7
                                                                                              : 1e-6;
       VectorXd dx = VectorXd::Zero(n);
@@ -681,6 +779,13 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   }
   if (iteration == kMaxIterations && !result.converged) {
     result.failure = "no equilibrium within " + std::to_string(kMaxIterations) + " iterations";
+  }
+  if (result.converged) {
+    result.failure = problem.Infeasible(state.config);
+    if (!result.failure.empty()) {
+      result.converged = false;
+      result.infeasible = true;
+    }
   }
   result.iterations = iteration;
   problem.Measure(eval.residual, result);
@@ -782,6 +887,12 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
     const ConstraintRow& cr = problem.rows()[i];
     if (cr.kind == ConstraintRow::Kind::kCylinder)
       result.actuator_load[cr.actuator] = state.lambda[i];
+  }
+  for (size_t a = 0; a < model_.actuators.size(); ++a) {
+    const Actuator& act = model_.actuators[a];
+    if (act.kind == Actuator::Kind::kTuggerWinch) {
+      result.actuator_load[a] = result.ropes[act.rope].line_tension;
+    }
   }
   return result;
 }

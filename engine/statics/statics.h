@@ -49,6 +49,9 @@ struct RopeState {
 
 struct StaticsResult {
   bool converged = false;
+  // Not converged because the equilibrium needs what the rig cannot give (a tugger that
+  // pushes); `failure` says what. Solving again in smaller parts does not help.
+  bool infeasible = false;
   int iterations = 0;
   std::string failure;                 // why it did not converge, for people
   std::vector<std::string> unsettled;  // bodies whose force balance is not met
@@ -79,7 +82,11 @@ class StaticsSolver {
   // Solves from `config` (the warm start); on return `config` holds the equilibrium, or the last
   // iterate when the solver failed. `rope_active` and `tugger_tension` are per rope (empty: all
   // active, tuggers at their scene tension). Throws std::invalid_argument for targets that this
-  // solver cannot honour (a controller of several actuators, two controllers on one actuator).
+  // solver cannot honour (two controllers on one actuator, a yaw controller whose tugger is
+  // detached). A controller of several actuators moves them together: each keeps its offset
+  // from the scene's initial value (value = initial + s, one unknown s). A tugger driven by a
+  // spreader_yaw controller gets the tension that puts the bar at its yaw; one that would have
+  // to push is a failure (`infeasible`).
   // `constraint_forces` (may be empty) is a previous result's, for a warm start.
   // `support_height` is per body, the plane its supports rest on (NaN: none); empty: the
   // scene's.
@@ -94,6 +101,7 @@ class StaticsSolver {
  private:
   const SceneModel& model_;
   Kinematics kin_;
+  std::vector<double> initial_actuator_;  // the scene's initial actuator values
 };
 
 }  // namespace liftplan
