@@ -228,7 +228,8 @@ TEST(ReportScenes, EveryShippedSceneIsListed) {
   }
   EXPECT_EQ(shipped,
             (std::set<std::string>{"e4_simple_crane.yaml", "fpso_crane.yaml", "knuckle_boom.yaml",
-                                   "sheer_leg_platform.yaml", "tandem_heavy_lift.yaml"}));
+                                   "sheer_leg_platform.yaml", "spreader_yaw_tuggers.yaml",
+                                   "tandem_heavy_lift.yaml"}));
 }
 
 // A pre-existing report folder with a file of its own.
