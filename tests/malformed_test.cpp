@@ -32,6 +32,15 @@ void PrintTo(const MalformedCase& c, std::ostream* os) { *os << c.scene; }
 const MalformedCase kCases[] = {
     {"malformed_bad_yaml.yaml", "", 9, 11,
      "invalid YAML: expected ']' to close the list opened here"},
+    {"malformed_controller_actuator_named_twice.yaml", "", 6, 53,
+     "controller 'hook_height': actuators[2]: 'hoist_ps' is named twice; name each actuator "
+     "once"},
+    {"malformed_controller_actuators_of_two_kinds.yaml", "", 6, 52,
+     "controller 'both': actuators[1]: expected actuators of one kind, which move together; "
+     "'crane.hoist_ps' is a winch, 'crane.luff_drive' a joint drive"},
+    {"malformed_controller_tugger_not_yaw.yaml", "", 6, 29,
+     "controller 'hook_height': tugger: only a spreader_yaw controller drives tugger winches; "
+     "remove it"},
     {"malformed_controller_wrong_actuator_kind.yaml", "", 42, 42,
      "controller 'slew': expected one slewing gear or joint drive to drive, "
      "'crane.hoist_winch' is a winch"},
@@ -91,6 +100,9 @@ const MalformedCase kCases[] = {
      "plan step 2: detach: 'sling_a' is not attached"},
     {"malformed_plan_duplicate_step.yaml", "", 54, 11,
      "plan step 2: name: the name 'lift' is already used by an earlier step"},
+    {"malformed_plan_sets_solved_tugger.yaml", "", 11, 34,
+     "plan step 3: tuggers: the tension of 'tugger_aft' is solved by controller "
+     "'crane.module_yaw', in force from the step that first sets it; change the yaw instead"},
     {"malformed_plan_set_wrong_unit.yaml", "", 53, 44,
      "set.crane.hoist: expected a length such as '12 m', got '15 deg' (an angle)"},
     {"malformed_rigging_unknown_type.yaml", "", 54, 11,
@@ -113,6 +125,14 @@ const MalformedCase kCases[] = {
     {"malformed_spreader_overdetermined.yaml", "", 52, 3,
      "spreader bar 'bar': over-determined: its couplings suppress 12 DOF (6 to 'crane.hook', "
      "6 to 'crane.aux_hook')"},
+    {"malformed_spreader_yaw_names_actuator.yaml", "", 6, 30,
+     "controller 'module_yaw': actuator: a spreader_yaw controller turns the bar by tugger "
+     "winches; name the tuggers it drives with 'tugger' or 'tuggers'"},
+    {"malformed_spreader_yaw_not_a_tugger.yaml", "", 6, 28,
+     "controller 'module_yaw': tugger: expected a tugger (tuggers.NAME), 'sling_fwd' is a sling"},
+    {"malformed_spreader_yaw_pinned_to_two_hooks.yaml", "", 7, 43,
+     "controller 'bar_yaw': body: the yaw of 'spreader_main' is fixed by its couplings to "
+     "'sheer_leg.main_ps' and 'sheer_leg.main_sb', not by tuggers"},
     {"malformed_top_level_list.yaml", "", 2, 1, "scene: expected a mapping of keys, found a list"},
     {"malformed_tugger_tension_not_tugger.yaml", "", 61, 15,
      "tuggers: expected a tugger, 'sling_a' is a sling"},

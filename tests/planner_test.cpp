@@ -2,9 +2,11 @@
 // runs them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "checks.h"
@@ -236,6 +238,47 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
     EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos) << e.path();
   }
   fs::remove_all(dir);
+}
+
+// simulate takes its actuator targets from statics: the aft tugger's winch is set to the tension
+// that statics solved for the commanded yaw, and the settled module hangs where statics put it.
+TEST(PlanSteps, SimulateHoldsTheYawTensionThatStaticsSolved) {
+  const SceneModel m = Load(kScenes + "/spreader_yaw_tuggers.yaml");
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
+  ASSERT_EQ(steps.size(), m.plan.size());
+  const fs::path csv = fs::temp_directory_path() / "liftplan_yaw_simulate.csv";
+  const CliRun run =
+      Cli({"simulate", kScenes + "/spreader_yaw_tuggers.yaml", "--csv", csv.string()});
+  ASSERT_EQ(run.code, kExitOk) << run.err;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t step_col = column("step"), tension_col = column("tugger_aft.tension[N]");
+  const size_t x_col = column("module.x[m]");
+  std::map<std::string, std::vector<std::string>> last;  // per step, its last row
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream r(line); std::getline(r, line, ',');) cells.push_back(line);
+    if (cells.size() == header.size()) last[cells[step_col]] = cells;
+  }
+  fs::remove(csv);
+  const int winch = m.FindActuator("tugger_aft");
+  const int module = m.FindBody("module");
+  for (size_t i = 2; i < steps.size(); ++i) {
+    SCOPED_TRACE(steps[i].name);
+    ASSERT_EQ(last.count(steps[i].name), 1u);
+    const std::vector<std::string>& row = last[steps[i].name];
+    EXPECT_NEAR(std::stod(row[tension_col]), steps[i].statics.actuator_value[winch], 1e-2);
+    EXPECT_NEAR(std::stod(row[x_col]), steps[i].statics.poses[module].p.x(), 0.01);
+  }
 }
 
 }  // namespace

@@ -418,5 +418,184 @@ TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }
 
+// --- Controllers of several actuators ------------------------------------------------------
+
+// tests/data/statics_twin_winch_hook.yaml: a 20 t block on two 2-part ropes from two winches
+// that one hook-height controller drives. The block's COG is 0.25 m towards rope b.
+constexpr double kG = 9.80665;
+constexpr double kBlockWeight = 20e3 * kG;  // N
+// Rope b's payout from the initial geometry, by hand: 4 m lead to the sheave top, a quarter
+// wrap of the 0.5 m radius, and two falls from the sheave centre (20 m) to the block (10 m).
+const double kGeometricPayout = 4.0 + kPi * 0.5 / 2.0 + 2.0 * 10.0;
+
+TEST(StaticsSeveralActuators, TwoSynchronisedWinchesReachTheHeightAndKeepTheirOffset) {
+  const SceneModel model = Load(kData + "/statics_twin_winch_hook.yaml");
+  const int block = model.FindBody("gantry.block");
+  const int a = model.FindActuator("gantry.winch_a");
+  const int b = model.FindActuator("gantry.winch_b");
+  const int ra = model.FindRope("gantry.rope_a");
+  const int rb = model.FindRope("gantry.rope_b");
+  StaticPlan plan(model);
+  const std::vector<StepResult> steps = plan.Run(1);
+  ASSERT_EQ(steps.size(), 2u);
+  const double heights[] = {10.0, 12.0};
+  for (int i = 0; i < 2; ++i) {
+    const StaticsResult& s = steps[i].statics;
+    ASSERT_TRUE(s.converged) << s.failure;
+    const Pose& X = s.poses[block];
+    EXPECT_NEAR(X.p.z(), heights[i], 1e-3);  // within 1 mm; the solver holds it to 1e-9 m
+    EXPECT_NEAR(X.p.z(), heights[i], 1e-8);
+    // Rope a was given 24.8 m, rope b its geometric length: the drums keep that offset.
+    EXPECT_NEAR(s.actuator_value[a] - s.actuator_value[b], 24.8 - kGeometricPayout, 1e-9);
+    // The weight, shared per the reeving: two parts at each thimble, the lever rule about the
+    // COG with the arms of the block as it hangs (it tilts a little, as rope a is 15 mm
+    // longer), and the falls vertical.
+    const double fa = 2.0 * s.ropes[ra].line_tension;
+    const double fb = 2.0 * s.ropes[rb].line_tension;
+    const double xa = X.Apply(Vector3d(-0.5, 0, 0)).x();
+    const double xb = X.Apply(Vector3d(0.5, 0, 0)).x();
+    const double xc = X.Apply(Vector3d(0.25, 0, -1)).x();
+    EXPECT_NEAR(fa + fb, kBlockWeight, 1e-7 * kBlockWeight);
+    EXPECT_NEAR(fa * (xc - xa), fb * (xb - xc), 1e-7 * kBlockWeight);
+    EXPECT_GT(fb, 2.9 * fa);  // about 1:3
+  }
+  // Both drums hauled in by the same length for the 2 m hoist (about 4 m: two falls).
+  const double da = steps[1].statics.actuator_value[a] - steps[0].statics.actuator_value[a];
+  const double db = steps[1].statics.actuator_value[b] - steps[0].statics.actuator_value[b];
+  EXPECT_NEAR(da, db, 1e-12);
+  EXPECT_NEAR(da, -4.0, 1e-3);
+}
+
+TEST(StaticsSeveralActuators, ALevelBlockSharesItsWeightOneToThree) {
+  // Both ropes at their geometric length and nearly rigid: the block hangs level, and the
+  // lever rule by hand gives rope a W/4 in its two parts (W/8 a line) and rope b 3W/4 (3W/8).
+  // What is left: rope b stretches 60 micrometres more, which tilts the block by 6e-5 rad and
+  // moves about 6 N from one rope to the other; the tolerance is 1e-4 W (20 N).
+  const SceneModel model =
+      Load(kData + "/statics_twin_winch_hook.yaml",
+           {"cranes.gantry.ropes.rope_a.length=24.785398163397448",
+            "cranes.gantry.ropes.rope_a.ea=1e10", "cranes.gantry.ropes.rope_b.ea=1e10"});
+  StaticPlan plan(model);
+  const std::vector<StepResult> steps = plan.Run(1);
+  ASSERT_EQ(steps.size(), 2u);
+  for (const StepResult& step : steps) {
+    ASSERT_TRUE(step.statics.converged) << step.statics.failure;
+    EXPECT_NEAR(step.statics.ropes[model.FindRope("gantry.rope_a")].line_tension,
+                kBlockWeight / 8.0, 1e-4 * kBlockWeight);
+    EXPECT_NEAR(step.statics.ropes[model.FindRope("gantry.rope_b")].line_tension,
+                3.0 * kBlockWeight / 8.0, 1e-4 * kBlockWeight);
+  }
+}
+
+TEST(StaticsSeveralActuators, TheSameReferenceGivesTheSamePayoutsWhateverTheWayThere) {
+  const SceneModel two_steps = Load(kData + "/statics_twin_winch_hook.yaml");
+  const SceneModel direct =
+      Load(kData + "/statics_twin_winch_hook.yaml", {"plan.0.set.gantry.height=12 m"});
+  StaticPlan a(two_steps), b(direct);
+  const StaticsResult via = a.Run(1).back().statics;
+  const StaticsResult at_once = b.Run(0).back().statics;
+  ASSERT_TRUE(via.converged && at_once.converged);
+  for (const char* winch : {"gantry.winch_a", "gantry.winch_b"}) {
+    const int w = two_steps.FindActuator(winch);
+    EXPECT_NEAR(via.actuator_value[w], at_once.actuator_value[w], 1e-7) << winch;
+  }
+}
+
+TEST(StaticsSeveralActuators, OneSlewControllerSetsBothCranesSlewingGears) {
+  // tests/data/statics_tandem_one_slew.yaml slews both tandem cranes by one controller; the
+  // shipped scene does it with one controller each, given the same angle.
+  const SceneModel one = Load(kData + "/statics_tandem_one_slew.yaml");
+  const SceneModel two = Load(kScenes + "/tandem_heavy_lift.yaml");
+  StaticPlan p1(one), p2(two);
+  const StaticsResult r1 = p1.Run(2).back().statics;
+  const StaticsResult r2 = p2.Run(2).back().statics;
+  ASSERT_TRUE(r1.converged && r2.converged);
+  for (const char* gear : {"aft.slew_gear", "fwd.slew_gear"}) {
+    EXPECT_NEAR(r1.actuator_value[one.FindActuator(gear)], 120.0 * kPi / 180.0, 1e-15) << gear;
+  }
+  for (const char* body : {"aft.hook", "fwd.hook", "module"}) {
+    EXPECT_LT((r1.poses[one.FindBody(body)].p - r2.poses[two.FindBody(body)].p).norm(), 1e-6)
+        << body;
+  }
+}
+
+// --- Spreader-bar yaw by tuggers -----------------------------------------------------------
+
+double Yaw(const Pose& X) { return std::atan2(X.R(1, 0), X.R(0, 0)); }
+
+// The yaw moment of a tugger on what hangs below the pin, about the vertical through the pin:
+// the line pulls from its attachment towards its fairlead.
+double TuggerYawMoment(const SceneModel& m, const StaticsResult& s, const std::string& name,
+                       const Vector3d& pin) {
+  const Rope& t = m.ropes[m.FindRope(name)];
+  const Vector3d fairlead = m.vessel.vertices[t.path[0].index].p_B;
+  const Vector3d attach =
+      s.poses[t.path[1].body].Apply(m.bodies[t.path[1].body].vertices[t.path[1].index].p_B);
+  const Vector3d u = (fairlead - attach).normalized();
+  return ((attach - pin).cross(s.ropes[m.FindRope(name)].line_tension * u)).z();
+}
+
+TEST(StaticsSpreaderYaw, TheAftTuggerIsSolvedToPutTheBarAtItsYaw) {
+  const SceneModel model = Load(kScenes + "/spreader_yaw_tuggers.yaml");
+  const int bar = model.FindBody("spreader");
+  const int winch = model.FindActuator("tugger_aft");
+  ASSERT_GE(winch, 0);
+  EXPECT_EQ(model.actuators[winch].kind, Actuator::Kind::kTuggerWinch);
+  StaticPlan plan(model);
+  const std::vector<StepResult> steps = plan.Run(4);
+  ASSERT_EQ(steps.size(), 5u);
+  const double yaws[] = {20.0, -10.0, -10.0};  // steps 3, 4, 5 (the yaw stays in force)
+  for (int i = 2; i < 5; ++i) {
+    const StaticsResult& s = steps[i].statics;
+    SCOPED_TRACE(steps[i].name);
+    ASSERT_TRUE(s.converged) << s.failure;
+    EXPECT_NEAR(Yaw(s.poses[bar]), yaws[i - 2] * kPi / 180.0, 1e-6);  // within 1 micro-radian
+    // The forward tugger holds its set 50 kN; the aft one pulls what the winch is set to.
+    const double aft = s.ropes[model.FindRope("tugger_aft")].line_tension;
+    EXPECT_DOUBLE_EQ(s.ropes[model.FindRope("tugger_fwd")].line_tension, 50e3);
+    EXPECT_DOUBLE_EQ(aft, s.actuator_value[winch]);
+    EXPECT_DOUBLE_EQ(aft, s.actuator_load[winch]);
+    EXPECT_GT(aft, 0.0);
+    // Moment balance about the vertical through the bar's pin for the bar and the module: the
+    // pin force passes through it, gravity is vertical (the barge floats level), the slings are
+    // internal. Only the tuggers turn them, so the aft tension is what balances the forward
+    // tugger's moment, by hand from the lever arms of the solved geometry.
+    const Vector3d pin = s.poses[bar].Apply(model.bodies[bar].vertices[0].p_B);
+    const double m_fwd = TuggerYawMoment(model, s, "tugger_fwd", pin);
+    const double m_aft_per_newton = TuggerYawMoment(model, s, "tugger_aft", pin) / aft;
+    EXPECT_GT(m_fwd, 0.0);  // the forward tugger turns the module's forward end to port
+    EXPECT_LT(m_aft_per_newton, 0.0);
+    EXPECT_NEAR(aft, -m_fwd / m_aft_per_newton, 1e-6 * aft);
+  }
+  // Turning to port eases the aft tugger below the forward one; to starboard hauls it above.
+  EXPECT_LT(steps[2].statics.actuator_value[winch], 50e3);
+  EXPECT_GT(steps[3].statics.actuator_value[winch], 50e3);
+  // Before the yaw is set, the aft tugger is an ordinary constant-tension one at 50 kN.
+  EXPECT_DOUBLE_EQ(steps[1].statics.actuator_value[winch], 50e3);
+}
+
+TEST(StaticsSpreaderYaw, AYawThatNeedsAPushingTuggerIsInfeasibleExit3) {
+  std::ostringstream out, err;
+  const int code = RunCli({"solve", kScenes + "/spreader_yaw_tuggers.yaml", "--set",
+                           "plan.2.set.crane.module_yaw=60 deg"},
+                          out, err);
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(err.str().find("step 'turn-to-port-20deg': no equilibrium: controller "
+                           "'crane.module_yaw' at 60.00 deg needs tugger 'tugger_aft' to push"),
+            std::string::npos)
+      << err.str();
+  EXPECT_NE(err.str().find("a tugger line only pulls"), std::string::npos) << err.str();
+  EXPECT_EQ(out.str().find("nan"), std::string::npos);
+  // The same in the library: not converged, infeasible, after one solve and no retries.
+  const SceneModel model =
+      Load(kScenes + "/spreader_yaw_tuggers.yaml", {"plan.2.set.crane.module_yaw=60 deg"});
+  StaticPlan plan(model);
+  const std::vector<StepResult> steps = plan.Run(4);
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_FALSE(steps[2].statics.converged);
+  EXPECT_TRUE(steps[2].statics.infeasible);
+  EXPECT_LT(steps[2].statics.actuator_value[model.FindActuator("tugger_aft")], 0.0);
+}
+
 }  // namespace
 }  // namespace liftplan

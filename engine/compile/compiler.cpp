@@ -2245,8 +2245,8 @@ class Compiler {
       if (driver >= 0) {
         Error(e.key_loc, what + ": the tension of " + Quote(e.key) + " is solved by controller " +
                              Quote(model_.controllers[driver].name) +
-                             " from the step that first sets it on; set the yaw, or drive "
-                             "another tugger");
+                             ", in force from the step that first sets it; change the yaw "
+                             "instead");
         continue;
       }
       PlanStep::TuggerTension t;
