@@ -586,6 +586,17 @@ TEST(StaticsSpreaderYaw, AYawThatNeedsAPushingTuggerIsInfeasibleExit3) {
       << err.str();
   EXPECT_NE(err.str().find("a tugger line only pulls"), std::string::npos) << err.str();
   EXPECT_EQ(out.str().find("nan"), std::string::npos);
+  // Turned the other way, the aft tugger's lever arm about the pin vanishes near -40 deg: its
+  // tension runs away, and the failure says where it got to.
+  std::ostringstream out2, err2;
+  EXPECT_EQ(RunCli({"solve", kScenes + "/spreader_yaw_tuggers.yaml", "--set",
+                    "plan.3.set.crane.module_yaw=-40 deg"},
+                   out2, err2),
+            3);
+  EXPECT_NE(err2.str().find("(controller 'crane.module_yaw' last had tugger 'tugger_aft' at "),
+            std::string::npos)
+      << err2.str();
+  EXPECT_NE(err2.str().find("the yaw may be more than the tuggers can hold"), std::string::npos);
   // The same in the library: not converged, infeasible, after one solve and no retries.
   const SceneModel model =
       Load(kScenes + "/spreader_yaw_tuggers.yaml", {"plan.2.set.crane.module_yaw=60 deg"});

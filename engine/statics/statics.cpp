@@ -234,6 +234,26 @@ class Problem {
            model_.actuators[u.actuator].kind == Actuator::Kind::kTuggerWinch;
   }
 
+  // When no equilibrium was found: where the solved tuggers got to, as a hint that the yaw may
+  // be beyond what they can hold (a tugger whose lever arm about the bar's pin vanishes).
+  std::string TuggerHint(const Configuration& config) const {
+    std::string out;
+    for (const Equation& e : equations_) {
+      const Controller& c = model_.controllers[e.controller];
+      if (c.kind != Controller::Kind::kSpreaderYaw) continue;
+      std::string tuggers;
+      for (int a : c.actuators) {
+        char text[160];
+        std::snprintf(text, sizeof text, "%s tugger '%s' at %.1f kN", tuggers.empty() ? "" : ",",
+                      model_.actuators[a].name.c_str(), config.actuator[a] / 1000.0);
+        tuggers += text;
+      }
+      out += " (controller '" + c.name + "' last had" + tuggers +
+             ": the yaw may be more than the tuggers can hold)";
+    }
+    return out;
+  }
+
   // After convergence: why the equilibrium cannot be had (a tugger that would have to push),
   // or "".
   std::string Infeasible(const Configuration& config) const {
@@ -786,6 +806,8 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
       result.converged = false;
       result.infeasible = true;
     }
+  } else {
+    result.failure += problem.TuggerHint(state.config);
   }
   result.iterations = iteration;
   problem.Measure(eval.residual, result);
