@@ -243,13 +243,13 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
 // simulate takes its actuator targets from statics: the aft tugger's winch is set to the tension
 // that statics solved for the commanded yaw, and the settled module hangs where statics put it.
 TEST(PlanSteps, SimulateHoldsTheYawTensionThatStaticsSolved) {
-  const SceneModel m = Load(kScenes + "/spreader_yaw_tuggers.yaml");
+  const std::string scene = kData + "/simulate_spreader_yaw.yaml";  // rig, then turn 20 deg
+  const SceneModel m = Load(scene);
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
   ASSERT_EQ(steps.size(), m.plan.size());
   const fs::path csv = fs::temp_directory_path() / "liftplan_yaw_simulate.csv";
-  const CliRun run =
-      Cli({"simulate", kScenes + "/spreader_yaw_tuggers.yaml", "--csv", csv.string()});
+  const CliRun run = Cli({"simulate", scene, "--csv", csv.string()});
   ASSERT_EQ(run.code, kExitOk) << run.err;
   std::ifstream in(csv);
   std::string line;
@@ -272,7 +272,8 @@ TEST(PlanSteps, SimulateHoldsTheYawTensionThatStaticsSolved) {
   fs::remove(csv);
   const int winch = m.FindActuator("tugger_aft");
   const int module = m.FindBody("module");
-  for (size_t i = 2; i < steps.size(); ++i) {
+  EXPECT_LT(steps[1].statics.actuator_value[winch], 40e3);  // eased off from 50 kN to turn
+  for (size_t i = 0; i < steps.size(); ++i) {
     SCOPED_TRACE(steps[i].name);
     ASSERT_EQ(last.count(steps[i].name), 1u);
     const std::vector<std::string>& row = last[steps[i].name];

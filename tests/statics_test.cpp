@@ -586,17 +586,6 @@ TEST(StaticsSpreaderYaw, AYawThatNeedsAPushingTuggerIsInfeasibleExit3) {
       << err.str();
   EXPECT_NE(err.str().find("a tugger line only pulls"), std::string::npos) << err.str();
   EXPECT_EQ(out.str().find("nan"), std::string::npos);
-  // Turned the other way, the aft tugger's lever arm about the pin vanishes near -40 deg: its
-  // tension runs away, and the failure says where it got to.
-  std::ostringstream out2, err2;
-  EXPECT_EQ(RunCli({"solve", kScenes + "/spreader_yaw_tuggers.yaml", "--set",
-                    "plan.3.set.crane.module_yaw=-40 deg"},
-                   out2, err2),
-            3);
-  EXPECT_NE(err2.str().find("(controller 'crane.module_yaw' last had tugger 'tugger_aft' at "),
-            std::string::npos)
-      << err2.str();
-  EXPECT_NE(err2.str().find("the yaw may be more than the tuggers can hold"), std::string::npos);
   // The same in the library: not converged, infeasible, after one solve and no retries.
   const SceneModel model =
       Load(kScenes + "/spreader_yaw_tuggers.yaml", {"plan.2.set.crane.module_yaw=60 deg"});
@@ -606,6 +595,25 @@ TEST(StaticsSpreaderYaw, AYawThatNeedsAPushingTuggerIsInfeasibleExit3) {
   EXPECT_FALSE(steps[2].statics.converged);
   EXPECT_TRUE(steps[2].statics.infeasible);
   EXPECT_LT(steps[2].statics.actuator_value[model.FindActuator("tugger_aft")], 0.0);
+}
+
+TEST(StaticsSpreaderYaw, AYawBeyondWhatTheTuggersHoldSaysWhereTheTensionGot) {
+  // Turned to starboard, the aft tugger's line swings towards the bar's pin and its lever arm
+  // vanishes near -40 deg: its tension runs away, there is no equilibrium, and the failure
+  // says where the tension got to. (One solve from the 20 deg step, as a sweep point.)
+  const SceneModel model = Load(kScenes + "/spreader_yaw_tuggers.yaml");
+  StaticPlan plan(model);
+  ASSERT_TRUE(plan.Run(2).back().statics.converged);
+  const StepResult r =
+      plan.SolveWith({model.FindController("crane.module_yaw"), -40.0 * kPi / 180.0});
+  EXPECT_FALSE(r.statics.converged);
+  EXPECT_FALSE(r.statics.infeasible);
+  EXPECT_NE(
+      r.statics.failure.find("(controller 'crane.module_yaw' last had tugger 'tugger_aft' at "),
+      std::string::npos)
+      << r.statics.failure;
+  EXPECT_NE(r.statics.failure.find("the yaw may be more than the tuggers can hold"),
+            std::string::npos);
 }
 
 }  // namespace
