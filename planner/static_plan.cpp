@@ -12,7 +12,9 @@ double MoveDuration(const Actuator& a, double from, double to, double load) {
   const std::vector<double>& v = a.speed.speed;
   const double at = std::abs(load);
   double speed = v.front();
-  if (at >= x.back()) {
+  if (x.size() != v.size() || x.size() < 2) {
+    // one speed for every load
+  } else if (at >= x.back()) {
     speed = v.back();
   } else if (at > x.front()) {
     for (size_t i = 1; i < x.size(); ++i) {
@@ -21,6 +23,13 @@ double MoveDuration(const Actuator& a, double from, double to, double load) {
         break;
       }
     }
+  }
+  // With an acceleration limit a: a trapezoidal profile, or a triangular one when the move is
+  // too short to reach the speed (d < v^2 / a).
+  const double accel = a.acceleration;
+  if (accel > 0.0) {
+    if (distance >= speed * speed / accel) return distance / speed + speed / accel;
+    return 2.0 * std::sqrt(distance / accel);
   }
   return distance / speed;
 }

@@ -22,7 +22,8 @@ struct StepResult {
   int governing_actuator = -1;  // the actuator whose move takes longest, or -1
 };
 
-// Seconds an actuator needs to move from `from` to `to` carrying at most `load` (N or N*m).
+// Seconds an actuator needs to move from `from` to `to` carrying at most `load` (N or N*m): at
+// its speed limit, on a trapezoidal profile when it has an acceleration limit.
 double MoveDuration(const Actuator& actuator, double from, double to, double load);
 
 class StaticPlan {

@@ -190,6 +190,23 @@ TEST(PlanSteps, AMoveTakesItsDistanceOverTheSpeedLimit) {
   EXPECT_DOUBLE_EQ(MoveDuration(a, 0.0, 3.0, 800e3), 3.0 / 0.1);
 }
 
+// With an acceleration limit a move is a trapezoid, d / v + v / a, or a triangle, 2 sqrt(d / a),
+// when it is too short to reach the speed. The scene key is an actuator's `acceleration`.
+TEST(StepDurations, AnAccelerationLimitAddsTheRampTime) {
+  Actuator a;
+  a.speed.speed = {0.5};
+  a.acceleration = 0.2;
+  EXPECT_DOUBLE_EQ(MoveDuration(a, 0.0, 3.0, 0.0), 3.0 / 0.5 + 0.5 / 0.2);
+  EXPECT_DOUBLE_EQ(MoveDuration(a, 0.0, 0.5, 0.0), 2.0 * std::sqrt(0.5 / 0.2));
+
+  Diagnostics diag;
+  const std::optional<SceneModel> m =
+      CompileScene(kData + "/engine_reeving.yaml",
+                   {{"cranes.gantry.actuators.winch.acceleration=0.25 m/s^2"}}, diag);
+  ASSERT_TRUE(m) << diag.Format();
+  EXPECT_DOUBLE_EQ(m->actuators[m->FindActuator("gantry.winch")].acceleration, 0.25);
+}
+
 TEST(Expect, EveryShippedSceneMatchesItsGoldenFile) {
   for (const fs::directory_entry& e : fs::directory_iterator(kScenes)) {
     if (e.path().extension() != ".yaml") continue;

@@ -149,6 +149,57 @@ TEST(SceneWorldReeving, PartsOfLineShareTheLoadAndDivideThePayout) {
   EXPECT_LT(std::abs(Percent(world.RopeLineTension(rope), weight / 4)), 0.1);
 }
 
+// An acceleration limit: the winch speeds up and slows down on a trapezoidal profile, the move
+// takes d / v + v / a, and while it speeds up the line carries the hook's weight and the force
+// that accelerates it: (m g + m a / n) / n with n parts (the hook rises a / n).
+TEST(SceneWorldReeving, AnAccelerationLimitGivesATrapezoidalHoist) {
+  SceneModel m = Compile(kData + "engine_reeving.yaml");
+  const Kinematics kin(m);
+  const int hook = m.FindBody("gantry.hook");
+  const int rope = m.FindRope("gantry.tackle");
+  const int winch = m.FindActuator("gantry.winch");
+  const double accel = 0.2;  // m/s^2 of payout
+  const double speed = 0.5;  // m/s
+  m.actuators[winch].acceleration = accel;
+  const double mass = m.bodies[hook].mass;
+  const double weight = mass * m.gravity;
+  Configuration config = kin.Initial();
+  HangHook(m, kin, config, rope, hook, 10.0, weight);
+  const double h = 1e-3;
+  SceneWorld world(m, config, h);
+  world.SetSettlingDamping(2.0);
+  for (int i = 0; i < 2000; ++i) world.Step();
+  world.SetSettlingDamping(0.0);
+
+  const double distance = 3.0;  // hoist: pay in 3 m
+  world.SetActuatorTarget(winch, world.ActuatorValue(winch) - distance);
+  const double ramp = speed / accel;  // 2.5 s to full speed, and as long to stop
+  const double expected = distance / speed + ramp;
+  double sum_up = 0, sum_cruise = 0, sum_down = 0;
+  int n_up = 0, n_cruise = 0, n_down = 0;
+  int64_t steps = 0;
+  while (world.ActuatorValue(winch) != world.ActuatorTarget(winch) && steps < 20000) {
+    world.Step();
+    ++steps;
+    const double t = static_cast<double>(steps) * h;
+    const double line = world.RopeLineTension(rope);
+    if (t > 0.5 && t < ramp - 0.2) sum_up += line, ++n_up;
+    if (t > ramp + 0.5 && t < expected - ramp - 0.2) sum_cruise += line, ++n_cruise;
+    if (t > expected - ramp + 0.5 && t < expected - 0.2) sum_down += line, ++n_down;
+  }
+  const double took = static_cast<double>(steps) * h;
+  const double extra = mass * accel / 4.0 / 4.0;  // the line's share of m a_hook, a_hook = a / 4
+  const double up = sum_up / n_up - weight / 4, down = sum_down / n_down - weight / 4;
+  std::printf(
+      "[measured] trapezoidal hoist: %.3f s vs d/v + v/a = %.3f s; line while speeding up %+.1f N, "
+      "cruising %+.1f N, slowing down %+.1f N against +-m a / 16 = %.1f N\n",
+      took, expected, up, sum_cruise / n_cruise - weight / 4, down, extra);
+  EXPECT_NEAR(took, expected, 2 * h);
+  EXPECT_NEAR(up, extra, 0.05 * extra);
+  EXPECT_NEAR(down, -extra, 0.05 * extra);
+  EXPECT_NEAR(sum_cruise / n_cruise, weight / 4, 0.05 * extra);
+}
+
 // 3. Knuckle boom: the last sheave touched differs between the two outreaches, and the hook and
 // rope move continuously through the switch.
 TEST(SceneWorldKnuckleBoom, LastSheaveSwitchesWithoutJumps) {

@@ -1365,6 +1365,12 @@ class Compiler {
     return true;
   }
 
+  void ReadAcceleration(MapReader& r, Dimension dim, Actuator& a) {
+    if (const DocNode* n = r.Get("acceleration")) {
+      ReadPositive(n, dim, r.What("acceleration"), a.acceleration);
+    }
+  }
+
   void ReadActuator(int index) {
     Actuator& a = model_.actuators[index];
     const ActuatorDecl& decl = actuator_decls_[index];
@@ -1407,6 +1413,7 @@ class Compiler {
           ReadPositive(d, Dimension::kLength, r.What("diameter"), a.diameter);
         }
         ReadSpeed(speed, r.What("speed"), Dimension::kSpeed, Dimension::kForce, a.speed);
+        ReadAcceleration(r, Dimension::kAcceleration, a);
         break;
       }
       case Actuator::Kind::kCylinder: {
@@ -1427,6 +1434,7 @@ class Compiler {
           }
         }
         ReadSpeed(speed, r.What("speed"), Dimension::kSpeed, Dimension::kForce, a.speed);
+        ReadAcceleration(r, Dimension::kAcceleration, a);
         break;
       }
       case Actuator::Kind::kSlewingGear:
@@ -1435,6 +1443,7 @@ class Compiler {
           ReadRange(range, Dimension::kAngle, r.What("range"), a.min, a.max);
         }
         ReadSpeed(speed, r.What("speed"), Dimension::kAngularSpeed, Dimension::kMoment, a.speed);
+        ReadAcceleration(r, Dimension::kAngularAcceleration, a);
         break;
       }
       case Actuator::Kind::kTuggerWinch:  // made for a tugger, never written in `actuators`

@@ -119,6 +119,9 @@ struct Actuator {
   double min = 0.0;
   double max = 0.0;
   SpeedLimit speed;  // required, but for tugger winches (their tension is set at once)
+  // m/s^2 (winch payout, cylinder length) or rad/s^2: how fast a move may speed up and slow
+  // down; 0: not given, a move starts and stops at full speed.
+  double acceleration = 0.0;
   SourceLoc loc;
 };
 

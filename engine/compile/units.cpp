@@ -43,6 +43,8 @@ constexpr UnitDef kUnits[] = {
     {"deg/min", Dimension::kAngularSpeed, kPi / 180.0 / 60.0},
     {"rpm", Dimension::kAngularSpeed, 2.0 * kPi / 60.0},
     {"m/s^2", Dimension::kAcceleration, 1.0},
+    {"rad/s^2", Dimension::kAngularAcceleration, 1.0},
+    {"deg/s^2", Dimension::kAngularAcceleration, kPi / 180.0},
     {"kg/m", Dimension::kLinearDensity, 1.0},
     {"t/m", Dimension::kLinearDensity, 1e3},
     {"kg*m^2", Dimension::kInertia, 1.0},
@@ -99,6 +101,8 @@ std::string_view DimensionNoun(Dimension dimension) {
       return "an angular speed";
     case Dimension::kAcceleration:
       return "an acceleration";
+    case Dimension::kAngularAcceleration:
+      return "an angular acceleration";
     case Dimension::kLinearDensity:
       return "a weight per metre";
     case Dimension::kInertia:
@@ -131,6 +135,8 @@ std::string_view DimensionExample(Dimension dimension) {
       return "1 deg/s";
     case Dimension::kAcceleration:
       return "9.81 m/s^2";
+    case Dimension::kAngularAcceleration:
+      return "0.5 deg/s^2";
     case Dimension::kLinearDensity:
       return "12 kg/m";
     case Dimension::kInertia:

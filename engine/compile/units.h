@@ -11,18 +11,19 @@ namespace liftplan {
 // The physical dimension a scene value must have.
 enum class Dimension {
   kDimensionless,
-  kLength,         // m
-  kMass,           // kg
-  kForce,          // N
-  kMoment,         // N*m
-  kAngle,          // rad
-  kTime,           // s
-  kSpeed,          // m/s
-  kAngularSpeed,   // rad/s
-  kAcceleration,   // m/s^2
-  kLinearDensity,  // kg/m
-  kInertia,        // kg*m^2
-  kStiffness,      // N/m
+  kLength,               // m
+  kMass,                 // kg
+  kForce,                // N
+  kMoment,               // N*m
+  kAngle,                // rad
+  kTime,                 // s
+  kSpeed,                // m/s
+  kAngularSpeed,         // rad/s
+  kAcceleration,         // m/s^2
+  kAngularAcceleration,  // rad/s^2
+  kLinearDensity,        // kg/m
+  kInertia,              // kg*m^2
+  kStiffness,            // N/m
 };
 
 // A word for messages: "a length", "a mass".

@@ -273,6 +273,7 @@ struct SceneWorld::Impl {
   struct ActuatorState {
     double value = 0;
     double target = 0;
+    double rate = 0;  // the last step's rate of change
     double load = 0;
     std::unique_ptr<btMultiBodyJointMotor> motor;
     std::unique_ptr<PathRow> row;  // cylinders
@@ -375,6 +376,32 @@ struct SceneWorld::Impl {
   mutable std::vector<Eigen::Vector3d> scratch_v, scratch_w;
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
+
+  // This step's move of an actuator towards its target: at most `speed`; with an acceleration
+  // limit a, the rate changes by at most a h per step and never exceeds the rate from which it
+  // can still stop in the distance d left (a trapezoidal profile, d / v + v / a to within a
+  // step). The last step lands on the target.
+  double RampStep(ActuatorState& s, double speed, double accel) const {
+    const double h = time_step;
+    const double left = s.target - s.value;
+    if (!(accel > 0)) {
+      const double step = std::clamp(left, -speed * h, speed * h);
+      s.rate = step / h;
+      return step;
+    }
+    const double dir = left > 0 ? 1.0 : (left < 0 ? -1.0 : 0.0);
+    // Slowing down by a h per step from rate r covers r^2 / (2 a) + r h / 2.
+    const double stop =
+        -0.5 * accel * h + std::sqrt(0.25 * accel * accel * h * h + 2.0 * accel * std::abs(left));
+    const double wanted = dir * std::min(speed, stop);
+    s.rate += std::clamp(wanted - s.rate, -accel * h, accel * h);
+    const double step = s.rate * h;
+    if (dir == 0.0 || (dir > 0 && step >= left) || (dir < 0 && step <= left)) {
+      s.rate = 0.0;
+      return left;
+    }
+    return step;
+  }
 
   // ---- construction ----------------------------------------------------------------------
 
@@ -1119,8 +1146,7 @@ struct SceneWorld::Impl {
     for (size_t a = 0; a < actuators.size(); ++a) {
       ActuatorState& s = actuators[a];
       const double speed = InterpolateSpeed(model.actuators[a].speed, s.load);
-      const double step = std::clamp(s.target - s.value, -speed * h, speed * h);
-      s.value += step;
+      s.value += RampStep(s, speed, model.actuators[a].acceleration);
       if (s.motor) s.motor->setPositionTarget(s.value, 1.0);
     }
     MoveDrivenCranes();
