@@ -11,6 +11,7 @@ add_library(liftplan_engine STATIC
   statics/statics.cpp
   physics/rope_constraint.cpp
   physics/rope_world.cpp
+  physics/support_rows.cpp
   physics/scene_world.cpp
   physics/clearance.cpp
 )

@@ -21,6 +21,7 @@
 
 #include "model/rope_path.h"
 #include "physics/rope_constraint.h"
+#include "physics/support_rows.h"
 
 static_assert(
     std::is_same<btScalar, double>::value,
@@ -279,6 +280,7 @@ struct SceneWorld::Impl {
 
   Impl(const SceneModel& m, double h) : model(m), kin(model), time_step(h) {}
   ~Impl() {
+    for (SupportState& s : support_states) world.removeMultiBodyConstraint(s.rows.get());
     for (auto& r : ropes) {
       if (r.row) world.removeMultiBodyConstraint(r.row.get());
     }
@@ -993,6 +995,7 @@ struct SceneWorld::Impl {
       }
     }
 
+    UpdateSupports();
     // Ropes: rows over the current paths, weights, tuggers.
     for (size_t r = 0; r < ropes.size(); ++r) {
       RopeState& s = ropes[r];
@@ -1078,6 +1081,7 @@ struct SceneWorld::Impl {
     std::vector<CraneLink> links_before;
     links_before.swap(crane_links);  // the state at the start of this step
     world.stepSimulation(h, /*maxSubSteps=*/0, h);
+    ReadSupports();
     ++step_count;
 
     for (size_t r = 0; r < ropes.size(); ++r) {
@@ -1200,17 +1204,79 @@ struct SceneWorld::Impl {
     }
     return UnstretchedLength(rope, payout);
   }
+
+  // ---- supports (scene_world.h, "Supports"; the rows in support_rows.h) -------------------
+
+  struct SupportState {
+    int body = -1;
+    std::unique_ptr<SupportRows> rows;
+  };
+  std::vector<SupportState> support_states;
+  std::vector<int> support_of_body;  // per body: index into support_states, or -1
+
+  // The support vertices of a body where they are now (poses), V frame.
+  std::vector<btVector3> SupportVertices(int b) const {
+    std::vector<btVector3> out;
+    for (int v : model.bodies[b].supports.vertices) {
+      out.push_back(ToBt(poses[b].Apply(model.bodies[b].vertices[v].p_B)));
+    }
+    return out;
+  }
+
+  // One SupportRows per body with supports, on its plane at `height`; vertices that stand on it
+  // now are anchored where they stand.
+  void BuildSupports() {
+    support_of_body.assign(model.bodies.size(), -1);
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      const Body::Supports& sup = model.bodies[b].supports;
+      if (sup.vertices.empty()) continue;
+      const int bi = static_cast<int>(b);
+      if (!multis[bodies[b].multi].floating) {
+        Refuse("body '" + model.bodies[b].name + "' has supports but is a crane part");
+      }
+      if (!(std::isfinite(sup.stiffness) && sup.stiffness > 0)) {
+        Refuse("load '" + model.bodies[b].name + "': support stiffness must be > 0 N/m");
+      }
+      SupportState s;
+      s.body = bi;
+      s.rows = std::make_unique<SupportRows>(MultiOf(bi), LinkOf(bi),
+                                             multis[bodies[b].multi].IslandObject(),
+                                             static_cast<int>(sup.vertices.size()), sup.stiffness);
+      s.rows->SetPlane(true, sup.height);
+      s.rows->finalizeMultiDof();
+      s.rows->Start(SupportVertices(bi));
+      world.addMultiBodyConstraint(s.rows.get());
+      support_of_body[b] = static_cast<int>(support_states.size());
+      support_states.push_back(std::move(s));
+    }
+  }
+
+  // Before a step: the vertices where they are, anchors from the last step's forces.
+  void UpdateSupports() {
+    for (SupportState& s : support_states) s.rows->Prepare(SupportVertices(s.body));
+  }
+
+  // After a step: the rows' forces.
+  void ReadSupports() {
+    for (SupportState& s : support_states) s.rows->Finish(time_step);
+  }
+
+  SupportRows* SupportsOf(int body) const {
+    const int i = support_of_body[static_cast<size_t>(body)];
+    return i < 0 ? nullptr : support_states[static_cast<size_t>(i)].rows.get();
+  }
+  SupportRows& SupportsOrRefuse(int body) const {
+    if (body < 0 || static_cast<size_t>(body) >= model.bodies.size()) Refuse("unknown body");
+    SupportRows* rows = SupportsOf(body);
+    if (!rows) Refuse("body '" + model.bodies[body].name + "' has no supports");
+    return *rows;
+  }
 };
 
 SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
                        double time_step_sec) {
   if (!(std::isfinite(time_step_sec) && time_step_sec > 0)) {
     Refuse("time step must be > 0 s");
-  }
-  for (const Body& b : model.bodies) {
-    if (!b.supports.vertices.empty()) {
-      Refuse("load '" + b.name + "' has supports, which the time domain does not model yet");
-    }
   }
   impl_ = std::make_unique<Impl>(model, time_step_sec);
   Impl& w = *impl_;
@@ -1282,6 +1348,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     w.BuildRope(static_cast<int>(r));
   }
   w.UpdatePaths();
+  w.BuildSupports();
   w.CraneLinks(w.crane_links);
 }
 
@@ -1423,6 +1490,39 @@ double SceneWorld::MechanicalEnergy() const {
     if (e > 0) energy += 0.5 * w.model.ropes[r].ea / l0 * e * e;
   }
   return energy;
+}
+
+// ---- supports ------------------------------------------------------------------------------
+
+void SceneWorld::SetSupportHeight(int body, double height_m) {
+  SupportRows& rows = impl_->SupportsOrRefuse(body);
+  if (!std::isfinite(height_m)) Refuse("support height must be finite");
+  rows.SetPlane(true, height_m);
+}
+
+void SceneWorld::RemoveSupportPlane(int body) { impl_->SupportsOrRefuse(body).SetPlane(false, 0); }
+
+double SceneWorld::SupportHeight(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  const SupportRows* rows = impl_->SupportsOf(body);
+  return rows && rows->plane_present() ? rows->plane_height() : std::nan("");
+}
+
+double SceneWorld::SupportReaction(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  const SupportRows* rows = impl_->SupportsOf(body);
+  return rows ? rows->Reaction() : 0.0;
+}
+
+bool SceneWorld::SupportLanded(int body) const { return SupportReaction(body) > 0.0; }
+
+std::vector<Eigen::Vector3d> SceneWorld::SupportForces(int body) const {
+  CheckIndex(body, impl_->poses.size(), "body");
+  std::vector<Eigen::Vector3d> out;
+  if (const SupportRows* rows = impl_->SupportsOf(body)) {
+    for (const btVector3& f : rows->forces()) out.push_back(ToEigen(f));
+  }
+  return out;
 }
 
 }  // namespace liftplan

@@ -47,6 +47,18 @@
 //   of the step (erp 1, as the joint motors); the read-out is the force, positive pushing the
 //   ends apart.
 //
+// Supports (support_rows.h): each support vertex of a load is a contact with its horizontal
+// plane z = height (vessel frame; SetSupportHeight, RemoveSupportPlane): an implicit,
+// compression-only spring row along +z of the scene's `stiffness` per vertex with 5 % of
+// critical damping for the row's effective mass (the load's share at that vertex), exactly 0
+// while the vertex is above its plane (rows exist within 1 m of it). Sideways, a vertex that
+// carried load in the last step is held by stick springs of the same stiffness anchored where it
+// landed, each of its x and y rows limited to mu N (mu = 0.3, steel on timber or a grillage; N
+// its normal force of the last step); at the limit it slides and the anchor follows (no creep
+// below mu N, an elastic offset F / k). The reaction read-out is the rows' impulse / h. The
+// plane belongs to the vessel: supports do not enter the crane base reactions.
+// MechanicalEnergy leaves the support springs out.
+//
 // Vessel motion: a vessel-frame formulation. The Bullet world is the vessel frame V; static heel
 // and trim turn gravity (GravityInVessel). With a prescribed motion (surge, sway, heave in the
 // mean vessel axes; roll, pitch, yaw applied z-y-x about them), each step at t_n gets
@@ -143,6 +155,22 @@ class SceneWorld {
   // Slings, grommets and tuggers attached or detached by a plan step; a tugger's tension.
   void SetRopeActive(int rope, bool active);
   void SetTuggerTension(int rope, double tension_newton);
+
+  // Supports (loads with `supports`), by body index. The plane the load's support vertices rest
+  // on: z = height_m (V frame), as a plan step's `supports: {load: h}`; RemoveSupportPlane is
+  // `none` (nothing to rest on). Both refused for a body without supports. The plane starts at
+  // the scene's `height`.
+  void SetSupportHeight(int body, double height_m);
+  void RemoveSupportPlane(int body);
+  double SupportHeight(int body) const;  // m; NaN without a plane (or supports)
+  // Over the last step (0 before the first step, for a body without supports, and for one that
+  // hangs clear): what the plane carries, N, vertical, the sum over the support vertices; and
+  // whether it carries anything (the load is landed).
+  double SupportReaction(int body) const;
+  bool SupportLanded(int body) const;
+  // Per support vertex (Body::supports.vertices order; empty without supports), over the last
+  // step: the force of the plane on the vertex, N, V axes (x, y: friction; z: the push, >= 0).
+  std::vector<Eigen::Vector3d> SupportForces(int body) const;
 
   // Per crane, by index into SceneModel::cranes, over the last step: the force (N) and moment
   // (N*m) the vessel exerts on the crane, V axes, about Crane::base (the wrench's point); zero
