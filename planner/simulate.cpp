@@ -17,6 +17,7 @@ namespace {
 
 bool IsFloating(const Body& b) { return b.role != BodyRole::kCranePart; }
 bool IsReported(const Body& b) { return b.role == BodyRole::kHook || b.role == BodyRole::kLoad; }
+bool IsSupported(const Body& b) { return !b.supports.vertices.empty(); }
 
 void CsvHeader(const SceneModel& m, std::ostream& csv) {
   csv << "time[s],step";
@@ -25,6 +26,9 @@ void CsvHeader(const SceneModel& m, std::ostream& csv) {
     for (const char* axis : {"x", "y", "z"}) csv << "," << b.name << "." << axis << "[m]";
   }
   for (const Rope& r : m.ropes) csv << "," << r.name << ".tension[N]";
+  for (const Body& b : m.bodies) {
+    if (IsSupported(b)) csv << "," << b.name << ".support[N]";
+  }
   for (const Crane& c : m.cranes) {
     for (const char* f : {"fx", "fy", "fz"}) csv << "," << c.name << ".base." << f << "[N]";
     for (const char* f : {"mx", "my", "mz"}) csv << "," << c.name << ".base." << f << "[N*m]";
@@ -42,6 +46,11 @@ void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& ste
   }
   for (size_t r = 0; r < m.ropes.size(); ++r) {
     csv << "," << FormatFixed(world.RopeLineTension(static_cast<int>(r)), 3);
+  }
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (IsSupported(m.bodies[b])) {
+      csv << "," << FormatFixed(world.SupportReaction(static_cast<int>(b)), 3);
+    }
   }
   for (size_t c = 0; c < m.cranes.size(); ++c) {
     const Wrench w = world.BaseReaction(static_cast<int>(c));
@@ -100,6 +109,10 @@ class Runner {
     s.actuator_value.clear();
     for (size_t a = 0; a < m_.actuators.size(); ++a) {
       s.actuator_value.push_back(world_.ActuatorValue(static_cast<int>(a)));
+    }
+    s.support_reaction.clear();
+    for (size_t b = 0; b < m_.bodies.size(); ++b) {
+      s.support_reaction.push_back(world_.SupportReaction(static_cast<int>(b)));
     }
   }
 
@@ -222,6 +235,13 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     for (const PlanStep::TuggerTension& t : plan_step.tuggers) {
       world->SetTuggerTension(t.rope, t.tension);
     }
+    for (const PlanStep::SupportHeight& sh : plan_step.supports) {
+      if (sh.remove) {
+        world->RemoveSupportPlane(sh.body);
+      } else {
+        world->SetSupportHeight(sh.body, sh.height);
+      }
+    }
     const size_t na = model.actuators.size();
     for (size_t a = 0; a < na; ++a) {
       world->SetActuatorTarget(static_cast<int>(a), step.statics.statics.actuator_value[a]);
@@ -294,6 +314,13 @@ std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedSte
     const Eigen::Vector3d& p = s.poses[b].p;
     o << "; " << m.bodies[b].name << " [" << FormatFixed(p.x(), 3) << ", " << FormatFixed(p.y(), 3)
       << ", " << FormatFixed(p.z(), 3) << "] m";
+  }
+  for (size_t b = 0; b < m.bodies.size() && b < s.support_reaction.size(); ++b) {
+    if (!IsSupported(m.bodies[b])) continue;
+    o << "; " << m.bodies[b].name
+      << (s.support_reaction[b] > 0.0
+              ? " landed, supports carry " + FormatForce(s.support_reaction[b])
+              : std::string(" clear of its supports"));
   }
   int top = -1;
   for (size_t r = 0; r < m.ropes.size(); ++r) {

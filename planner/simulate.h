@@ -6,7 +6,9 @@
 //   initial configuration, at rest.
 // - Per step: statics resolves the step's references (StaticPlan::RunStep: indirect controllers
 //   such as hook height or luff angle become actuator values). The step's attach, detach and
-//   tugger tensions go to the world, and every actuator gets its statics value as its target.
+//   tugger tensions go to the world, so do its support planes (`supports: {load: h}` or `none`,
+//   SceneWorld::SetSupportHeight / RemoveSupportPlane, as StaticPlan applies them), and every
+//   actuator gets its statics value as its target.
 //   1. Move: the world runs, each actuator ramping at its speed limit (load-dependent where the
 //      scene gives a table), until every actuator holds its target. Actuators ramp one by one
 //      and independently, so a reference such as a hook height is met at the end of the move,
@@ -18,15 +20,17 @@
 //      rad/s) for settle_hold_sec in a row, or settle_max_sec has passed (the step is then
 //      reported as not settled). The damping is off during the move and the wait.
 // - Results per step: start and end time, move duration and governing actuator, the final state
-//   (body poses, rope tensions, base reactions), and the largest tension of every rope over the
-//   step.
+//   (body poses, rope tensions, base reactions, support reactions), and the largest tension of
+//   every rope over the step.
 //
 // Output.
 // - Text on `out`: one line per step: name, times, governing actuator, final hook positions,
+//   each supported load landed (with what its supports carry) or clear of its supports,
 //   the largest rope tension in the step.
 // - CSV (csv_path): a row every sample_sec of simulated time (rounded to whole steps, at least
 //   one): time[s], step, NAME.x[m] NAME.y[m] NAME.z[m] per hook and load (body origin, vessel
-//   frame), NAME.tension[N] per rope (line tension, one part; 0 while inactive), and per crane
+//   frame), NAME.tension[N] per rope (line tension, one part; 0 while inactive), NAME.support[N]
+//   per load with supports (what its support plane carries, vertical; 0 when clear), and per crane
 //   CRANE.base.fx[N] .. fz[N], mx[N*m] .. mz[N*m] (what the vessel exerts on the crane, vessel
 //   axes, about the base point). Written to a temporary file beside it and renamed when the run
 //   succeeds; nothing is left at csv_path on an error.
@@ -71,6 +75,7 @@ struct SimulatedStep {
   std::vector<double> max_rope_tension;  // per rope, N, largest over the step
   std::vector<Wrench> bases;             // per crane
   std::vector<double> actuator_value;    // per actuator
+  std::vector<double> support_reaction;  // per body, N, what its support plane carries (0: none)
 };
 
 // Runs the plan in time. Steps done so far go to `steps`, CSV rows to `csv` (may be null).
