@@ -12,6 +12,7 @@ add_executable(liftplan_tests
   physics_test.cpp
   scene_world_test.cpp
   scene_world_motion_test.cpp
+  scene_world_supports_test.cpp
   simulate_test.cpp
   scenes_test.cpp
   units_test.cpp

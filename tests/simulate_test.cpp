@@ -70,11 +70,29 @@ void ExpectSettledLikeStatics(const SceneModel& m, const std::vector<SimulatedSt
     }
     for (size_t r = 0; r < m.ropes.size(); ++r) {
       const double t = st.ropes[r].line_tension;
+      if (t == 0.0) {  // slack in statics: slack here too
+        EXPECT_EQ(s.rope_tension[r], 0.0) << s.name << " " << m.ropes[r].name;
+        continue;
+      }
       const double e = (s.rope_tension[r] - t) / t;
       std::printf("[measured] %s: %s tension %.1f N vs statics %.1f N (%+.4f %%)\n", s.name.c_str(),
                   m.ropes[r].name.c_str(), s.rope_tension[r], t, 100 * e);
       EXPECT_LT(std::abs(e), 0.005) << s.name << " " << m.ropes[r].name;
     }
+  }
+}
+
+// Hooks (and loads, with `loads`) within `tolerance` (m) of statics.
+void ExpectPositionsLikeStatics(const SceneModel& m, const SimulatedStep& s, double tolerance,
+                                bool loads) {
+  const StaticsResult& st = s.statics.statics;
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const BodyRole role = m.bodies[b].role;
+    if (role != BodyRole::kHook && !(loads && role == BodyRole::kLoad)) continue;
+    const double d = (s.poses[b].p - st.poses[b].p).norm();
+    std::printf("[measured] %s: %s settled %.3f mm from statics\n", s.name.c_str(),
+                m.bodies[b].name.c_str(), 1e3 * d);
+    EXPECT_LT(d, tolerance) << s.name << " " << m.bodies[b].name;
   }
 }
 
@@ -225,6 +243,100 @@ TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
       largest / 1e3, worst);
   EXPECT_GT(largest, 1e5);
   EXPECT_LT(worst, 1e-6 * largest);
+}
+
+// The sheer leg with two time-domain behaviours that have nothing to do with supports taken out
+// (see the README's Simulation section): (1) while the winches run, the rocking of the hooks and
+// spreader bars grows at the default 2 % rope damping, so the hoisting steps do not settle; 20 %
+// damping on every rope removes it; (2) the main winches' speeds fall with their load, so while
+// lowering the more loaded winch of a pair pays out slower and the pair runs apart (the topside
+// rolls onto three slings); each winch at one constant speed keeps the pairs together.
+SceneModel SteadySheerLeg() {
+  SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
+  for (Rope& r : m.ropes) r.damping = 0.2;
+  for (Actuator& a : m.actuators) {
+    if (a.speed.speed.size() < 2) continue;
+    a.speed.speed = {a.speed.speed[1]};
+    a.speed.load.clear();
+  }
+  return m;
+}
+
+// The default demo: the 900 t topside standing on its jacket (22.8 m) is lifted off, hoisted,
+// luffed back and set down on the barge (18 m, a plan step's `supports`), slings slack. It runs
+// to the end with the support reaction in the CSV and the text, and two runs give
+// byte-identical CSV and text.
+TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
+  const SceneModel m = SteadySheerLeg();
+  std::string text[2], csv[2];
+  for (int i = 0; i < 2; ++i) {
+    SimulateOptions o = Fast();
+    o.csv_path = ::testing::TempDir() + "simulate_sheer_leg_" + std::to_string(i) + ".csv";
+    std::ostringstream out, err;
+    ASSERT_EQ(RunSimulate(m, o, out, err), kExitOk) << err.str();
+    text[i] = out.str();
+    csv[i] = ReadFile(o.csv_path);
+    std::remove(o.csv_path.c_str());
+  }
+  EXPECT_EQ(text[0], text[1]);
+  EXPECT_EQ(csv[0], csv[1]);
+  const std::string header = csv[0].substr(0, csv[0].find('\n'));
+  EXPECT_NE(header.find(",tugger_sb.tension[N],topside.support[N],sheer_leg.base.fx[N]"),
+            std::string::npos)
+      << header;
+  std::printf("[measured] text:\n%s", text[0].c_str());
+  EXPECT_NE(text[0].find("step 1 'rig':"), std::string::npos);
+  EXPECT_NE(text[0].find("topside landed, supports carry 4.69 MN"), std::string::npos);
+  EXPECT_NE(text[0].find("topside clear of its supports"), std::string::npos);
+  EXPECT_NE(text[0].find("topside landed, supports carry 8.83 MN"), std::string::npos);
+  EXPECT_EQ(text[0].find("NOT SETTLED"), std::string::npos);
+}
+
+// Each step's settled state of SteadySheerLeg() against statics: hooks within 5 mm in every
+// step; the topside within 5 mm where it hangs or stood from the start; support reactions within
+// 1 % (exactly 0 where statics has 0); slack slings exactly 0. Where the topside lands sideways
+// on the barge depends on the path (statics puts it where it hung when the step began, the time
+// domain where friction stops it after the tuggers were let go): there its height is compared.
+TEST(SimulateSupports, SheerLegSettlesLikeStatics) {
+  const SceneModel m = SteadySheerLeg();
+  const std::vector<SimulatedStep> steps = Simulate(m);
+  ASSERT_EQ(steps.size(), 5u);
+  const int topside = m.FindBody("topside");
+  const Body& body = m.bodies[topside];
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const SimulatedStep& s = steps[i];
+    const StaticsResult& st = s.statics.statics;
+    EXPECT_TRUE(s.settled) << s.name;
+    const bool set_down = i == 4;
+    ExpectPositionsLikeStatics(m, s, 5e-3, !set_down);
+    const double r = s.support_reaction[topside], r0 = st.support_reaction[topside];
+    std::printf("[measured] %s: topside support reaction %.1f kN vs statics %.1f kN\n",
+                s.name.c_str(), r / 1e3, r0 / 1e3);
+    if (r0 == 0.0) {
+      EXPECT_EQ(r, 0.0) << s.name;
+    } else {
+      EXPECT_NEAR(r, r0, 0.01 * r0) << s.name;
+    }
+    for (size_t k = 0; k < m.ropes.size(); ++k) {
+      if (st.ropes[k].line_tension == 0.0) {
+        EXPECT_EQ(s.rope_tension[k], 0.0) << m.ropes[k].name;
+      }
+    }
+    if (set_down) {
+      // On the barge, N / k deep, as in statics.
+      for (int v : body.supports.vertices) {
+        const double z = s.poses[topside].Apply(body.vertices[v].p_B).z();
+        const double z0 = st.poses[topside].Apply(body.vertices[v].p_B).z();
+        EXPECT_NEAR(z, z0, 1e-4) << body.vertices[v].name;
+        EXPECT_LT(z, 18.0);
+        EXPECT_GT(z, 18.0 - 3e-3);
+      }
+      const double dz = s.poses[topside].p.z() - st.poses[topside].p.z();
+      std::printf("[measured] set down: topside height %.3f mm from statics, %.3f m sideways\n",
+                  1e3 * dz, (s.poses[topside].p - st.poses[topside].p).head<2>().norm());
+      EXPECT_LT(std::abs(dz), 1e-3);
+    }
+  }
 }
 
 // Errors: an unwritable CSV and an unsupported model are bad input, and leave no file.
