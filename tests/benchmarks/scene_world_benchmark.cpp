@@ -30,7 +30,7 @@ SceneModel Load(const std::string& name) {
 
 void RunScene(benchmark::State& state, const std::string& name, const std::string& step_name) {
   SceneModel model = Load(name);
-  // The time domain does not model supports yet: the loads hang from their hooks only.
+  // Supports left out: the loads hang from their hooks only, the state this benchmark measures.
   for (Body& b : model.bodies) b.supports.vertices.clear();
   int step = -1;
   for (size_t i = 0; i < model.plan.size(); ++i) {
