@@ -257,7 +257,7 @@ SceneModel SteadySheerLeg() {
   for (Actuator& a : m.actuators) {
     if (a.speed.speed.size() < 2) continue;
     a.speed.speed = {a.speed.speed[1]};
-    a.speed.load.clear();
+    a.speed.load = {0.0};  // a constant speed, as the compiler writes one
   }
   return m;
 }
