@@ -13,6 +13,7 @@ add_executable(liftplan_tests
   scene_world_test.cpp
   scene_world_motion_test.cpp
   scene_world_reactions_test.cpp
+  scene_world_supports_test.cpp
   simulate_test.cpp
   scenes_test.cpp
   units_test.cpp
