@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "compile/compiler.h"
 #include "model/kinematics.h"
@@ -181,7 +182,39 @@ TEST(RopePath, PartsOfLineMultiplyTheLastSpan) {
   Rig rig(m);
   const RopePath path = rig.Path("c.one_sheave");
   EXPECT_EQ(path.spans.back().multiplicity, 4);
-  EXPECT_NEAR(path.length, 10.0 + 0.5 * kPi / 2 + 4 * 10.0, 1e-12);
+  // Lead, quarter wrap, four falls, and the other three falls' wrap at the tangent point
+  // (rope_path.h): 3 r psi, the tangent point a quarter turn back from the sheave's downward
+  // direction (psi = -pi/2).
+  EXPECT_NEAR(path.length, 10.0 + 0.5 * kPi / 2 + 4 * 10.0 - 3 * 0.5 * kPi / 2, 1e-12);
+}
+
+// The length of a multi-part tackle is stationary at its tangent point: moving the hook changes
+// it by n times the unit span vector (the rope force's direction) to first order, sideways in
+// the sheave's plane too, so the rope force is the gradient of the length it stretches.
+TEST(RopePath, AMultiPartLengthChangesByNTimesTheSpanDirection) {
+  SceneModel m = CompileText(kTwoSheaves);
+  m.ropes[m.FindRope("c.one_sheave")].parts = 4;
+  Rig rig(m);
+  const int hook = rig.model.FindBody("c.hook");
+  const Eigen::Vector3d p0 = rig.config.translation[hook] + Eigen::Vector3d(0.7, 0.3, 0.0);
+  rig.MoveHook(p0);  // the falls swung out of line
+  const RopeSpan last = rig.Path("c.one_sheave").spans.back();
+  const Eigen::Vector3d u = (last.p_b - last.p_a).normalized();
+  const double d = 1e-6;
+  for (int axis = 0; axis < 3; ++axis) {
+    rig.MoveHook(p0 + d * Eigen::Vector3d::Unit(axis));
+    const double plus = rig.Path("c.one_sheave").length;
+    rig.MoveHook(p0 - d * Eigen::Vector3d::Unit(axis));
+    const double minus = rig.Path("c.one_sheave").length;
+    const double gradient = (plus - minus) / (2 * d);
+    std::printf("[measured] axis %d: dL/dx %.9f vs 4 u %.9f\n", axis, gradient, 4.0 * u[axis]);
+    // Out of the sheave's plane (y) to the difference quotient's error. In it (x, z) the falls'
+    // fleet angle b (0.03 rad here) leaves a second-order term: the lumped tangent point lies in
+    // the sheave's plane, so the length is stationary there only to n r (1 - cos b) / s per unit
+    // (9e-5 here, s the falls' length). Without the tackle term the lengths differ by (n - 1) r
+    // times the tangent point's turn per unit, to first order.
+    EXPECT_NEAR(gradient, 4.0 * u[axis], axis == 1 ? 1e-6 : 1.5e-4) << "axis " << axis;
+  }
 }
 
 TEST(RopePath, WinchPayoutsLeftToTheGeometryStartTaut) {

@@ -245,22 +245,10 @@ TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
   EXPECT_LT(worst, 1e-6 * largest);
 }
 
-// The sheer leg with two time-domain behaviours that have nothing to do with supports taken out
-// (see the README's Simulation section): (1) while the winches run, the rocking of the hooks and
-// spreader bars grows at the default 2 % rope damping, so the hoisting steps do not settle; 20 %
-// damping on every rope removes it; (2) the main winches' speeds fall with their load, so while
-// lowering the more loaded winch of a pair pays out slower and the pair runs apart (the topside
-// rolls onto three slings); each winch at one constant speed keeps the pairs together.
-SceneModel SteadySheerLeg() {
-  SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
-  for (Rope& r : m.ropes) r.damping = 0.2;
-  for (Actuator& a : m.actuators) {
-    if (a.speed.speed.size() < 2) continue;
-    a.speed.speed = {a.speed.speed[1]};
-    a.speed.load = {0.0};  // a constant speed, as the compiler writes one
-  }
-  return m;
-}
+// The shipped sheer leg as it is: 2 % rope damping and the winches' load-dependent speeds. (Before
+// the lumped tackle's length was made stationary at its tangent point, rope_path.h, its main
+// hooks' rocking grew while the top hooks hoisted, and two steps did not settle.)
+SceneModel SteadySheerLeg() { return Compile(kScenes + "sheer_leg_platform.yaml"); }
 
 // The default demo: the 900 t topside standing on its jacket (22.8 m) is lifted off, hoisted,
 // luffed back and set down on the barge (18 m, a plan step's `supports`), slings slack. It runs
@@ -292,7 +280,7 @@ TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
   EXPECT_EQ(text[0].find("NOT SETTLED"), std::string::npos);
 }
 
-// Each step's settled state of SteadySheerLeg() against statics: hooks within 5 mm in every
+// Each step's settled state of the shipped sheer leg against statics: hooks within 5 mm in every
 // step; the topside within 5 mm where it hangs or stood from the start; support reactions within
 // 1 % (exactly 0 where statics has 0); slack slings exactly 0. Where the topside lands sideways
 // on the barge depends on the path (statics puts it where it hung when the step began, the time

@@ -425,8 +425,10 @@ TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {
 constexpr double kG = 9.80665;
 constexpr double kBlockWeight = 20e3 * kG;  // N
 // Rope b's payout from the initial geometry, by hand: 4 m lead to the sheave top, a quarter
-// wrap of the 0.5 m radius, and two falls from the sheave centre (20 m) to the block (10 m).
-const double kGeometricPayout = 4.0 + kPi * 0.5 / 2.0 + 2.0 * 10.0;
+// wrap of the 0.5 m radius, two falls from the sheave centre (20 m) to the block (10 m), and the
+// second fall's wrap at the tangent point (rope_path.h), a quarter turn back from the sheave's
+// downward direction: -pi/2 x 0.5 m. The two wraps cancel: 24 m.
+const double kGeometricPayout = 4.0 + kPi * 0.5 / 2.0 + 2.0 * 10.0 - kPi * 0.5 / 2.0;
 
 TEST(StaticsSeveralActuators, TwoSynchronisedWinchesReachTheHeightAndKeepTheirOffset) {
   const SceneModel model = Load(kData + "/statics_twin_winch_hook.yaml");
@@ -445,8 +447,8 @@ TEST(StaticsSeveralActuators, TwoSynchronisedWinchesReachTheHeightAndKeepTheirOf
     const Pose& X = s.poses[block];
     EXPECT_NEAR(X.p.z(), heights[i], 1e-3);  // within 1 mm; the solver holds it to 1e-9 m
     EXPECT_NEAR(X.p.z(), heights[i], 1e-8);
-    // Rope a was given 24.8 m, rope b its geometric length: the drums keep that offset.
-    EXPECT_NEAR(s.actuator_value[a] - s.actuator_value[b], 24.8 - kGeometricPayout, 1e-9);
+    // Rope a was given 24.015 m, rope b its geometric length: the drums keep that offset.
+    EXPECT_NEAR(s.actuator_value[a] - s.actuator_value[b], 24.015 - kGeometricPayout, 1e-9);
     // The weight, shared per the reeving: two parts at each thimble, the lever rule about the
     // COG with the arms of the block as it hangs (it tilts a little, as rope a is 15 mm
     // longer), and the falls vertical.
@@ -473,8 +475,8 @@ TEST(StaticsSeveralActuators, ALevelBlockSharesItsWeightOneToThree) {
   // moves about 6 N from one rope to the other; the tolerance is 1e-4 W (20 N).
   const SceneModel model =
       Load(kData + "/statics_twin_winch_hook.yaml",
-           {"cranes.gantry.ropes.rope_a.length=24.785398163397448",
-            "cranes.gantry.ropes.rope_a.ea=1e10", "cranes.gantry.ropes.rope_b.ea=1e10"});
+           {"cranes.gantry.ropes.rope_a.length=24", "cranes.gantry.ropes.rope_a.ea=1e10",
+            "cranes.gantry.ropes.rope_b.ea=1e10"});
   StaticPlan plan(model);
   const std::vector<StepResult> steps = plan.Run(1);
   ASSERT_EQ(steps.size(), 2u);

@@ -211,6 +211,21 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
     }
   }
   path.length += path.wrap_length;
+
+  // The other falls' wrap at a multi-part last span's tangent point (see rope_path.h).
+  if (rope.parts > 1 && points.size() >= 2) {
+    const size_t i = points[points.size() - 2];
+    if (is_sheave(i)) {
+      const SheaveGeometry& sh = sheave[i];
+      const Eigen::Matrix3d& R = poses[rope.path[i].body].R;
+      Eigen::Vector3d ref = -R.col(2) - sh.axis * sh.axis.dot(-R.col(2));
+      if (ref.norm() < 1e-6) ref = R.col(0) - sh.axis * sh.axis.dot(R.col(0));
+      const Eigen::Vector3d dep = departure[i] - sh.center;
+      const double psi = std::atan2(sh.axis.dot(ref.cross(dep)), ref.dot(dep));
+      path.tackle_wrap = (rope.parts - 1) * sh.radius * psi;
+      path.length += path.tackle_wrap;
+    }
+  }
   return path;
 }
 

@@ -24,7 +24,18 @@ struct RopePath {
   std::vector<RopeSpan> spans;
   std::vector<bool> touched;  // per path point; the ends are always touched
   double wrap_length = 0.0;   // rope lying on sheaves, m
-  // Geometric length of the whole rope: spans times their multiplicity, plus the wraps, m.
+  // A multi-part tackle (n parts in the last span) is lumped: its n falls hang from one tangent
+  // point on the last sheave. In the real block each fall has its own tangent point, and its
+  // length change is stationary there, so when the falls swing, the rope's length changes by
+  // n times the span's share alone. The lumped path counts the wrap change at that tangent point
+  // once; this term, (n - 1) r psi, counts it for the other n - 1 falls (psi: the tangent
+  // point's angle, right-handed about the sheave axis, from the sheave body's -z projected into
+  // the sheave plane; its x when -z is along the axis). With it the length is stationary at the
+  // tangent point, so the rope force, n x the unit span vector, is the gradient of the length
+  // whose stretch it is (a conservative rope). Part of `length`; not rope on the sheave.
+  double tackle_wrap = 0.0;
+  // Geometric length of the whole rope: spans times their multiplicity, plus the wraps and the
+  // tackle term, m.
   double length = 0.0;
   int parts = 1;
   // Index in the rope's path of the last sheave the rope touches, or -1.

@@ -41,7 +41,7 @@ cranes:
         path: [{winch: winch_a}, {sheave: a, on: beam}, {thimble: thimble_a, on: block}]
         parts: 2
         ea: 1e9 N
-        length: 24.8 m
+        length: 24.015 m
       rope_b:
         path: [{winch: winch_b}, {sheave: b, on: beam}, {thimble: thimble_b, on: block}]
         parts: 2
