@@ -277,20 +277,6 @@ void ReportFailure(const StepResult& step, std::ostream& err) {
   err << "\n";
 }
 
-// One line per failed check; true when there was one.
-bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err) {
-  bool failed = false;
-  for (const StepResult& step : steps) {
-    for (const CheckResult& c : step.checks) {
-      if (c.ok) continue;
-      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
-          << ": " << c.text << "\n";
-      failed = true;
-    }
-  }
-  return failed;
-}
-
 int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
   if (model.plan.empty()) {
     err << "liftplan: error: solve: the scene has no plan steps to solve\n";

@@ -569,16 +569,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   progress << "report: wrote " << out.string() << "/index.html (" << steps.size()
            << (steps.size() == 1 ? " step)" : " steps)") << "\n";
   // The report shows failed checks; the exit code says so too.
-  bool failed = false;
-  for (const StepResult& step : steps) {
-    for (const CheckResult& c : step.checks) {
-      if (c.ok) continue;
-      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
-          << ": " << c.text << "\n";
-      failed = true;
-    }
-  }
-  return failed ? kExitCheckFailed : kExitOk;
+  return ReportFailedChecks(steps, err) ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace liftplan

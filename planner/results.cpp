@@ -280,4 +280,17 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
   return o.str();
 }
 
+bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err) {
+  bool failed = false;
+  for (const StepResult& step : steps) {
+    for (const CheckResult& c : step.checks) {
+      if (c.ok) continue;
+      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
+          << ": " << c.text << "\n";
+      failed = true;
+    }
+  }
+  return failed;
+}
+
 }  // namespace liftplan

@@ -1,6 +1,7 @@
 // Statics results for people (a table) and for programs (the result JSON of the README).
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,9 @@ std::string StepText(const SceneModel& model, int index, const StepResult& step)
 
 // Slack lines and other things a person should know about the step, one sentence each.
 std::vector<std::string> StepWarnings(const SceneModel& model, const StepResult& step);
+
+// One "liftplan: check failed: ..." line per failed check, naming the step, the check and its
+// subject; true when there was one (exit 1).
+bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err);
 
 }  // namespace liftplan
