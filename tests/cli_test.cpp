@@ -5,22 +5,12 @@
 
 #include <sstream>
 
+#include "test_support.h"
+
 namespace liftplan {
 namespace {
 
 const std::string kE4 = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple_crane.yaml";
-
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-CliRun Cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = RunCli(args, out, err);
-  return CliRun{code, out.str(), err.str()};
-}
 
 TEST(Cli, HelpDescribesEveryOptionAndTheExitCodes) {
   const CliRun r = Cli({"--help"});

@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "compile/compiler.h"
 #include "static_plan.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
@@ -21,16 +22,6 @@ namespace fs = std::filesystem;
 const std::string kData = LIFTPLAN_TEST_DATA_DIR;
 const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes";
 const std::string kGolden = std::string(LIFTPLAN_SOURCE_DIR) + "/tests/golden";
-
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-CliRun Cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = RunCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
 
 SceneModel Load(const std::string& path) {
   Diagnostics diag;

@@ -16,6 +16,7 @@
 #include "compile/compiler.h"
 #include "model/kinematics.h"
 #include "physics/scene_world.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
@@ -23,13 +24,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
-
-SceneModel Compile(const std::string& path) {
-  Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, {}, diag);
-  EXPECT_TRUE(m) << diag.Format();
-  return m ? *m : SceneModel{};
-}
 
 // R_MV for roll, pitch, yaw applied z-y-x about the mean axes, built here independently.
 Eigen::Matrix3d Attitude(double roll, double pitch, double yaw) {

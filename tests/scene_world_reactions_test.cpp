@@ -9,19 +9,13 @@
 #include "model/kinematics.h"
 #include "physics/scene_world.h"
 #include "static_plan.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
 
 const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/";
 const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
-
-SceneModel Compile(const std::string& path) {
-  Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, {}, diag);
-  EXPECT_TRUE(m) << diag.Format();
-  return m ? *m : SceneModel{};
-}
 
 // How far a wrench is from a reference, relative to the reference's size.
 double Relative(const Eigen::Vector3d& value, const Eigen::Vector3d& reference) {

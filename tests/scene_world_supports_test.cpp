@@ -10,19 +10,13 @@
 #include "compile/compiler.h"
 #include "model/kinematics.h"
 #include "physics/scene_world.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
 
 const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
 constexpr double kH = 0.01;
-
-SceneModel Compile(const std::string& path) {
-  Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, {}, diag);
-  EXPECT_TRUE(m) << diag.Format();
-  return m ? *m : SceneModel{};
-}
 
 void RunFor(SceneWorld& world, double seconds) {
   const int n = static_cast<int>(std::lround(seconds / world.time_step_sec()));

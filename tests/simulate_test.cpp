@@ -14,6 +14,7 @@
 #include "compile/compiler.h"
 #include "physics/scene_world.h"
 #include "static_plan.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
@@ -21,13 +22,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/";
 const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
-
-SceneModel Compile(const std::string& path) {
-  Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, {}, diag);
-  EXPECT_TRUE(m) << diag.Format();
-  return m ? *m : SceneModel{};
-}
 
 SimulateOptions Fast() {
   SimulateOptions o;

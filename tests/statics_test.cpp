@@ -12,6 +12,7 @@
 #include "compile/compiler.h"
 #include "model/kinematics.h"
 #include "static_plan.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
@@ -356,16 +357,6 @@ TEST(StaticsFourHook, StiffeningOneSlingMovesLoadOntoIt) {
 }
 
 // --- Command line -----------------------------------------------------------------------------
-
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-CliRun Cli(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = RunCli(args, out, err);
-  return {code, out.str(), err.str()};
-}
 
 TEST(StaticsCli, SolveJsonCarriesTheResultKeys) {
   const CliRun r = Cli({"solve", kScenes + "/e4_simple_crane.yaml", "--json"});
