@@ -8,22 +8,7 @@ namespace liftplan {
 double MoveDuration(const Actuator& a, double from, double to, double load) {
   const double distance = std::abs(to - from);
   if (distance == 0.0 || a.speed.speed.empty()) return 0.0;
-  const std::vector<double>& x = a.speed.load;
-  const std::vector<double>& v = a.speed.speed;
-  const double at = std::abs(load);
-  double speed = v.front();
-  if (x.size() != v.size() || x.size() < 2) {
-    // one speed for every load
-  } else if (at >= x.back()) {
-    speed = v.back();
-  } else if (at > x.front()) {
-    for (size_t i = 1; i < x.size(); ++i) {
-      if (at <= x[i]) {
-        speed = v[i - 1] + (at - x[i - 1]) / (x[i] - x[i - 1]) * (v[i] - v[i - 1]);
-        break;
-      }
-    }
-  }
+  const double speed = a.speed.At(load);
   // With an acceleration limit a: a trapezoidal profile, or a triangular one when the move is
   // too short to reach the speed (d < v^2 / a).
   const double accel = a.acceleration;

@@ -1,6 +1,23 @@
 #include "compile/scene_model.h"
 
+#include <cmath>
+
 namespace liftplan {
+
+double SpeedLimit::At(double at) const {
+  if (speed.empty()) return 0.0;
+  if (load.size() < 2 || speed.size() != load.size()) return speed.front();
+  at = std::abs(at);
+  if (at <= load.front()) return speed.front();
+  if (at >= load.back()) return speed.back();
+  for (size_t i = 0; i + 1 < load.size(); ++i) {
+    if (at <= load[i + 1]) {
+      const double u = (at - load[i]) / (load[i + 1] - load[i]);
+      return speed[i] + u * (speed[i + 1] - speed[i]);
+    }
+  }
+  return speed.back();
+}
 namespace {
 
 template <typename T>

@@ -97,6 +97,9 @@ struct Body {
 struct SpeedLimit {
   std::vector<double> load;
   std::vector<double> speed;
+  // The speed at a load (its magnitude): linear between the points, constant outside them; one
+  // speed when there is no table; 0 when no speed is given.
+  double At(double load) const;
 };
 
 struct Actuator {

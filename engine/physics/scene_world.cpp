@@ -103,21 +103,6 @@ struct Spline {
   }
 };
 
-double InterpolateSpeed(const SpeedLimit& s, double load) {
-  if (s.speed.empty()) return 0.0;
-  if (s.load.size() < 2 || s.speed.size() != s.load.size()) return s.speed.front();
-  load = std::abs(load);
-  if (load <= s.load.front()) return s.speed.front();
-  if (load >= s.load.back()) return s.speed.back();
-  for (size_t i = 0; i + 1 < s.load.size(); ++i) {
-    if (load <= s.load[i + 1]) {
-      const double u = (load - s.load[i]) / (s.load[i + 1] - s.load[i]);
-      return s.speed[i] + u * (s.speed[i + 1] - s.speed[i]);
-    }
-  }
-  return s.speed.back();
-}
-
 // One constraint row on up to two multibodies whose Jacobian is a sum of point Jacobians:
 // J v = sum_i dir_i . v(p_i). kRope: the implicit, tension-only spring of rope_constraint.h with
 // J v = -dL/dt. kLength: a bilateral row driving J v = dL/dt to a desired rate (cylinders).
@@ -138,8 +123,7 @@ class PathRow : public btMultiBodyConstraint {
  public:
   enum class Kind { kRope, kLength };
   struct Point {
-    int which = 0;   // 0: body A, 1: body B
-    int multi = -1;  // index into SceneWorld::Impl::multis
+    int which = 0;  // 0: body A, 1: body B
     int link = -1;
     int body = -1;           // the scene body
     bool kinematic = false;  // on a driven crane part: in kinematic_rate, not in the Jacobian
@@ -1147,7 +1131,7 @@ struct SceneWorld::Impl {
     // Actuators: ramp towards the target within the speed limit, to the value at t_n+1.
     for (size_t a = 0; a < actuators.size(); ++a) {
       ActuatorState& s = actuators[a];
-      const double speed = InterpolateSpeed(model.actuators[a].speed, s.load);
+      const double speed = model.actuators[a].speed.At(s.load);
       s.value += RampStep(s, speed, model.actuators[a].acceleration);
       if (s.motor) s.motor->setPositionTarget(s.value, 1.0);
     }
@@ -1473,7 +1457,6 @@ struct SceneWorld::Impl {
     }
     btMultiBody* mb = multis[bodies[body].multi].mb.get();
     p.which = mb == row.getMultiBodyA() ? 0 : 1;
-    p.multi = bodies[body].multi;
     p.link = bodies[body].link;
     p.body = body;
     p.p_W = ToBt(p_V);
