@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bench_support.h"
 #include "compile/compiler.h"
 #include "model/kinematics.h"
 #include "physics/scene_world.h"
@@ -20,16 +21,8 @@
 namespace liftplan {
 namespace {
 
-SceneModel Load(const std::string& name) {
-  Diagnostics diag;
-  std::optional<SceneModel> m =
-      CompileScene(std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/" + name, {}, diag);
-  if (!m) throw std::runtime_error(diag.Format());
-  return *m;
-}
-
 void RunScene(benchmark::State& state, const std::string& name, const std::string& step_name) {
-  SceneModel model = Load(name);
+  SceneModel model = LoadShippedScene(name);
   // Supports left out: the loads hang from their hooks only, the state this benchmark measures.
   for (Body& b : model.bodies) b.supports.vertices.clear();
   int step = -1;

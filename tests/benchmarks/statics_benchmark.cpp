@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bench_support.h"
 #include "compile/compiler.h"
 #include "static_plan.h"
 
@@ -12,18 +13,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SceneModel Load(const std::string& name) {
-  Diagnostics diag;
-  std::optional<SceneModel> m =
-      CompileScene(std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/" + name, {}, diag);
-  if (!m) throw std::runtime_error(diag.Format());
-  return *m;
-}
-
 // The sheer leg's four hooks, two spreader bars and four slings, the topside hanging after the
 // plan's luff-back step: hoisted by 10 mm and back, each solve warm-started from the one before.
 void BM_FourHookEquilibriumWarmStart(benchmark::State& state) {
-  const SceneModel m = Load("sheer_leg_platform.yaml");
+  const SceneModel m = LoadShippedScene("sheer_leg_platform.yaml");
   StaticPlan plan(m);
   int hanging = -1;
   for (size_t i = 0; i < m.plan.size(); ++i) {
@@ -51,7 +44,7 @@ BENCHMARK(BM_FourHookEquilibriumWarmStart)->Unit(benchmark::kMillisecond);
 
 // The 361 points of the E4 crane's slew from 0 to 360 deg in 1 deg steps.
 void BM_E4SlewSweep361(benchmark::State& state) {
-  const SceneModel m = Load("e4_simple_crane.yaml");
+  const SceneModel m = LoadShippedScene("e4_simple_crane.yaml");
   const int slew = m.FindController("crane.slew");
   for (auto _ : state) {
     StaticPlan plan(m);
