@@ -348,7 +348,9 @@ struct SceneWorld::Impl {
   // Base reactions (see scene_world.h): per crane, the loads on its parts from everything but
   // the vessel, accumulated over the current step (force, moment about the base point), and
   // the last step's result.
-  std::vector<std::vector<int>> multi_bodies;  // per multibody: its bodies, base first
+  // Every body, parents before children in their trees: each multibody's bodies in link order,
+  // then the driven cranes' parts in coupling order.
+  std::vector<int> joint_order;
   // Per body over the current step: the loads added to it (V axes, moment about the V origin).
   std::vector<Eigen::Vector3d> load_force, load_moment;
   // Per body over the last step: what its parent in its multibody tree exerted on it through
@@ -1354,20 +1356,11 @@ struct SceneWorld::Impl {
       joint_wrench[b].force += dp - weight - f[b];
       joint_wrench[b].moment += a.r.cross(dp) + dl - a.r.cross(weight) - m[b];
     }
-    // Children before parents: links in decreasing order within each multibody.
-    for (const std::vector<int>& members : multi_bodies) {
-      for (size_t i = members.size(); i-- > 0;) {
-        const int b = members[i];
-        const int p = bodies[b].joint_parent;
-        if (p < 0) continue;  // the vessel or a multibody's base
-        joint_wrench[p].force += joint_wrench[b].force;
-        joint_wrench[p].moment += joint_wrench[b].moment;
-      }
-    }
-    for (size_t i = kinematic_parts.size(); i-- > 0;) {
-      const int b = kinematic_parts[i];
+    // Children before parents.
+    for (size_t i = joint_order.size(); i-- > 0;) {
+      const int b = joint_order[i];
       const int p = bodies[b].joint_parent;
-      if (p < 0) continue;  // on the vessel
+      if (p < 0) continue;  // the vessel or a multibody's base
       joint_wrench[p].force += joint_wrench[b].force;
       joint_wrench[p].moment += joint_wrench[b].moment;
     }
@@ -1599,16 +1592,14 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
     }
   }
   w.BuildFloatingTrees(X);
-  w.multi_bodies.assign(w.multis.size(), {});
   for (size_t b = 0; b < n; ++b) {
-    if (w.bodies[b].multi >= 0) {
-      w.multi_bodies[static_cast<size_t>(w.bodies[b].multi)].push_back(static_cast<int>(b));
-    }
+    if (w.bodies[b].multi >= 0) w.joint_order.push_back(static_cast<int>(b));
   }
-  for (std::vector<int>& members : w.multi_bodies) {
-    std::sort(members.begin(), members.end(),
-              [&](int a, int b) { return w.bodies[a].link < w.bodies[b].link; });
-  }
+  std::sort(w.joint_order.begin(), w.joint_order.end(), [&](int a, int b) {
+    return std::make_pair(w.bodies[a].multi, w.bodies[a].link) <
+           std::make_pair(w.bodies[b].multi, w.bodies[b].link);
+  });
+  w.joint_order.insert(w.joint_order.end(), w.kinematic_parts.begin(), w.kinematic_parts.end());
 
   w.load_force.assign(n, Eigen::Vector3d::Zero());
   w.load_moment.assign(n, Eigen::Vector3d::Zero());
