@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(liftplan_tests
   cli_test.cpp
   document_test.cpp
+  document_limits_test.cpp
   malformed_test.cpp
   model_test.cpp
   planner_test.cpp
@@ -43,3 +44,6 @@ foreach(scene ${shipped_scenes})
            COMMAND liftplan solve scenes/${name}.yaml --expect tests/golden/${name}.json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The mutation fuzzer (tests/fuzz/) and its short run.
+add_subdirectory(fuzz)

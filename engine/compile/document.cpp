@@ -1,15 +1,30 @@
 #include "compile/document.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
 
 namespace liftplan {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Mappings with fewer keys are searched by a scan, which is faster there than an index.
+constexpr std::size_t kIndexFrom = 16;
+// Keys listed in a message about a path that names nothing.
+constexpr std::size_t kKeysListed = 20;
 
 SourceLoc LocOf(const YAML::Mark& mark, const std::string& file) {
   // yaml-cpp marks are 0-based; ours are 1-based. A null mark (-1) means the whole file.
@@ -21,96 +36,318 @@ SourceLoc LocOf(const YAML::Mark& mark, const std::string& file) {
   return loc;
 }
 
-// The YAML merge key, which yaml-cpp leaves as a plain key: `<<: *anchor` (or a list of
-// anchors) supplies keys that the mapping itself does not give. Earlier anchors in a list win.
-bool ApplyMergeKey(DocNode& map, Diagnostics& diag) {
-  DocNode* merge = map.Find("<<");
-  if (merge == nullptr) return true;
-  std::vector<const DocNode*> sources;
-  if (merge->IsMap()) {
-    sources.push_back(merge);
-  } else if (merge->IsSequence()) {
-    for (const DocNode& item : merge->items) sources.push_back(&item);
-  }
-  for (const DocNode* source : sources) {
-    if (!source->IsMap()) {
-      diag.Error(source->loc,
-                 "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
-                     source->Describe());
-      return false;
-    }
-  }
-  if (sources.empty()) {
-    diag.Error(merge->loc, "<<: expected an alias of a mapping such as '<<: *main_hook', found " +
-                               merge->Describe());
-    return false;
-  }
-  DocNode merged;
-  merged.kind = DocNode::Kind::kMap;
-  merged.loc = map.loc;
-  for (DocNode::Entry& e : map.entries) {
-    if (e.key != "<<") merged.entries.push_back(e);
-  }
-  for (const DocNode* source : sources) {
-    for (const DocNode::Entry& e : source->entries) {
-      if (merged.Find(e.key) == nullptr) merged.entries.push_back(e);
-    }
-  }
-  map = std::move(merged);
-  return true;
-}
+std::string Mib(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
-bool Convert(const YAML::Node& node, const std::string& file, DocNode& out, Diagnostics& diag) {
-  out.loc = LocOf(node.Mark(), file);
-  switch (node.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      out.kind = DocNode::Kind::kNull;
-      return true;
-    case YAML::NodeType::Scalar:
-      out.kind = DocNode::Kind::kScalar;
-      out.scalar = node.Scalar();
-      return true;
-    case YAML::NodeType::Sequence: {
-      out.kind = DocNode::Kind::kSequence;
-      bool ok = true;
-      for (const YAML::Node& item : node) {
-        out.items.emplace_back();
-        ok = Convert(item, file, out.items.back(), diag) && ok;
-      }
-      return ok;
+// What the document may still grow by: every value made while reading, by the text, by an alias
+// that copies an anchored value or by an include, is charged here.
+struct Budget {
+  std::size_t nodes = 0;
+  std::size_t bytes = 0;
+  // An empty string when the charge fits, else what was exceeded.
+  std::string Charge(std::size_t more_nodes, std::size_t more_bytes) {
+    if (more_nodes > kMaxDocumentNodes - nodes) {
+      return "more than " + std::to_string(kMaxDocumentNodes) + " values";
     }
-    case YAML::NodeType::Map: {
-      out.kind = DocNode::Kind::kMap;
-      bool ok = true;
-      for (const auto& kv : node) {
-        const SourceLoc key_loc = LocOf(kv.first.Mark(), file);
-        if (!kv.first.IsScalar()) {
-          diag.Error(key_loc, "expected a plain name as a mapping key, found a complex key");
-          ok = false;
-          continue;
-        }
-        const std::string key = kv.first.Scalar();
-        if (const DocNode* first = out.Find(key)) {
-          diag.Error(key_loc, "duplicate key '" + key + "' (first given at line " +
-                                  std::to_string(first->loc.line) + ")");
-          ok = false;
-          continue;
-        }
-        DocNode::Entry entry;
-        entry.key = key;
-        entry.key_loc = key_loc;
-        ok = Convert(kv.second, file, entry.value, diag) && ok;
-        // A key with an empty value has no mark of its own: point at the key.
-        if (entry.value.IsNull()) entry.value.loc = key_loc;
-        out.entries.push_back(std::move(entry));
-      }
-      return ApplyMergeKey(out, diag) && ok;
+    if (more_bytes > kMaxDocumentTextBytes - bytes) {
+      return "more than " + Mib(kMaxDocumentTextBytes) + " of keys and scalars";
+    }
+    nodes += more_nodes;
+    bytes += more_bytes;
+    return "";
+  }
+};
+
+// Ends the parse of one text at a limit.
+struct Stop {
+  SourceLoc loc;
+  std::string message;
+};
+
+// Builds the DocNode tree from the parser's events, so that aliases, depth and size are in our
+// hands: an alias copies its anchored value (charged to the budget), an alias inside the value
+// it names is refused, nesting deeper than kMaxNestingDepth stops the parse before yaml-cpp or
+// any later pass recurses that deep. Keys are checked for duplicates as they come, and the YAML
+// merge key `<<` is applied where its mapping ends.
+class DocBuilder final : public YAML::EventHandler {
+ public:
+  DocBuilder(const std::string& file, Budget& budget, Diagnostics& diag)
+      : file_(file), budget_(budget), diag_(diag) {
+    stack_.reserve(kMaxNestingDepth);
+  }
+
+  bool ok() const { return ok_; }
+  // The document, or null (at 1:1) for an empty text.
+  DocNode TakeRoot() {
+    if (!have_root_) root_.loc = SourceLoc{file_, 1, 1};
+    return std::move(root_);
+  }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnAnchor(const YAML::Mark&, const std::string& name) override { anchor_name_ = name; }
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    DocNode n;
+    n.loc = LocOf(mark, file_);
+    Leaf(std::move(n), anchor);
+  }
+
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    DocNode n;
+    n.kind = DocNode::Kind::kScalar;
+    n.scalar = value;
+    n.loc = LocOf(mark, file_);
+    Leaf(std::move(n), anchor);
+  }
+
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const SourceLoc loc = LocOf(mark, file_);
+    const Anchor& a = anchors_.at(anchor);
+    if (a.open) {
+      diag_.Error(loc, "alias '*" + a.name +
+                           "' stands inside the value it names (anchored at line " +
+                           std::to_string(a.loc.line) + ", column " + std::to_string(a.loc.column) +
+                           "); expected an alias of a value that ends before the alias");
+      ok_ = false;
+      DocNode n;
+      n.loc = loc;
+      Charge(1, 0, loc);
+      Add(std::move(n), 1, 0, 0);
+      return;
+    }
+    if (stack_.size() + a.height > static_cast<std::size_t>(kMaxNestingDepth)) {
+      throw Stop{loc, "alias '*" + a.name + "' nests lists and mappings deeper than " +
+                          std::to_string(kMaxNestingDepth) + " levels; expected at most " +
+                          std::to_string(kMaxNestingDepth)};
+    }
+    const std::string over = budget_.Charge(a.nodes, a.bytes);
+    if (!over.empty()) {
+      throw Stop{loc, "alias '*" + a.name + "' copies " + std::to_string(a.nodes) +
+                          " values, which grows the document to " + over + "; expected at most " +
+                          std::to_string(kMaxDocumentNodes) + " values and " +
+                          Mib(kMaxDocumentTextBytes) +
+                          " of keys and scalars once aliases are expanded"};
+    }
+    Add(DocNode(a.node), a.nodes, a.bytes, a.height);
+  }
+
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(DocNode::Kind::kSequence, mark, anchor);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(DocNode::Kind::kMap, mark, anchor);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    DocNode node;
+    YAML::anchor_t anchor = 0;
+    std::size_t nodes = 1;   // in this value, itself and keys included
+    std::size_t bytes = 0;   // of its keys and scalars
+    std::size_t height = 1;  // lists and mappings, this one included
+    // A mapping: whether the next value is a key's value, that key, and each key given so far
+    // with the line of its value.
+    bool have_key = false;
+    bool key_ok = false;
+    std::string key;
+    SourceLoc key_loc;
+    std::unordered_map<std::string, int> lines;
+  };
+  struct Anchor {
+    std::string name;
+    SourceLoc loc;
+    bool open = true;  // a list or mapping still being read
+    DocNode node;
+    std::size_t nodes = 0, bytes = 0, height = 0;
+  };
+
+  void Charge(std::size_t nodes, std::size_t bytes, const SourceLoc& loc) {
+    const std::string over = budget_.Charge(nodes, bytes);
+    if (!over.empty()) {
+      throw Stop{loc, "the document holds " + over + "; expected at most " +
+                          std::to_string(kMaxDocumentNodes) + " values (keys, scalars, lists " +
+                          "and mappings, counting what aliases and includes copy) and " +
+                          Mib(kMaxDocumentTextBytes) + " of keys and scalars"};
     }
   }
-  return false;
-}
 
+  Anchor& NewAnchor(YAML::anchor_t anchor, const SourceLoc& loc) {
+    Anchor& a = anchors_[anchor];
+    a = Anchor{};
+    a.name = anchor_name_;
+    a.loc = loc;
+    return a;
+  }
+
+  // An anchored value is kept as a copy for its aliases; the copy is charged too.
+  void Keep(Anchor& a, const DocNode& node, std::size_t nodes, std::size_t bytes,
+            std::size_t height) {
+    Charge(nodes, bytes, node.loc);
+    a.open = false;
+    a.node = node;
+    a.nodes = nodes;
+    a.bytes = bytes;
+    a.height = height;
+  }
+
+  void Leaf(DocNode&& n, YAML::anchor_t anchor) {
+    const std::size_t bytes = n.scalar.size();
+    Charge(1, bytes, n.loc);
+    if (anchor != 0) Keep(NewAnchor(anchor, n.loc), n, 1, bytes, 0);
+    Add(std::move(n), 1, bytes, 0);
+  }
+
+  void Open(DocNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
+    const SourceLoc loc = LocOf(mark, file_);
+    if (stack_.size() >= static_cast<std::size_t>(kMaxNestingDepth)) {
+      throw Stop{loc, "lists and mappings nested deeper than " + std::to_string(kMaxNestingDepth) +
+                          " levels; expected at most " + std::to_string(kMaxNestingDepth)};
+    }
+    Charge(1, 0, loc);
+    if (anchor != 0) NewAnchor(anchor, loc);
+    stack_.emplace_back();
+    Frame& f = stack_.back();
+    f.node.kind = kind;
+    f.node.loc = loc;
+    f.anchor = anchor;
+  }
+
+  void Close() {
+    Frame f = std::move(stack_.back());
+    stack_.pop_back();
+    if (f.node.IsMap()) {
+      if (f.lines.count("<<") != 0) ApplyMergeKey(f);
+      f.node.IndexKeys();
+    }
+    if (f.anchor != 0) Keep(anchors_.at(f.anchor), f.node, f.nodes, f.bytes, f.height);
+    Add(std::move(f.node), f.nodes, f.bytes, f.height);
+  }
+
+  // A finished value goes to the list or mapping being read, or is the document.
+  void Add(DocNode&& n, std::size_t nodes, std::size_t bytes, std::size_t height) {
+    if (stack_.empty()) {
+      root_ = std::move(n);
+      have_root_ = true;
+      return;
+    }
+    Frame& f = stack_.back();
+    f.nodes += nodes;
+    f.bytes += bytes;
+    f.height = std::max(f.height, height + 1);
+    if (f.node.IsSequence()) {
+      f.node.items.push_back(std::move(n));
+      return;
+    }
+    if (!f.have_key) {
+      f.have_key = true;
+      f.key_ok = false;
+      f.key_loc = n.loc;
+      if (!n.IsScalar()) {
+        diag_.Error(n.loc, "expected a plain name as a mapping key, found a complex key");
+        ok_ = false;
+        return;
+      }
+      const auto first = f.lines.find(n.scalar);
+      if (first != f.lines.end()) {
+        diag_.Error(n.loc, "duplicate key '" + n.scalar + "' (first given at line " +
+                               std::to_string(first->second) + ")");
+        ok_ = false;
+        return;
+      }
+      f.key = std::move(n.scalar);
+      f.key_ok = true;
+      return;
+    }
+    f.have_key = false;
+    if (!f.key_ok) return;
+    // A key with an empty value has no mark of its own: point at the key.
+    if (n.IsNull()) n.loc = f.key_loc;
+    f.lines.emplace(f.key, n.loc.line);
+    f.node.entries.push_back(DocNode::Entry{std::move(f.key), f.key_loc, std::move(n)});
+  }
+
+  // The YAML merge key, which yaml-cpp leaves as a plain key: `<<: *anchor` (or a list of
+  // anchors) supplies keys that the mapping itself does not give. Earlier anchors in a list win.
+  void ApplyMergeKey(Frame& f) {
+    std::vector<DocNode::Entry> own;
+    own.reserve(f.node.entries.size());
+    DocNode merge;
+    for (DocNode::Entry& e : f.node.entries) {
+      if (e.key == "<<") {
+        merge = std::move(e.value);
+      } else {
+        own.push_back(std::move(e));
+      }
+    }
+    std::vector<DocNode*> sources;
+    if (merge.IsMap()) {
+      sources.push_back(&merge);
+    } else if (merge.IsSequence()) {
+      for (DocNode& item : merge.items) sources.push_back(&item);
+    }
+    const std::string expected =
+        "<<: expected an alias of a mapping such as '<<: *main_hook', found ";
+    for (const DocNode* source : sources) {
+      if (!source->IsMap()) {
+        diag_.Error(source->loc, expected + source->Describe());
+        ok_ = false;
+        return;
+      }
+    }
+    if (sources.empty()) {
+      diag_.Error(merge.loc, expected + merge.Describe());
+      ok_ = false;
+      return;
+    }
+    f.lines.erase("<<");
+    for (DocNode* source : sources) {
+      for (DocNode::Entry& e : source->entries) {
+        if (f.lines.emplace(e.key, e.value.loc.line).second) own.push_back(std::move(e));
+      }
+    }
+    f.node.entries = std::move(own);
+  }
+
+  const std::string& file_;
+  Budget& budget_;
+  Diagnostics& diag_;
+  std::vector<Frame> stack_;
+  std::unordered_map<YAML::anchor_t, Anchor> anchors_;
+  std::string anchor_name_;
+  DocNode root_;
+  bool have_root_ = false;
+  bool ok_ = true;
+};
+
+// Stops at the start of a second document in the same text.
+class SecondDocument final : public YAML::EventHandler {
+ public:
+  explicit SecondDocument(const std::string& file) : file_(file) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    throw Stop{LocOf(mark, file_),
+               "expected one YAML document, found a second one here (after '---' or '...'); a "
+               "scene is a single document: remove the marker or what follows it"};
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  const std::string& file_;
+};
 // A tab in the indentation of a line up to `last_line` (1-based), where YAML takes only spaces.
 bool FindIndentTab(const std::string& text, int last_line, int& line, int& column) {
   std::istringstream in(text);
@@ -177,12 +414,20 @@ bool FindUnclosedFlow(const std::string& text, int stop_line, int stop_column, c
   return false;
 }
 
-std::optional<DocNode> ParseText(const std::string& text, const std::string& file,
+std::optional<DocNode> ParseText(const std::string& text, const std::string& file, Budget& budget,
                                  Diagnostics& diag) {
-  YAML::Node root;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocBuilder builder(file, budget, diag);
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+    if (parser.HandleNextDocument(builder)) {
+      SecondDocument second(file);
+      parser.HandleNextDocument(second);
+    }
+  } catch (const Stop& stop) {
+    diag.Error(stop.loc, stop.message);
+    return std::nullopt;
+  } catch (const YAML::Exception& e) {
     const SourceLoc at = LocOf(e.mark, file);
     int line = 0, column = 0;
     if (FindIndentTab(text, at.line > 0 ? at.line : 1 << 30, line, column)) {
@@ -211,10 +456,8 @@ std::optional<DocNode> ParseText(const std::string& text, const std::string& fil
     diag.Error(at, "invalid YAML: " + e.msg + hint);
     return std::nullopt;
   }
-  DocNode out;
-  if (!Convert(root, file, out, diag)) return std::nullopt;
-  if (out.IsNull()) out.loc = SourceLoc{file, 1, 1};
-  return out;
+  if (!builder.ok()) return std::nullopt;
+  return builder.TakeRoot();
 }
 
 // `overlay` wins over `base`; mappings merge key by key, anything else is replaced whole.
@@ -227,24 +470,87 @@ void MergeInto(DocNode& base, DocNode&& overlay) {
     if (DocNode* existing = base.Find(entry.key)) {
       MergeInto(*existing, std::move(entry.value));
     } else {
-      base.entries.push_back(std::move(entry));
+      base.Append(std::move(entry));
     }
   }
   base.loc = overlay.loc;
 }
 
+// Reads a whole scene file into `text`: only a regular file (never a folder, device or pipe,
+// which is opened without blocking and refused) of at most kMaxSceneFileBytes.
+bool ReadSceneFile(const std::string& path, const SourceLoc& from, std::string& text,
+                   Diagnostics& diag) {
+  const std::string what =
+      std::string(from.line > 0 ? "include: " : "") + "cannot read scene file '" + path + "'";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int error = errno;
+    diag.Error(from, what + (error == ENOENT ? ": no such file"
+                                             : ": " + std::string(std::strerror(error))));
+    return false;
+  }
+  struct stat st {};
+  std::string refusal;
+  if (::fstat(fd, &st) != 0) {
+    refusal = ": " + std::string(std::strerror(errno));
+  } else if (S_ISDIR(st.st_mode)) {
+    refusal = ": it is a folder; expected a YAML file";
+  } else if (!S_ISREG(st.st_mode)) {
+    refusal = ": it is a device, pipe or socket; expected a regular YAML file";
+  } else if (static_cast<std::uintmax_t>(st.st_size) > kMaxSceneFileBytes) {
+    refusal = ": it holds " + std::to_string(st.st_size) + " bytes; expected at most " +
+              Mib(kMaxSceneFileBytes);
+  }
+  if (refusal.empty()) {
+    // Read to the end, which may differ from the size stat gave, but never past the limit.
+    text.clear();
+    char buffer[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        refusal = ": " + std::string(std::strerror(errno));
+        break;
+      }
+      if (n == 0) break;
+      if (text.size() + static_cast<std::size_t>(n) > kMaxSceneFileBytes) {
+        refusal = ": it holds more than " + Mib(kMaxSceneFileBytes) + "; expected at most " +
+                  Mib(kMaxSceneFileBytes);
+        break;
+      }
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+  }
+  ::close(fd);
+  if (refusal.empty()) return true;
+  diag.Error(from, what + refusal);
+  return false;
+}
+
+// Counts the values in a tree and the bytes of its keys and scalars, as a Budget charges them.
+void Measure(const DocNode& node, std::size_t& nodes, std::size_t& bytes) {
+  ++nodes;
+  bytes += node.scalar.size();
+  for (const DocNode& item : node.items) Measure(item, nodes, bytes);
+  for (const DocNode::Entry& e : node.entries) {
+    ++nodes;
+    bytes += e.key.size();
+    Measure(e.value, nodes, bytes);
+  }
+}
+
 class IncludeResolver {
  public:
-  explicit IncludeResolver(Diagnostics& diag) : diag_(diag) {}
+  IncludeResolver(Budget& budget, Diagnostics& diag) : budget_(budget), diag_(diag) {}
 
   bool ResolveFile(const std::string& path, const SourceLoc& from, DocNode& out) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
     const std::string key = ec ? path : canonical.string();
-    for (size_t i = 0; i < stack_.size(); ++i) {
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
       if (stack_[i] == key) {
         std::string chain;
-        for (size_t k = i; k < stack_.size(); ++k) {
+        for (std::size_t k = i; k < stack_.size(); ++k) {
           chain += fs::path(stack_[k]).filename().string() + " -> ";
         }
         chain += fs::path(key).filename().string();
@@ -253,21 +559,43 @@ class IncludeResolver {
         return false;
       }
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      const bool include = from.line > 0;
-      diag_.Error(from, std::string(include ? "include: " : "") + "cannot read scene file '" +
-                            path + "'" + (fs::exists(path, ec) ? "" : ": no such file"));
+    if (stack_.size() > static_cast<std::size_t>(kMaxIncludeDepth)) {
+      diag_.Error(from, "include: '" + path + "' would be included " +
+                            std::to_string(stack_.size()) +
+                            " files deep; expected includes nested at most " +
+                            std::to_string(kMaxIncludeDepth) + " deep");
       return false;
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return ResolveText(buffer.str(), path, key, out);
+    // A file included again is taken from the cache: read and parsed once.
+    const auto cached = cache_.find(key);
+    if (cached != cache_.end()) {
+      if (!cached->second.ok) return false;  // its errors were reported where first included
+      const std::string over = budget_.Charge(cached->second.nodes, cached->second.bytes);
+      if (!over.empty()) {
+        diag_.Error(from, "include: '" + path + "' grows the document to " + over +
+                              "; expected at most " + std::to_string(kMaxDocumentNodes) +
+                              " values and " + Mib(kMaxDocumentTextBytes) +
+                              " of keys and scalars with every include expanded");
+        return false;
+      }
+      out = cached->second.doc;
+      return true;
+    }
+    std::string text;
+    if (!ReadSceneFile(path, from, text, diag_)) return false;
+    const bool ok = ResolveText(text, path, key, out);
+    Cached& entry = cache_[key];
+    entry.ok = ok;
+    if (ok) {
+      entry.doc = out;
+      Measure(out, entry.nodes, entry.bytes);
+    }
+    return ok;
   }
 
   bool ResolveText(const std::string& text, const std::string& path, const std::string& key,
                    DocNode& out) {
-    std::optional<DocNode> doc = ParseText(text, path, diag_);
+    std::optional<DocNode> doc = ParseText(text, path, budget_, diag_);
     if (!doc) return false;
     stack_.push_back(key);
     const bool ok = Resolve(*doc, fs::path(path).parent_path());
@@ -277,6 +605,12 @@ class IncludeResolver {
   }
 
  private:
+  struct Cached {
+    bool ok = false;
+    DocNode doc;
+    std::size_t nodes = 0, bytes = 0;
+  };
+
   // Replaces every `include:` in `node` (depth first) by the included mappings.
   bool Resolve(DocNode& node, const fs::path& dir) {
     bool ok = true;
@@ -310,6 +644,13 @@ class IncludeResolver {
         ok = false;
         continue;
       }
+      if (++includes_ > kMaxIncludes) {
+        diag_.Error(file->loc, "include: more than " + std::to_string(kMaxIncludes) +
+                                   " included files in this scene; expected at most " +
+                                   std::to_string(kMaxIncludes) +
+                                   " (every file name under an include: counts)");
+        return false;
+      }
       DocNode included;
       const fs::path target = dir / file->scalar;
       if (!ResolveFile(target.lexically_normal().string(), file->loc, included)) {
@@ -330,13 +671,17 @@ class IncludeResolver {
     for (DocNode::Entry& entry : node.entries) {
       if (entry.key != "include") own.entries.push_back(std::move(entry));
     }
+    own.IndexKeys();
     MergeInto(merged, std::move(own));
     node = std::move(merged);
     return ok;
   }
 
+  Budget& budget_;
   Diagnostics& diag_;
   std::vector<std::string> stack_;
+  std::map<std::string, Cached> cache_;  // by canonical path
+  int includes_ = 0;
 };
 
 std::vector<std::string> SplitPath(const std::string& path) {
@@ -354,20 +699,56 @@ std::vector<std::string> SplitPath(const std::string& path) {
   return parts;
 }
 
-bool ParseIndex(const std::string& s, size_t& index) {
+bool ParseIndex(const std::string& s, std::size_t& index) {
   if (s.empty() || s.size() > 9) return false;
   for (char c : s) {
     if (c < '0' || c > '9') return false;
   }
-  index = static_cast<size_t>(std::stoul(s));
+  index = static_cast<std::size_t>(std::stoul(s));
   return true;
 }
 
+// The end of the longest run parts[i, end) that, joined by dots, is a key of `map` (its key in
+// `key`), or 0. `rest` is the path from parts[i] on. A small mapping is scanned key by key; a
+// large one is searched by a run that grows only while some key starts with it. Either way the
+// cost follows the keys and the path once, not the path once per part.
+std::size_t KeyRunEnd(const DocNode& map, const std::vector<std::string>& parts, std::size_t i,
+                      std::string_view rest, std::string& key) {
+  std::size_t end = 0;
+  if (map.entries.size() < kIndexFrom) {
+    for (const DocNode::Entry& e : map.entries) {
+      const std::string& k = e.key;
+      if (k.size() < key.size() || (end != 0 && k.size() == key.size())) continue;
+      if (rest.compare(0, k.size(), k) != 0) continue;
+      if (k.size() != rest.size() && (k.size() > rest.size() || rest[k.size()] != '.')) continue;
+      key = k;
+      end = i + 1 + static_cast<std::size_t>(std::count(k.begin(), k.end(), '.'));
+    }
+    return end;
+  }
+  std::string run = parts[i];
+  std::size_t end_size = 0;
+  for (std::size_t j = i + 1;; ++j) {
+    if (map.Find(run) != nullptr) {
+      end = j;
+      end_size = run.size();
+    }
+    if (j == parts.size()) break;
+    run += '.';
+    if (!map.HasKeyWithPrefix(run)) break;
+    run += parts[j];
+  }
+  run.resize(end_size);
+  key = std::move(run);
+  return end;
+}
+
 // Applies one --set. Names may contain dots ("crane.slew" under a plan step's `set:`), so at a
-// mapping the longest run of path parts that names a key is taken first.
-bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& diag) {
+// mapping the longest run of path parts that names a key is taken first (KeyRunEnd).
+bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Budget& budget,
+                   Diagnostics& diag) {
   const SourceLoc loc{"--set", ordinal, 1};
-  const size_t eq = o.text.find('=');
+  const std::size_t eq = o.text.find('=');
   if (eq == std::string::npos || eq == 0) {
     diag.Error(loc, "expected PATH=VALUE such as 'vessel.heel=3deg', got '" + o.text + "'");
     return false;
@@ -377,9 +758,12 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
   const SourceLoc value_loc{"--set", ordinal, static_cast<int>(eq) + 2};
 
   Diagnostics parse_diag;
-  std::optional<DocNode> value = ParseText(value_text, "--set", parse_diag);
+  std::optional<DocNode> value = ParseText(value_text, "--set", budget, parse_diag);
   if (!value) {
-    diag.Error(value_loc, "expected a YAML value after '" + path + "=', got '" + value_text + "'");
+    std::string why;
+    if (!parse_diag.errors().empty()) why = ": " + parse_diag.errors()[0].message;
+    diag.Error(value_loc,
+               "expected a YAML value after '" + path + "=', got '" + value_text + "'" + why);
     return false;
   }
   // Every node of the value points at the value on the command line.
@@ -396,12 +780,15 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
   }
 
   const std::vector<std::string> parts = SplitPath(path);
+  std::vector<std::size_t> offset(parts.size(), 0);  // where each part starts in `path`
+  for (std::size_t k = 1; k < parts.size(); ++k)
+    offset[k] = offset[k - 1] + parts[k - 1].size() + 1;
   DocNode* node = &root;
   std::string walked;
-  size_t i = 0;
+  std::size_t i = 0;
   while (i < parts.size()) {
     if (node->IsSequence()) {
-      size_t index = 0;
+      std::size_t index = 0;
       if (!ParseIndex(parts[i], index) || index >= node->items.size()) {
         diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "<root>" : walked) +
                             "' is a list of " + std::to_string(node->items.size()) +
@@ -420,29 +807,30 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
                           ", which has no key '" + parts[i] + "'");
       return false;
     }
-    bool found = false;
-    for (size_t j = parts.size(); j > i; --j) {
-      std::string key = parts[i];
-      for (size_t k = i + 1; k < j; ++k) key += "." + parts[k];
-      if (DocNode* child = node->Find(key)) {
-        node = child;
-        walked += (walked.empty() ? "" : ".") + key;
-        i = j;
-        found = true;
-        break;
-      }
+    std::string key;
+    const std::size_t end =
+        KeyRunEnd(*node, parts, i, std::string_view(path).substr(offset[i]), key);
+    if (end != 0) {
+      node = node->Find(key);
+      walked += (walked.empty() ? "" : ".") + key;
+      i = end;
+      continue;
     }
-    if (found) continue;
     // A missing last key of an existing mapping is added: the compiler then checks it is a
     // known key. A missing key higher up names nothing.
     if (i + 1 == parts.size()) {
       // The new key is reported, if unknown, where it stands in the path.
       const SourceLoc key_loc{"--set", ordinal, static_cast<int>(eq - parts[i].size()) + 1};
-      node->entries.push_back(DocNode::Entry{parts[i], key_loc, std::move(*value)});
+      node->Append(DocNode::Entry{parts[i], key_loc, std::move(*value)});
       return true;
     }
     std::string keys;
-    for (const DocNode::Entry& e : node->entries) keys += (keys.empty() ? "" : ", ") + e.key;
+    for (std::size_t k = 0; k < node->entries.size() && k < kKeysListed; ++k) {
+      keys += (keys.empty() ? "" : ", ") + node->entries[k].key;
+    }
+    if (node->entries.size() > kKeysListed) {
+      keys += " and " + std::to_string(node->entries.size() - kKeysListed) + " more";
+    }
     diag.Error(loc, "--set " + path + ": '" + (walked.empty() ? "" : walked + ".") + parts[i] +
                         "' names nothing in the scene; expected one of the keys of '" +
                         (walked.empty() ? "<root>" : walked) +
@@ -453,12 +841,20 @@ bool ApplyOverride(DocNode& root, const Override& o, int ordinal, Diagnostics& d
   return true;
 }
 
-std::optional<DocNode> Finish(std::optional<DocNode> doc, bool ok,
-                              const std::vector<Override>& overrides, Diagnostics& diag) {
-  if (!ok || !doc) return std::nullopt;
+std::optional<DocNode> Finish(DocNode doc, bool ok, const std::vector<Override>& overrides,
+                              Budget& budget, Diagnostics& diag) {
+  if (!ok) return std::nullopt;
+  if (overrides.size() > static_cast<std::size_t>(kMaxOverrides)) {
+    diag.Error(SourceLoc{"--set", kMaxOverrides + 1, 1},
+               "more than " + std::to_string(kMaxOverrides) + " --set options (" +
+                   std::to_string(overrides.size()) + "); expected at most " +
+                   std::to_string(kMaxOverrides));
+    return std::nullopt;
+  }
   bool overrides_ok = true;
-  for (size_t i = 0; i < overrides.size(); ++i) {
-    overrides_ok = ApplyOverride(*doc, overrides[i], static_cast<int>(i) + 1, diag) && overrides_ok;
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    overrides_ok =
+        ApplyOverride(doc, overrides[i], static_cast<int>(i) + 1, budget, diag) && overrides_ok;
   }
   if (!overrides_ok) return std::nullopt;
   return doc;
@@ -467,6 +863,13 @@ std::optional<DocNode> Finish(std::optional<DocNode> doc, bool ok,
 }  // namespace
 
 const DocNode* DocNode::Find(const std::string& key) const {
+  if (!by_key_.empty() && by_key_.size() == entries.size()) {
+    const auto it = std::lower_bound(
+        by_key_.begin(), by_key_.end(), key,
+        [this](std::uint32_t i, const std::string& k) { return entries[i].key < k; });
+    if (it != by_key_.end() && entries[*it].key == key) return &entries[*it].value;
+    return nullptr;
+  }
   for (const Entry& e : entries) {
     if (e.key == key) return &e.value;
   }
@@ -474,18 +877,60 @@ const DocNode* DocNode::Find(const std::string& key) const {
 }
 
 DocNode* DocNode::Find(const std::string& key) {
-  for (Entry& e : entries) {
-    if (e.key == key) return &e.value;
+  return const_cast<DocNode*>(static_cast<const DocNode*>(this)->Find(key));
+}
+
+bool DocNode::HasKeyWithPrefix(const std::string& prefix) const {
+  const auto starts = [&prefix](const std::string& k) {
+    return k.compare(0, prefix.size(), prefix) == 0;
+  };
+  if (!by_key_.empty() && by_key_.size() == entries.size()) {
+    const auto it = std::lower_bound(
+        by_key_.begin(), by_key_.end(), prefix,
+        [this](std::uint32_t i, const std::string& k) { return entries[i].key < k; });
+    return it != by_key_.end() && starts(entries[*it].key);
   }
-  return nullptr;
+  for (const Entry& e : entries) {
+    if (starts(e.key)) return true;
+  }
+  return false;
+}
+
+void DocNode::Append(Entry entry) {
+  const bool indexed = !by_key_.empty() && by_key_.size() == entries.size();
+  entries.push_back(std::move(entry));
+  if (indexed) {
+    const std::uint32_t added = static_cast<std::uint32_t>(entries.size() - 1);
+    const auto it = std::lower_bound(
+        by_key_.begin(), by_key_.end(), entries.back().key,
+        [this](std::uint32_t i, const std::string& k) { return entries[i].key < k; });
+    by_key_.insert(it, added);
+  } else if (entries.size() >= kIndexFrom) {
+    IndexKeys();
+  }
+}
+
+void DocNode::IndexKeys() {
+  by_key_.clear();
+  if (entries.size() < kIndexFrom) return;
+  by_key_.resize(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) by_key_[i] = static_cast<std::uint32_t>(i);
+  std::sort(by_key_.begin(), by_key_.end(),
+            [this](std::uint32_t a, std::uint32_t b) { return entries[a].key < entries[b].key; });
 }
 
 std::string DocNode::Describe() const {
+  constexpr std::size_t kShown = 60;
   switch (kind) {
     case Kind::kNull:
       return "nothing";
-    case Kind::kScalar:
-      return "'" + scalar + "'";
+    case Kind::kScalar: {
+      if (scalar.size() <= kShown + 20) return "'" + scalar + "'";
+      std::size_t cut = kShown;
+      while (cut > 0 && (static_cast<unsigned char>(scalar[cut]) & 0xC0) == 0x80) --cut;
+      return "'" + scalar.substr(0, cut) + "...' (" + std::to_string(scalar.size()) +
+             " characters)";
+    }
     case Kind::kSequence:
       return "a list";
     case Kind::kMap:
@@ -496,19 +941,21 @@ std::string DocNode::Describe() const {
 
 std::optional<DocNode> LoadDocument(const std::string& path, const std::vector<Override>& overrides,
                                     Diagnostics& diagnostics) {
-  IncludeResolver resolver(diagnostics);
+  Budget budget;
+  IncludeResolver resolver(budget, diagnostics);
   DocNode doc;
   const bool ok = resolver.ResolveFile(path, SourceLoc{path, 0, 0}, doc);
-  return Finish(std::move(doc), ok, overrides, diagnostics);
+  return Finish(std::move(doc), ok, overrides, budget, diagnostics);
 }
 
 std::optional<DocNode> LoadDocumentFromString(const std::string& text, const std::string& path,
                                               const std::vector<Override>& overrides,
                                               Diagnostics& diagnostics) {
-  IncludeResolver resolver(diagnostics);
+  Budget budget;
+  IncludeResolver resolver(budget, diagnostics);
   DocNode doc;
   const bool ok = resolver.ResolveText(text, path, path, doc);
-  return Finish(std::move(doc), ok, overrides, diagnostics);
+  return Finish(std::move(doc), ok, overrides, budget, diagnostics);
 }
 
 }  // namespace liftplan
