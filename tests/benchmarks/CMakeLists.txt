@@ -20,3 +20,8 @@ add_executable(render_benchmark render_benchmark.cpp)
 target_link_libraries(render_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
 target_compile_definitions(render_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The scene reader against input size (engine/compile/document.cpp).
+add_executable(document_benchmark document_benchmark.cpp)
+target_link_libraries(document_benchmark PRIVATE liftplan_engine benchmark::benchmark
+                      liftplan_options)
