@@ -86,7 +86,8 @@ void BM_SetDottedKey(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string key = "p";
   for (int k = 1; k < n; ++k) key += ".p";
-  const std::string text = "m:\n  '" + key + "': 0\n";
+  // An explicit key ('? '): YAML allows an implicit key of at most 1024 characters.
+  const std::string text = "m:\n  ? '" + key + "'\n  : 0\n";
   const std::vector<Override> overrides{Override{"m." + key + "=1"}};
   for (auto _ : state) {
     Diagnostics diag;
@@ -98,7 +99,8 @@ void BM_SetDottedKey(benchmark::State& state) {
 }
 BENCHMARK(BM_SetDottedKey)->RangeMultiplier(10)->Range(500, 50000)->Complexity();
 
-// n --set options, each adding a key to a mapping of 10,000 keys.
+// n --set options, each adding a key to a mapping of 10,000 keys: reading the mapping costs
+// the same for every n, each --set next to nothing.
 void BM_SetManyKeys(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const std::string text = "m:\n" + ManyKeys(10000, "  ");
@@ -114,7 +116,7 @@ void BM_SetManyKeys(benchmark::State& state) {
 }
 BENCHMARK(BM_SetManyKeys)->RangeMultiplier(10)->Range(10, 1000)->Complexity();
 
-// Nested lists n deep (at most kMaxNestingDepth) and n aliases of a 100-value anchor.
+// n aliases of a list of 100 values: each alias is a copy.
 void BM_AliasCopies(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string text = "a: &a [";
