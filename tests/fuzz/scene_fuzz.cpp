@@ -616,10 +616,12 @@ int Main(int argc, char** argv) {
   const std::vector<Seed> seeds = LoadSeeds(o.source);
   std::vector<std::string> paths;
   for (const Seed& s : seeds) {
+    // Every seed compiles as it is, so that the mutations start from a valid scene.
+    const std::string path = (s.dir / s.files[0].name).string();
     Diagnostics diag;
-    std::optional<DocNode> doc = LoadDocument((s.dir / s.files[0].name).string(), {}, diag);
-    if (!doc) {
-      std::cerr << "liftplan_fuzz: a seed does not load:\n" << diag.Format();
+    std::optional<DocNode> doc = LoadDocument(path, {}, diag);
+    if (!doc || !CompileDocument(*doc, diag)) {
+      std::cerr << "liftplan_fuzz: seed " << path << " does not compile:\n" << diag.Format();
       return 2;
     }
     CollectPaths(*doc, "", paths);
