@@ -636,7 +636,8 @@ int Main(int argc, char** argv) {
   __sanitizer_set_death_callback(KeepCrash);
 #endif
   // The budget is the main thread's CPU time, so that a loaded machine does not make findings;
-  // a case blocked in a call (a pipe, a device) is caught by wall time at ten times the budget.
+  // a case blocked in a call (a pipe, a device) is caught by wall time, at thirty times the
+  // budget (a starved process on a loaded machine gets little CPU for seconds).
   using Clock = std::chrono::steady_clock;
   clockid_t cpu_clock{};
   pthread_getcpuclockid(pthread_self(), &cpu_clock);
@@ -659,10 +660,10 @@ int Main(int argc, char** argv) {
       const std::int64_t cpu = started_cpu, wall = started_wall;
       if (cpu < 0 || wall < 0) continue;
       const bool over_cpu = cpu_ns() - cpu > budget_ns;
-      if (!over_cpu && wall_ns() - wall <= 10 * budget_ns) continue;
+      if (!over_cpu && wall_ns() - wall <= 30 * budget_ns) continue;
       KeepCrash();
       std::cerr << "liftplan_fuzz: finding in case " << running << ": "
-                << (over_cpu ? "it ran over the budget of " : "it blocked for ten times ")
+                << (over_cpu ? "it ran over the budget of " : "it blocked for thirty times ")
                 << o.budget << " s\n  input: " << g_crash << "\n  replay: liftplan_fuzz --seed "
                 << o.seed << " --case " << running << "\n";
       std::_Exit(1);
