@@ -56,15 +56,17 @@ int EditDistance(const std::string& a, const std::string& b) {
 std::string Suggest(const std::string& name, const std::vector<std::string>& candidates) {
   std::string best;
   int best_distance = 1 << 30;
+  const std::size_t allowed = std::max<std::size_t>(1, name.size() / 3);
   for (const std::string& c : candidates) {
+    // The distance is at least the difference in length: a long name costs nothing.
+    if (c.size() > name.size() + allowed || name.size() > c.size() + allowed) continue;
     const int d = EditDistance(name, c);
     if (d < best_distance) {
       best_distance = d;
       best = c;
     }
   }
-  const int allowed = std::max(1, static_cast<int>(name.size()) / 3);
-  if (best.empty() || best_distance > allowed) return "";
+  if (best.empty() || static_cast<std::size_t>(best_distance) > allowed) return "";
   return "; did you mean '" + best + "'?";
 }
 
