@@ -158,15 +158,19 @@ TEST(AliasLimits, ExpansionBeyondTheTextLimitIsRefusedAtTheAlias) {
 }
 
 TEST(AliasLimits, ADocumentOfTooManyPlainValuesIsRefused) {
-  std::string text = "a: [";
-  for (std::size_t k = 0; k < kMaxDocumentNodes; ++k) text += "1,";
-  text += "1]\n";
-  const std::string error = LoadError(text);
-  // The root, key 'a', the list and 999,997 items fit; the next item is at column 4 + 2 * 999998.
-  EXPECT_EQ(error, "t.yaml:1:" + std::to_string(5 + 2 * 999997) +
-                       ": error: the document holds more than 1000000 values; expected at most "
-                       "1000000 values (keys, scalars, lists and mappings, counting what aliases "
-                       "and includes copy) and 64 MiB of keys and scalars\n");
+  const std::string message =
+      ": error: the document holds more than 1000000 values; expected at most 1000000 values "
+      "(keys, scalars, lists and mappings, counting what aliases and includes copy) and 64 MiB of "
+      "keys and scalars\n";
+  // A flow list is counted before yaml-cpp reads it: its opener and 10^6 commas pass the limit
+  // at the last comma, column 4 + 2 * 10^6.
+  std::string flow = "a: [";
+  for (std::size_t k = 0; k < kMaxDocumentNodes; ++k) flow += "1,";
+  EXPECT_EQ(LoadError(flow + "1]\n"), "t.yaml:1:2000004" + message);
+  // A block list as it is read: the root, key 'a', the list and 999,997 items fit.
+  std::string block = "a:\n";
+  for (std::size_t k = 0; k < kMaxDocumentNodes; ++k) block += "- 1\n";
+  EXPECT_EQ(LoadError(block), "t.yaml:999999:3" + message);
 }
 
 // --- 3. files that are not regular files of bounded size ---
@@ -393,17 +397,25 @@ TEST(DocumentLimits, ADocumentEndWithOnlyCommentsAfterItIsRead) {
 
 // --- 7. nesting depth ---
 
+// The flow nesting is counted before yaml-cpp reads the text: the 101st bracket is refused.
 TEST(NestingLimits, AHundredThousandNestedListsAreRefusedAtTheFirstLevelTooDeep) {
   TempFolder tmp;
   const CheckRun c =
       CheckText(tmp, "liftplan: 1\na: " + std::string(100000, '[') + std::string(100000, ']'));
   EXPECT_EQ(c.run.code, 2);
   EXPECT_EQ(c.run.err, c.file +
-                           ":2:103: error: lists and mappings nested deeper than 100 levels; "
+                           ":2:104: error: lists and mappings nested deeper than 100 levels; "
                            "expected at most 100\n" +
                            kOneError);
 }
 
+TEST(NestingLimits, AHundredThousandNestedMappingsAreRefused) {
+  EXPECT_EQ(LoadError(std::string(100000, '{')),
+            "t.yaml:1:101: error: lists and mappings nested deeper than 100 levels; expected at "
+            "most 100\n");
+}
+
+// Block nesting is counted as the document is read: the 101st level is refused.
 TEST(NestingLimits, BlockMappingsNestedTooDeepAreRefused) {
   std::string text;
   for (int k = 0; k < 101; ++k) text += std::string(k, ' ') + "a:\n";

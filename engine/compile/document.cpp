@@ -38,6 +38,18 @@ SourceLoc LocOf(const YAML::Mark& mark, const std::string& file) {
 
 std::string Mib(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
+std::string NestingTooDeep() {
+  return "lists and mappings nested deeper than " + std::to_string(kMaxNestingDepth) +
+         " levels; expected at most " + std::to_string(kMaxNestingDepth);
+}
+
+std::string TooManyValues(const std::string& over) {
+  return "the document holds " + over + "; expected at most " + std::to_string(kMaxDocumentNodes) +
+         " values (keys, scalars, lists and mappings, counting what aliases and includes copy) "
+         "and " +
+         Mib(kMaxDocumentTextBytes) + " of keys and scalars";
+}
+
 // What the document may still grow by: every value made while reading, by the text, by an alias
 // that copies an anchored value or by an include, is charged here.
 struct Budget {
@@ -169,10 +181,7 @@ class DocBuilder final : public YAML::EventHandler {
   void Charge(std::size_t nodes, std::size_t bytes, const SourceLoc& loc) {
     const std::string over = budget_.Charge(nodes, bytes);
     if (!over.empty()) {
-      throw Stop{loc, "the document holds " + over + "; expected at most " +
-                          std::to_string(kMaxDocumentNodes) + " values (keys, scalars, lists " +
-                          "and mappings, counting what aliases and includes copy) and " +
-                          Mib(kMaxDocumentTextBytes) + " of keys and scalars"};
+      throw Stop{loc, TooManyValues(over)};
     }
   }
 
@@ -205,8 +214,7 @@ class DocBuilder final : public YAML::EventHandler {
   void Open(DocNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
     const SourceLoc loc = LocOf(mark, file_);
     if (stack_.size() >= static_cast<std::size_t>(kMaxNestingDepth)) {
-      throw Stop{loc, "lists and mappings nested deeper than " + std::to_string(kMaxNestingDepth) +
-                          " levels; expected at most " + std::to_string(kMaxNestingDepth)};
+      throw Stop{loc, NestingTooDeep()};
     }
     Charge(1, 0, loc);
     if (anchor != 0) NewAnchor(anchor, loc);
@@ -414,8 +422,66 @@ bool FindUnclosedFlow(const std::string& text, int stop_line, int stop_column, c
   return false;
 }
 
+// A scan of the text before yaml-cpp reads it. yaml-cpp holds the tokens of a flow collection
+// in memory until it can tell whether they start a key, which for `{{{{...` or a long one-line
+// `[1, 2, ...]` is gigabytes before the first event: so flow nesting deeper than
+// kMaxNestingDepth and more flow values than kMaxDocumentNodes are refused here, at the bracket
+// or comma that passes the limit. The scan skips quoted text and comments and takes a bracket
+// as an opener where a flow collection can start, as FindUnclosedFlow does.
+bool FlowWithinLimits(const std::string& text, const std::string& file, Diagnostics& diag) {
+  int depth = 0;
+  std::size_t values = 0;
+  int ln = 1, col = 0;
+  char quote = 0;
+  bool comment = false;
+  char previous = '\n';  // the last character that was not a space
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++col;
+    if (c == '\n') {
+      ++ln;
+      col = 0;
+      comment = false;
+      previous = '\n';
+      continue;
+    }
+    const bool node_start = depth > 0 || std::strchr("\n:,-[{?", previous) != nullptr;
+    if (comment) {
+    } else if (quote != 0) {
+      if (c == '\\' && quote == '"') {
+        ++i;
+        ++col;
+      } else if (c == quote) {
+        quote = 0;
+      }
+    } else if (c == '#' && (col == 1 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') && node_start) {
+      quote = c;
+    } else if ((c == '[' || c == '{') && node_start) {
+      if (++depth > kMaxNestingDepth) {
+        diag.Error(SourceLoc{file, ln, col}, NestingTooDeep());
+        return false;
+      }
+      ++values;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    } else if (c == ',' && depth > 0) {
+      ++values;
+    }
+    if (values > kMaxDocumentNodes) {
+      diag.Error(SourceLoc{file, ln, col},
+                 TooManyValues("more than " + std::to_string(kMaxDocumentNodes) + " values"));
+      return false;
+    }
+    if (c != ' ' && c != '\t') previous = c;
+  }
+  return true;
+}
+
 std::optional<DocNode> ParseText(const std::string& text, const std::string& file, Budget& budget,
                                  Diagnostics& diag) {
+  if (!FlowWithinLimits(text, file, diag)) return std::nullopt;
   std::istringstream in(text);
   YAML::Parser parser(in);
   DocBuilder builder(file, budget, diag);
