@@ -101,6 +101,8 @@ cranes:
         path: [{winch: winch}, {sheave: a, on: boom}, {sheave: b, on: boom},
                {thimble: top, on: hook}]
         ea: 1e8 N
+plan:
+  - name: hang
 )";
 
 struct Rig {

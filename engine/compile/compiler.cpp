@@ -188,6 +188,12 @@ class Compiler {
       ReadLoadCharts(static_cast<int>(i));
     }
     ReadPlan(plan);
+    if (!diag_.HasErrors()) CheckPlanInForce();
+    if (plan == nullptr && !diag_.HasErrors()) {
+      Error(root.loc,
+            "scene: missing key 'plan' (expected the list of lift steps that solve, sweep, "
+            "simulate and report run, such as '- {name: lift, set: {crane.hoist: 20 m}}')");
+    }
     if (diag_.HasErrors()) return std::nullopt;
 
     CheckActuatorUse();
@@ -496,7 +502,9 @@ class Compiler {
       }
       Vertex v;
       v.name = e.key;
-      if (ReadVector3(&e.value, Dimension::kLength, what + "." + e.key, v.p_B)) out.push_back(v);
+      // Kept when its position is bad (already reported), so that what names it finds it.
+      ReadVector3(&e.value, Dimension::kLength, what + "." + e.key, v.p_B);
+      out.push_back(v);
     }
   }
 
@@ -657,7 +665,15 @@ class Compiler {
               std::string(kColumns[i]) + ": expected a plain number, got " + Quote(cells[i].first));
           return;
         }
-        (i == 0 ? t : q[i - 1]) = v.value * scale[i];
+        const double si = v.value * scale[i];
+        if (!(std::abs(si) <= MagnitudeLimit(kDims[i]))) {
+          Error(SourceLoc{file, line_no, cells[i].second},
+                std::string(kColumns[i]) + ": expected " + std::string(DimensionNoun(kDims[i])) +
+                    " within +/-" + std::string(MagnitudeLimitText(kDims[i])) + ", got " +
+                    Quote(cells[i].first));
+          return;
+        }
+        (i == 0 ? t : q[i - 1]) = si;
       }
       if (!m.time.empty() && !(t > m.time.back())) {
         Error(SourceLoc{file, line_no, cells[0].second},
@@ -1289,6 +1305,13 @@ class Compiler {
     }
     for (const DocNode::Entry& e : n->entries) {
       const std::string context = what + "." + e.key;
+      if (!IsIdentifier(e.key)) {
+        Error(e.key_loc, what +
+                             ": expected a coupling name (letters, digits, '_' or '-', starting "
+                             "with a letter), got " +
+                             Quote(e.key));
+        continue;
+      }
       MapReader r(*this, &e.value, context);
       if (!r.valid()) continue;
       Coupling c;
@@ -2097,8 +2120,11 @@ class Compiler {
 
   void ReadPlan(const DocNode* n) {
     if (n == nullptr) return;
-    if (!n->IsSequence()) {
-      Error(n->loc, "scene: plan: expected a list of steps, found " + n->Describe());
+    if (!n->IsSequence() || n->items.empty()) {
+      Error(n->loc,
+            "scene: plan: expected a list of at least one step, such as '- {name: lift, "
+            "set: {crane.hoist: 20 m}}', found " +
+                (n->IsSequence() ? std::string("an empty list") : n->Describe()));
       return;
     }
     std::vector<int> state(model_.ropes.size(), 0);  // 0 unseen, 1 attached, 2 detached
@@ -2136,8 +2162,10 @@ class Compiler {
         if (state[rope] == 0) model_.ropes[rope].initially_active = false;
         state[rope] = 1;
       }
+      detach_locs_.emplace_back();
       for (size_t k = 0; k < step.detach.size(); ++k) {
         const int rope = step.detach[k];
+        detach_locs_.back().push_back(item.Find("detach")->items[k].loc);
         if (state[rope] == 2 || (state[rope] == 0 && !model_.ropes[rope].initially_active)) {
           Error(item.Find("detach")->items[k].loc,
                 r.What("detach") + ": " + Quote(model_.ropes[rope].name) + " is not attached");
@@ -2262,6 +2290,69 @@ class Compiler {
       t.rope = rope;
       if (ReadNonNegative(&e.value, Dimension::kForce, what + "." + e.key, t.tension)) {
         step.tuggers.push_back(t);
+      }
+    }
+  }
+
+  // What statics needs of the controllers in force, step by step. A reference stays in force
+  // once set, so two controllers that share an actuator can never both hold it; and a
+  // spreader_yaw controller turns its bar by its tuggers, which must then be attached.
+  void CheckPlanInForce() {
+    const auto step_name = [&](int i) {
+      return "step " + std::to_string(i + 1) + " " + Quote(model_.plan[i].name);
+    };
+    std::vector<int> since(model_.controllers.size(), -1);  // the step that first sets it
+    std::vector<bool> active, reported(model_.ropes.size(), false);
+    for (const Rope& r : model_.ropes) active.push_back(r.initially_active);
+    for (size_t i = 0; i < model_.plan.size(); ++i) {
+      const PlanStep& step = model_.plan[i];
+      const std::string context = "plan step " + std::to_string(i + 1);
+      std::vector<SourceLoc> set_here(model_.controllers.size());
+      for (const PlanStep::Setting& s : step.set) {
+        const Controller& c = model_.controllers[s.controller];
+        if (since[s.controller] >= 0) continue;
+        for (size_t k = 0; k < model_.controllers.size(); ++k) {
+          if (since[k] < 0) continue;
+          for (int a : c.actuators) {
+            const std::vector<int>& other = model_.controllers[k].actuators;
+            if (std::find(other.begin(), other.end(), a) == other.end()) continue;
+            Error(s.loc, context + ": set." + c.name + ": controller " + Quote(c.name) +
+                             " drives " + Quote(model_.actuators[a].name) + ", which controller " +
+                             Quote(model_.controllers[k].name) + " drives from " +
+                             step_name(since[k]) +
+                             " on; a reference stays in force once set, so drive each "
+                             "actuator by one controller");
+            break;
+          }
+        }
+        since[s.controller] = static_cast<int>(i);
+        set_here[s.controller] = s.loc;
+      }
+      for (int r : step.attach) active[r] = true;
+      for (int r : step.detach) active[r] = false;
+      for (size_t k = 0; k < model_.controllers.size(); ++k) {
+        if (since[k] < 0) continue;
+        const Controller& c = model_.controllers[k];
+        for (int a : c.actuators) {
+          const Actuator& act = model_.actuators[a];
+          if (act.kind != Actuator::Kind::kTuggerWinch || active[act.rope] || reported[act.rope]) {
+            continue;
+          }
+          reported[act.rope] = true;
+          if (since[k] == static_cast<int>(i)) {
+            Error(set_here[k], context + ": set." + c.name + ": controller " + Quote(c.name) +
+                                   " turns its bar by tugger " + Quote(act.name) +
+                                   ", which is not attached in this step; attach it first");
+          } else {
+            for (size_t d = 0; d < step.detach.size(); ++d) {
+              if (step.detach[d] != act.rope) continue;
+              Error(detach_locs_[i][d],
+                    context + ": detach[" + std::to_string(d) + "]: tugger " + Quote(act.name) +
+                        " turns the bar of controller " + Quote(c.name) + ", in force from " +
+                        step_name(since[k]) + " on; it cannot be let go while the yaw is held");
+            }
+          }
+        }
       }
     }
   }
@@ -2404,7 +2495,8 @@ class Compiler {
   std::vector<DofUse> dof_users_;
   // Declared, but with an error already reported: not "unknown" when named later.
   std::vector<std::string> rejected_controllers_;
-  std::vector<bool> controller_in_force_;  // per controller, while reading the plan
+  std::vector<bool> controller_in_force_;            // per controller, while reading the plan
+  std::vector<std::vector<SourceLoc>> detach_locs_;  // per plan step, per detached rope
   std::vector<std::string> rejected_bodies_;
 };
 

@@ -147,6 +147,74 @@ std::string_view DimensionExample(Dimension dimension) {
   return "1";
 }
 
+double MagnitudeLimit(Dimension dimension) {
+  switch (dimension) {
+    case Dimension::kDimensionless:
+      return 1e6;
+    case Dimension::kLength:
+      return 1e5;  // 100 km
+    case Dimension::kMass:
+      return 1e9;  // 1e6 t
+    case Dimension::kForce:
+      return 1e13;  // EA of the stiffest rope bundle is about 1e11 N
+    case Dimension::kMoment:
+      return 1e14;
+    case Dimension::kAngle:
+      return 20.0 * kPi;  // ten turns
+    case Dimension::kTime:
+      return 1e6;  // about 11.6 days
+    case Dimension::kSpeed:
+      return 100.0;
+    case Dimension::kAngularSpeed:
+      return 10.0;  // about 95 rpm
+    case Dimension::kAcceleration:
+      return 1e3;
+    case Dimension::kAngularAcceleration:
+      return 1e2;
+    case Dimension::kLinearDensity:
+      return 1e5;  // 100 t/m
+    case Dimension::kInertia:
+      return 1e16;
+    case Dimension::kStiffness:
+      return 1e13;
+  }
+  return 1e6;
+}
+
+std::string_view MagnitudeLimitText(Dimension dimension) {
+  switch (dimension) {
+    case Dimension::kDimensionless:
+      return "1e6";
+    case Dimension::kLength:
+      return "100 km";
+    case Dimension::kMass:
+      return "1e6 t";
+    case Dimension::kForce:
+      return "1e13 N";
+    case Dimension::kMoment:
+      return "1e14 N*m";
+    case Dimension::kAngle:
+      return "3600 deg";
+    case Dimension::kTime:
+      return "1e6 s";
+    case Dimension::kSpeed:
+      return "100 m/s";
+    case Dimension::kAngularSpeed:
+      return "10 rad/s";
+    case Dimension::kAcceleration:
+      return "1000 m/s^2";
+    case Dimension::kAngularAcceleration:
+      return "100 rad/s^2";
+    case Dimension::kLinearDensity:
+      return "100 t/m";
+    case Dimension::kInertia:
+      return "1e16 kg*m^2";
+    case Dimension::kStiffness:
+      return "1e13 N/m";
+  }
+  return "1e6";
+}
+
 std::vector<std::string_view> KnownUnits(Dimension dimension) {
   std::vector<std::string_view> out;
   for (const UnitDef& unit : kUnits) {
@@ -180,11 +248,17 @@ QuantityResult ParseQuantity(std::string_view text, Dimension dimension) {
   if (errno == ERANGE || !std::isfinite(number)) return expected(" (out of range)");
 
   const std::string_view unit = Trim(std::string_view(end));
-  if (unit.empty()) {
-    result.ok = true;
-    result.value = number;
+  const auto within_limit = [&](double si) {
+    if (std::abs(si) <= MagnitudeLimit(dimension)) {
+      result.ok = true;
+      result.value = si;
+      return result;
+    }
+    result.error = "expected " + std::string(DimensionNoun(dimension)) + " within +/-" +
+                   std::string(MagnitudeLimitText(dimension)) + ", got '" + shown + "'";
     return result;
-  }
+  };
+  if (unit.empty()) return within_limit(number);
   const UnitDef* def = FindUnit(unit);
   if (def == nullptr) {
     std::string known = JoinUnits(dimension);
@@ -199,10 +273,9 @@ QuantityResult ParseQuantity(std::string_view text, Dimension dimension) {
                     std::string(DimensionNoun(dimension)) + ": " +
                     (known.empty() ? std::string("none, give a plain number") : known));
   }
-  result.value = number * def->to_si;
-  if (!std::isfinite(result.value)) return expected(" (out of range)");
-  result.ok = true;
-  return result;
+  const double si = number * def->to_si;
+  if (!std::isfinite(si)) return expected(" (out of range)");
+  return within_limit(si);
 }
 
 }  // namespace liftplan

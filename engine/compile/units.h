@@ -39,8 +39,16 @@ struct QuantityResult {
   std::string error;   // "expected a mass such as '75 t', got '5 m' (a length)" when not ok
 };
 
-// Parses "150 t", "150t", "-3.5e2 kN*m" or "12" (SI). Rejects NaN, infinities, unknown units and
-// units of another dimension. The message does not include a location: the caller adds it.
+// The largest magnitude a value of a dimension may have, SI (MagnitudeLimit) and for people
+// (MagnitudeLimitText, "100 km"). Each is far beyond any lift (a coordinate within 100 km, a
+// mass up to 1e6 t, EA up to 1e13 N); they keep absurd values such as 1e308 m, whose squares
+// overflow, out of the solvers.
+double MagnitudeLimit(Dimension dimension);
+std::string_view MagnitudeLimitText(Dimension dimension);
+
+// Parses "150 t", "150t", "-3.5e2 kN*m" or "12" (SI). Rejects NaN, infinities, unknown units,
+// units of another dimension and values beyond MagnitudeLimit. The message does not include a
+// location: the caller adds it.
 QuantityResult ParseQuantity(std::string_view text, Dimension dimension);
 
 }  // namespace liftplan

@@ -33,3 +33,5 @@ tuggers:
     to: {body: box, vertex: bow}
     tension: 1 kN
     ea: 5e7 N
+plan:
+  - name: rest

@@ -39,3 +39,5 @@ loads:
       points: [aft_sb, fwd_sb, fwd_ps, aft_ps]
       height: 0 m
       stiffness: 1e9 N/m
+plan:
+  - name: rest
