@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@
 #include "compile/units.h"
 #include "expect.h"
 #include "json_writer.h"
+#include "mesh.h"
 #include "report.h"
 #include "results.h"
 #include "simulate.h"
@@ -257,9 +259,34 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   return 0;
 }
 
+// Drawing meshes are read by the renderer, which only `report` runs; a file that exists but
+// does not load is bad input all the same, refused by every command where it is named.
+void CheckMeshes(const SceneModel& model, Diagnostics& diagnostics) {
+  std::map<std::string, std::string> errors;  // by path: "" when it loads
+  const auto check = [&](const std::string& path, const SourceLoc& loc, const std::string& what) {
+    if (path.empty()) return;
+    auto it = errors.find(path);
+    if (it == errors.end()) {
+      TriangleMesh mesh;
+      std::string error;
+      LoadMeshFile(path, mesh, error);
+      it = errors.emplace(path, error).first;
+    }
+    if (!it->second.empty()) diagnostics.Error(loc, what + ": mesh: " + it->second);
+  };
+  check(model.vessel.mesh, model.vessel.mesh_loc, "vessel");
+  for (const Body& b : model.bodies) {
+    check(b.mesh, b.mesh_loc, std::string(BodyRoleName(b.role)) + " '" + b.name + "'");
+  }
+}
+
 std::optional<SceneModel> Compile(const Options& o, std::ostream& err) {
   Diagnostics diagnostics;
   std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
+  if (model) {
+    CheckMeshes(*model, diagnostics);
+    if (diagnostics.HasErrors()) model.reset();
+  }
   if (!model) {
     err << diagnostics.Format();
     const size_t n = diagnostics.errors().size();

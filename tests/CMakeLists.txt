@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test program; every test case is registered with CTest by gtest_discover_tests.
 add_executable(liftplan_tests
   cli_test.cpp
+  compile_refusals_test.cpp
   document_test.cpp
   malformed_test.cpp
   model_test.cpp
@@ -11,6 +12,7 @@ add_executable(liftplan_tests
   statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
+  scene_world_failure_test.cpp
   scene_world_motion_test.cpp
   scene_world_reactions_test.cpp
   scene_world_supports_test.cpp
@@ -20,7 +22,7 @@ add_executable(liftplan_tests
   render_test.cpp
   report_test.cpp
 )
-target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main
+target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock
                       liftplan_options)
 target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -521,7 +521,10 @@ class Compiler {
       ReadQuantity(x, Dimension::kLength, r.What("deck_height"), v.deck_height);
     }
     if (const DocNode* x = r.Get("hull")) ReadHull(x);
-    if (const DocNode* x = r.Get("mesh")) ReadMesh(x, r.What("mesh"), v.mesh);
+    if (const DocNode* x = r.Get("mesh")) {
+      ReadMesh(x, r.What("mesh"), v.mesh);
+      v.mesh_loc = x->loc;
+    }
     ReadVertices(r.Get("vertices"), r.What("vertices"), v.vertices);
     if (const DocNode* x = r.Get("motion")) ReadMotion(x);
     r.Finish();
@@ -902,7 +905,10 @@ class Compiler {
     ReadVertices(r.Get("vertices"), r.What("vertices"), b.vertices);
     ReadSheaves(r.Get("sheaves"), r.What("sheaves"), b);
     if (const DocNode* n = r.Get("shape")) ReadShape(n, r.What("shape"), b.shape);
-    if (const DocNode* n = r.Get("mesh")) ReadMesh(n, r.What("mesh"), b.mesh);
+    if (const DocNode* n = r.Get("mesh")) {
+      ReadMesh(n, r.What("mesh"), b.mesh);
+      b.mesh_loc = n->loc;
+    }
     if (b.role == BodyRole::kLoad) {
       if (const DocNode* n = r.Get("supports")) ReadSupports(n, r.What("supports"), b);
     }
@@ -1440,11 +1446,11 @@ class Compiler {
         break;
       }
       case Actuator::Kind::kCylinder: {
-        ReadBodyVertex(r.Need("from", "{body, vertex} of the barrel end"), a.crane, r.What("from"),
-                       true, a.body, a.vertex);
-        ReadBodyVertex(r.Need("to", "{body, vertex} of the rod end"), a.crane, r.What("to"), true,
-                       a.to_body, a.to_vertex);
-        if (a.body == a.to_body && a.body != kVessel) {
+        const bool from_ok = ReadBodyVertex(r.Need("from", "{body, vertex} of the barrel end"),
+                                            a.crane, r.What("from"), true, a.body, a.vertex);
+        const bool to_ok = ReadBodyVertex(r.Need("to", "{body, vertex} of the rod end"), a.crane,
+                                          r.What("to"), true, a.to_body, a.to_vertex);
+        if (from_ok && to_ok && a.body == a.to_body) {
           Error(decl.node->loc, decl.context +
                                     ": expected a cylinder between two bodies, both "
                                     "ends are on " +
@@ -1549,6 +1555,13 @@ class Compiler {
             }
           }
           if (ok) CheckRopePath(rope, *path, r.What("path"));
+          const bool on_vessel = std::all_of(rope.path.begin(), rope.path.end(),
+                                             [](const RopePoint& p) { return p.body == kVessel; });
+          if (ok && on_vessel) {
+            Error(path->loc, r.What("path") +
+                                 ": expected a rope that reaches a body, every point is on the "
+                                 "vessel");
+          }
         }
       }
       if (const DocNode* n = r.Get("parts")) ReadInt(n, r.What("parts"), 1, 64, rope.parts);

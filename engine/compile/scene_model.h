@@ -77,8 +77,9 @@ struct Body {
   std::vector<Vertex> vertices;
   std::vector<Sheave> sheaves;
   Shape shape;
-  std::string mesh;  // path of a drawing mesh, resolved against the scene file; or empty
-  double swl = 0.0;  // N (weight), for shackles and spreader bars; 0: none given
+  std::string mesh;    // path of a drawing mesh, resolved against the scene file; or empty
+  SourceLoc mesh_loc;  // where `mesh` was written
+  double swl = 0.0;    // N (weight), for shackles and spreader bars; 0: none given
   // Where a load rests when it is not lifted: vertices that bear on a horizontal plane (a deck,
   // a barge, a jacket) from above, as stiff compression-only springs.
   struct Supports {
@@ -237,6 +238,7 @@ struct Vessel {
   Eigen::Vector3d hull_size = Eigen::Vector3d::Zero();    // box hull for drawing and clearance
   Eigen::Vector3d hull_center = Eigen::Vector3d::Zero();  // m
   std::string mesh;
+  SourceLoc mesh_loc;  // where `mesh` was written
   std::vector<Vertex> vertices;
   bool has_motion = false;
   MotionSeries motion;

@@ -266,6 +266,8 @@ struct SceneWorld::Impl {
     int drive_body = -1;           // joint drives and slewing gears of driven cranes: the part
     int drive_dof = -1;            // and the DOF they move
   };
+  std::string failure;  // SceneWorld::Failure()
+
   struct RopeState {
     std::unique_ptr<PathRow> row;  // null for tuggers
     int multi_a = -1, multi_b = -1;
@@ -1122,6 +1124,32 @@ struct SceneWorld::Impl {
         qd[5] * qd[4] * (RxT * Eigen::Vector3d::UnitY().cross(RyT * Eigen::Vector3d::UnitZ()));
   }
 
+  // "" while the state is finite; else what first is not: a body's pose or velocity, a rope's
+  // tension or an actuator's value or load (a diverged step: nothing after it is physics).
+  std::string NonFiniteState() const {
+    for (size_t b = 0; b < poses.size(); ++b) {
+      if (!poses[b].p.allFinite() || !poses[b].R.allFinite()) {
+        return "body '" + model.bodies[b].name + "': pose";
+      }
+    }
+    std::vector<Eigen::Vector3d> v, w;
+    Velocities(v, w);
+    for (size_t b = 0; b < v.size(); ++b) {
+      if (!v[b].allFinite() || !w[b].allFinite()) {
+        return "body '" + model.bodies[b].name + "': velocity";
+      }
+    }
+    for (size_t r = 0; r < ropes.size(); ++r) {
+      if (!std::isfinite(ropes[r].tension)) return "rope '" + model.ropes[r].name + "': tension";
+    }
+    for (size_t a = 0; a < actuators.size(); ++a) {
+      if (!std::isfinite(actuators[a].value) || !std::isfinite(actuators[a].load)) {
+        return "actuator '" + model.actuators[a].name + "': value or load";
+      }
+    }
+    return "";
+  }
+
   void Step() {
     const double h = time_step;
     UpdateVessel(Time());
@@ -1625,7 +1653,16 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
 
 SceneWorld::~SceneWorld() = default;
 
-void SceneWorld::Step() { impl_->Step(); }
+void SceneWorld::Step() {
+  if (!impl_->failure.empty()) return;
+  impl_->Step();
+  const std::string what = impl_->NonFiniteState();
+  if (!what.empty()) {
+    impl_->failure =
+        "the state became non-finite at t = " + std::to_string(impl_->Time()) + " s (" + what + ")";
+  }
+}
+const std::string& SceneWorld::Failure() const { return impl_->failure; }
 double SceneWorld::time_sec() const { return impl_->Time(); }
 double SceneWorld::time_step_sec() const { return impl_->time_step; }
 int64_t SceneWorld::step_count() const { return impl_->step_count; }

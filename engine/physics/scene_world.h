@@ -107,6 +107,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "compile/scene_model.h"
@@ -126,8 +127,14 @@ class SceneWorld {
   SceneWorld(const SceneWorld&) = delete;
   SceneWorld& operator=(const SceneWorld&) = delete;
 
-  // Advance by one time step.
+  // Advance by one time step. A step that leaves the state non-finite (a body pose or velocity,
+  // a rope tension, an actuator value or load that is NaN or infinite: the step diverged) sets
+  // Failure(), and Step() does nothing from then on: the state stays as that step left it, and
+  // must not be reported as a result.
   void Step();
+  // Empty while every step gave a finite state; else what went wrong, for people:
+  // "the state became non-finite at t = 12.345000 s (body 'crane.hook': velocity)".
+  const std::string& Failure() const;
   double time_sec() const;
   double time_step_sec() const;
   int64_t step_count() const;

@@ -1,0 +1,45 @@
+// SceneWorld reports a step that leaves its state non-finite, and stops there.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "model/kinematics.h"
+#include "physics/scene_world.h"
+#include "test_support.h"
+
+namespace liftplan {
+namespace {
+
+const std::string kScene = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple_crane.yaml";
+
+TEST(SceneWorldFailure, FiniteStepsReportNothing) {
+  const SceneModel m = Compile(kScene);
+  SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
+  for (int i = 0; i < 100; ++i) world.Step();
+  EXPECT_EQ(world.Failure(), "");
+  EXPECT_EQ(world.step_count(), 100);
+}
+
+// A hook thrown at 1e300 m/s stretches its rope by about 1e297 m in one step: the rope force
+// overflows. The step is reported, and nothing steps on from there.
+TEST(SceneWorldFailure, ANonFiniteStateIsReportedAndFreezesTheWorld) {
+  const SceneModel m = Compile(kScene);
+  const int hook = m.FindBody("crane.main_hook");
+  ASSERT_GE(hook, 0);
+  SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
+  world.Step();
+  ASSERT_EQ(world.Failure(), "");
+  world.SetBodyVelocity(hook, Eigen::Vector3d(1e300, 0, 0), Eigen::Vector3d::Zero());
+  world.Step();
+  world.Step();
+  const std::string failure = world.Failure();
+  EXPECT_EQ(failure.rfind("the state became non-finite at t = 0.002000 s (", 0), 0u) << failure;
+  const int64_t steps = world.step_count();
+  world.Step();
+  EXPECT_EQ(world.step_count(), steps);
+  EXPECT_EQ(world.Failure(), failure);
+}
+
+}  // namespace
+}  // namespace liftplan
