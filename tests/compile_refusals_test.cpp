@@ -103,9 +103,9 @@ TEST(CompileRefusals, MagnitudesBeyondAnyLift) {
             "within +/-100 m/s, got '101 m/s'\n");
   EXPECT_EQ(Errors(WithLine(15,
                             "        offset: [0.5 m, 0 m, 5 m]\n        rotation: [0, 0, "
-                            "3601 deg]")),
+                            "36001 deg]")),
             "scene.yaml:16:26: error: crane 'c', hook 'hook': rotation[2]: expected an angle "
-            "within +/-3600 deg, got '3601 deg'\n");
+            "within +/-36000 deg, got '36001 deg'\n");
 }
 
 TEST(CompileRefusals, ExtraCouplingNamesAreNames) {

@@ -160,7 +160,7 @@ double MagnitudeLimit(Dimension dimension) {
     case Dimension::kMoment:
       return 1e14;
     case Dimension::kAngle:
-      return 20.0 * kPi;  // ten turns
+      return 200.0 * kPi;  // a hundred turns (a vessel turning on its motion series)
     case Dimension::kTime:
       return 1e6;  // about 11.6 days
     case Dimension::kSpeed:
@@ -194,7 +194,7 @@ std::string_view MagnitudeLimitText(Dimension dimension) {
     case Dimension::kMoment:
       return "1e14 N*m";
     case Dimension::kAngle:
-      return "3600 deg";
+      return "36000 deg";
     case Dimension::kTime:
       return "1e6 s";
     case Dimension::kSpeed:

@@ -1132,11 +1132,13 @@ struct SceneWorld::Impl {
         return "body '" + model.bodies[b].name + "': pose";
       }
     }
-    std::vector<Eigen::Vector3d> v, w;
-    Velocities(v, w);
-    for (size_t b = 0; b < v.size(); ++b) {
-      if (!v[b].allFinite() || !w[b].allFinite()) {
-        return "body '" + model.bodies[b].name + "': velocity";
+    // Velocities: each multibody's base twist and joint rates, as Bullet holds them.
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      if (bodies[b].multi < 0) continue;
+      const btMultiBody& mb = *multis[static_cast<size_t>(bodies[b].multi)].mb;
+      const btScalar* qd = mb.getVelocityVector();
+      for (int i = 0; i < 6 + mb.getNumDofs(); ++i) {
+        if (!std::isfinite(qd[i])) return "body '" + model.bodies[b].name + "': velocity";
       }
     }
     for (size_t r = 0; r < ropes.size(); ++r) {
