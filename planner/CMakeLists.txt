@@ -3,6 +3,7 @@ add_library(liftplan_planner STATIC
   checks.cpp
   cli.cpp
   expect.cpp
+  output_files.cpp
   report.cpp
   results.cpp
   simulate.cpp

@@ -8,6 +8,7 @@
 #include "compile/units.h"
 #include "expect.h"
 #include "json_writer.h"
+#include "output_files.h"
 #include "report.h"
 #include "results.h"
 #include "simulate.h"
@@ -76,7 +77,7 @@ constexpr const char* kSolveUsage =
     "Exit 3 when a step does not converge (its bodies named).\n";
 
 constexpr const char* kSimulateUsage =
-    "usage: liftplan simulate SCENE [--dt SEC] [--csv FILE] [--set PATH=VALUE]...\n"
+    "usage: liftplan simulate SCENE [--dt SEC] [--csv FILE] [--set PATH=VALUE]... [--json]\n"
     "\n"
     "Runs the plan in time. The world starts at rest in the statics equilibrium of the first\n"
     "step. For each step, statics turns the step's references into actuator values; the step's\n"
@@ -91,22 +92,30 @@ constexpr const char* kSimulateUsage =
     "  --csv FILE  a time series every 0.1 s: time[s], step, x/y/z [m] of every hook and load,\n"
     "              the line tension [N] of every rope, and each crane's base reaction (force\n"
     "              [N], moment [N*m] the vessel exerts on the crane, vessel axes, at the base\n"
-    "              point). Written whole or not at all.\n"
+    "              point). A file is written whole or not at all (a link keeps pointing at it);\n"
+    "              /dev/stdout, a FIFO or a terminal get the rows as they are made.\n"
+    "  --json      print {\"time_step\", \"settling\", \"steps\": [{name, start, end, duration,\n"
+    "              governing_actuator, wait, settle, settled, bodies, hooks, loads, supports,\n"
+    "              ropes (tension, max_tension), reactions, actuators}]} instead of the text:\n"
+    "              the state at the end of each step, keys as in 'liftplan solve --json'.\n"
     "\n"
     "Exit 1 when a step needs an actuator value outside its range, 2 for a model the time\n"
     "domain does not support yet or an unwritable CSV, 3 when a step's statics target cannot\n"
     "be found.\n";
 
 constexpr const char* kReportUsage =
-    "usage: liftplan report SCENE --out DIR [--set PATH=VALUE]...\n"
+    "usage: liftplan report SCENE --out DIR [--set PATH=VALUE]... [--json]\n"
     "\n"
     "Solves the plan in statics and writes a report folder DIR: index.html (self-contained, it\n"
     "opens offline), a 1280x720 PNG snapshot of every step (OSMesa, headless), SVG plots of\n"
     "rope tensions and base reactions over the steps, the table of every step's limit checks\n"
-    "with pass or fail, results.json (as 'liftplan solve --json') and results.csv. The folder\n"
-    "is written whole into a temporary sibling and renamed into place: on any error DIR is left\n"
-    "as it was. A progress line per step goes to stderr. Exit 1 when a check failed (the\n"
-    "report is written and shows it), 2 on bad input, 3 when a step has no equilibrium.\n";
+    "with pass or fail, results.json (as 'liftplan solve --json') and results.csv. DIR must be\n"
+    "a new name, an empty folder or an earlier report (marked by its .liftplan-report file);\n"
+    "any other folder is refused (exit 2). The folder is written whole into a staging folder\n"
+    "beside DIR and swapped into place in one step: on any error DIR is left as it was.\n"
+    "--json also prints results.json on stdout once the folder is written. A progress line\n"
+    "per step goes to stderr. Exit 1 when a check failed (the report is written and shows it),\n"
+    "2 on bad input, 3 when a step has no equilibrium.\n";
 
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
@@ -118,7 +127,8 @@ constexpr const char* kSweepUsage =
     "--json prints {\"vary\": {\"name\", \"values\"}, \"points\": [<step result as in solve>]}\n"
     "with values in SI. --report DIR also writes a report folder: the base reactions plotted\n"
     "against the value, snapshots of the first, middle and last points, a table of every\n"
-    "point with its checks, results.json (written whole or not at all).\n"
+    "point with its checks, results.json (written whole or not at all, into a new name, an\n"
+    "empty folder or an earlier report, as 'liftplan report --out').\n"
     "Exit 1 when a check failed at a point, 3 when a point does not converge.\n";
 
 struct Options {
@@ -309,8 +319,8 @@ int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ost
   int code = kExitOk;
   if (!o.write_expect.empty()) {
     std::string error;
-    if (!WriteFileAtomically(o.write_expect, ExpectationJson(model, steps), error)) {
-      err << error << "\n";
+    if (!WriteOutputFile(o.write_expect, ExpectationJson(model, steps), error)) {
+      err << "liftplan: error: solve: --write-expect " << o.write_expect << ": " << error << "\n";
       return kExitBadInput;
     }
   }
@@ -447,6 +457,7 @@ int Simulate(const SceneModel& model, const Options& o, std::ostream& out, std::
     options.dt_sec = q.value;
   }
   options.csv_path = o.csv;
+  options.json = o.json;
   return RunSimulate(model, options, out, err);
 }
 
@@ -462,7 +473,12 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   if (o.command == "solve") return Solve(*model, o, out, err);
   if (o.command == "sweep") return Sweep(*model, o, out, err);
   if (o.command == "simulate") return Simulate(*model, o, out, err);
-  if (o.command == "report") return WriteReport(*model, o.out, err, err);
+  if (o.command == "report") {
+    std::string results_json;
+    const int code = WriteReport(*model, o.out, err, err, o.json ? &results_json : nullptr);
+    out << results_json;
+    return code;
+  }
   out << (o.json ? CheckSummaryJson(*model) : CheckSummaryText(*model));
   return kExitOk;
 }

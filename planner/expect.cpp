@@ -5,9 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "format.h"
 #include "json_writer.h"
@@ -159,35 +157,6 @@ std::vector<std::string> CompareWithExpectation(const SceneModel& m,
     diff.clear();
   }
   return diff;
-}
-
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string& error) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = path + ": error: cannot write here";
-      return false;
-    }
-    out << text;
-    out.flush();
-    if (!out) {
-      error = path + ": error: writing failed";
-      std::error_code ec;
-      fs::remove(temp, ec);
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) {
-    error = path + ": error: " + ec.message();
-    fs::remove(temp, ec);
-    return false;
-  }
-  return true;
 }
 
 }  // namespace liftplan

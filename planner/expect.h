@@ -27,8 +27,4 @@ std::vector<std::string> CompareWithExpectation(const SceneModel& model,
                                                 const std::vector<StepResult>& steps,
                                                 const std::string& path, std::string& error);
 
-// Writes `text` to `path` through a temporary file in the same folder and a rename: the file is
-// whole or untouched. False (and `error`) when it cannot.
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string& error);
-
 }  // namespace liftplan

@@ -1,7 +1,5 @@
 #include "report.h"
 
-#include <stdlib.h>  // mkdtemp (POSIX)
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include "cli.h"
 #include "format.h"
 #include "json_writer.h"
+#include "output_files.h"
 #include "png.h"
 #include "renderer.h"
 #include "results.h"
@@ -80,66 +79,6 @@ bool WriteText(const fs::path& path, const std::string& text, std::string& error
     return false;
   }
   return true;
-}
-
-// A temporary folder next to `target`, removed again unless released.
-class TempDir {
- public:
-  bool Create(const fs::path& parent, const std::string& stem, std::string& error) {
-    std::string tmpl = (parent / ("." + stem + ".tmp-XXXXXX")).string();
-    std::vector<char> buffer(tmpl.begin(), tmpl.end());
-    buffer.push_back('\0');
-    if (mkdtemp(buffer.data()) == nullptr) {
-      error = "cannot create a folder in '" + parent.string() + "': " + std::strerror(errno);
-      return false;
-    }
-    path_ = buffer.data();
-    return true;
-  }
-  ~TempDir() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  const fs::path& path() const { return path_; }
-  void Release() { path_.clear(); }
-
- private:
-  fs::path path_;
-};
-
-// Moves `from` into place as `to`, replacing a folder that is there. On failure `to` is as it
-// was.
-bool CommitFolder(const fs::path& from, const fs::path& to, std::string& error) {
-  std::error_code ec;
-  if (!fs::exists(to, ec)) {
-    fs::rename(from, to, ec);
-    if (ec) {
-      error = "cannot rename '" + from.string() + "' to '" + to.string() + "': " + ec.message();
-      return false;
-    }
-    return true;
-  }
-  TempDir old;
-  if (!old.Create(to.parent_path(), to.filename().string() + ".old", error)) return false;
-  const fs::path backup = old.path();
-  fs::remove(backup, ec);  // rename needs the name free
-  fs::rename(to, backup, ec);
-  if (ec) {
-    old.Release();
-    error = "cannot move the old '" + to.string() + "' aside: " + ec.message();
-    return false;
-  }
-  fs::rename(from, to, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::rename(backup, to, ec2);
-    old.Release();
-    error = "cannot rename '" + from.string() + "' to '" + to.string() + "': " + ec.message();
-    return false;
-  }
-  return true;  // `old` removes the previous report
 }
 
 // --- HTML ------------------------------------------------------------------------------------
@@ -466,41 +405,16 @@ std::string SweepReactionCharts(const SceneModel& m, int controller,
   return out;
 }
 
-// Checks the output folder's name and place and creates the temporary sibling it is written
-// into. False, with `error`, when it cannot be written there.
-bool PrepareFolder(const std::string& out_dir, fs::path& out, TempDir& tmp, std::string& error) {
-  out = fs::path(out_dir).lexically_normal();
-  if (out.has_filename() == false) out = out.parent_path();
-  if (out.empty() || out.filename() == "." || out.filename() == "..") {
-    error = "expected an output folder name, got '" + out_dir + "'";
-    return false;
-  }
-  fs::path parent = out.parent_path();
-  if (parent.empty()) parent = ".";
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    error = "the folder '" + parent.string() + "' that should hold '" + out.filename().string() +
-            "' does not exist";
-    return false;
-  }
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    error = "'" + out.string() + "' exists and is not a folder";
-    return false;
-  }
-  return tmp.Create(parent, out.filename().string(), error);
-}
-
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
-                std::ostream& err) {
+                std::ostream& err, std::string* results_json) {
   const auto fail = [&](const std::string& why, int code) {
     err << "liftplan: error: report: " << why << "; nothing was written\n";
     return code;
   };
   if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
-  fs::path out;
   std::string error;
-  TempDir tmp;
-  if (!PrepareFolder(out_dir, out, tmp, error)) return fail(error, kExitBadInput);
+  OutputFolder folder;
+  if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
 
   // Statics.
   StaticPlan plan(model);
@@ -546,7 +460,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
     }
     images.push_back(ImageName(i, steps[i].name));
-    if (!WritePng((tmp.path() / images.back()).string(), image, error)) {
+    if (!WritePng((folder.path() / images.back()).string(), image, error)) {
       return fail(error, kExitBadInput);
     }
     progress << "report: step " << i + 1 << "/" << steps.size() << " '" << steps[i].name
@@ -559,14 +473,14 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   w.BeginObject().Key("steps").BeginArray();
   for (const StepResult& s : steps) WriteStepJson(model, s, w);
   w.EndArray().EndObject();
-  if (!WriteText(tmp.path() / "results.json", w.str() + "\n", error) ||
-      !WriteText(tmp.path() / "results.csv", StepsCsv(model, steps), error) ||
-      !WriteText(tmp.path() / "index.html", ReportHtml(model, steps, states, images), error)) {
+  if (!WriteText(folder.path() / "results.json", w.str() + "\n", error) ||
+      !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
+      !WriteText(folder.path() / "index.html", ReportHtml(model, steps, states, images), error)) {
     return fail(error, kExitBadInput);
   }
-  if (!CommitFolder(tmp.path(), out, error)) return fail(error, kExitBadInput);
-  tmp.Release();
-  progress << "report: wrote " << out.string() << "/index.html (" << steps.size()
+  if (!folder.Commit(error)) return fail(error, kExitBadInput);
+  if (results_json != nullptr) *results_json = w.str() + "\n";
+  progress << "report: wrote " << folder.target().string() << "/index.html (" << steps.size()
            << (steps.size() == 1 ? " step)" : " steps)") << "\n";
   // The report shows failed checks; the exit code says so too.
   return ReportFailedChecks(steps, err) ? kExitCheckFailed : kExitOk;
@@ -583,10 +497,9 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
     err << "liftplan: error: sweep report: " << why << "; nothing was written\n";
     return code;
   };
-  fs::path out;
   std::string error;
-  TempDir tmp;
-  if (!PrepareFolder(out_dir, out, tmp, error)) return fail(error, kExitBadInput);
+  OutputFolder folder;
+  if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
   const std::string name = model.controllers[controller].name;
   const bool angle = IsAngle(model, controller);
   const auto shown = [&](double v) { return angle ? FormatAngle(v) : FormatLength(v); };
@@ -617,7 +530,7 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
     Image image;
     if (!renderer.Render(state, options, image, error)) return fail(error, kExitBadInput);
     images.push_back("point_" + std::to_string(i + 1) + ".png");
-    if (!WritePng((tmp.path() / images.back()).string(), image, error)) {
+    if (!WritePng((folder.path() / images.back()).string(), image, error)) {
       return fail(error, kExitBadInput);
     }
     progress << "sweep report: " << name << " = " << shown(values[i]) << ", " << images.back()
@@ -664,14 +577,13 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
   o << "</table>\n<h2>Files</h2>\n<p><a href=\"results.json\">results.json</a>: the sweep as "
     << "<code>liftplan sweep --json</code> prints it.</p>\n</body>\n</html>\n";
 
-  if (!WriteText(tmp.path() / "results.json", SweepJson(model, controller, values, points),
+  if (!WriteText(folder.path() / "results.json", SweepJson(model, controller, values, points),
                  error) ||
-      !WriteText(tmp.path() / "index.html", o.str(), error)) {
+      !WriteText(folder.path() / "index.html", o.str(), error)) {
     return fail(error, kExitBadInput);
   }
-  if (!CommitFolder(tmp.path(), out, error)) return fail(error, kExitBadInput);
-  tmp.Release();
-  progress << "sweep report: wrote " << out.string() << "/index.html (" << points.size()
+  if (!folder.Commit(error)) return fail(error, kExitBadInput);
+  progress << "sweep report: wrote " << folder.target().string() << "/index.html (" << points.size()
            << " points)\n";
   return kExitOk;
 }

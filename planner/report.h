@@ -1,5 +1,6 @@
 // The lift report: a folder with a self-contained index.html (summary table, a PNG snapshot per
-// step, inline SVG plots), results.json (as `liftplan solve --json`) and results.csv.
+// step, inline SVG plots), results.json (as `liftplan solve --json`), results.csv and the
+// `.liftplan-report` marker that lets a later report replace it.
 #pragma once
 
 #include <ostream>
@@ -12,14 +13,16 @@
 namespace liftplan {
 
 // Runs the scene's plan in statics, renders a 1280x720 PNG of every step and writes the report
-// folder `out_dir`. The folder is written atomically: everything goes into a temporary sibling
-// folder that is renamed into place at the end; on any error the output folder is left as it was
-// and the temporary folder is removed. One line per step on `progress`; errors on `err`.
-// Returns kExitOk, kExitBadInput (no plan, a plan statics cannot run, the folder cannot be
-// written, a rendering failure) or kExitNotConverged (a step without equilibrium: nothing is
-// written).
+// folder `out_dir` (OutputFolder, output_files.h): it must be a new name, an empty folder or an
+// earlier report (it holds the `.liftplan-report` marker); anything else is refused and nothing
+// is written. The files go into a staging folder beside it that is swapped into place whole at
+// the end; on any error `out_dir` is left as it was. One line per step on `progress`; errors on
+// `err`. When the folder was written and `results_json` is given, it receives the text of
+// results.json. Returns kExitOk, kExitCheckFailed (written; a check failed), kExitBadInput (no
+// plan, a plan statics cannot run, a folder that is not ours or cannot be written, a rendering
+// failure) or kExitNotConverged (a step without equilibrium: nothing is written).
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
-                std::ostream& err);
+                std::ostream& err, std::string* results_json = nullptr);
 
 // One row per step: step, name, converged, iterations, hook positions (m), rope tensions (N,
 // one part), crane base reactions (N, N*m). The first line names the columns with their units.
@@ -42,7 +45,8 @@ std::string SweepReactionCharts(const SceneModel& model, int controller,
 
 // A sweep's report folder: index.html with the base reactions against the varied value,
 // snapshots of the first, middle and last points, a table of every point with its checks, and
-// results.json (as `liftplan sweep --json`). Written atomically like WriteReport.
+// results.json (as `liftplan sweep --json`). Written like WriteReport, into the same kind of
+// folder.
 int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
                      const std::vector<double>& values, const std::vector<StepResult>& points,
                      const std::string& out_dir, std::ostream& progress, std::ostream& err);

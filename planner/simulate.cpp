@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "cli.h"
 #include "format.h"
+#include "json_writer.h"
+#include "output_files.h"
 #include "physics/scene_world.h"
 
 namespace liftplan {
@@ -318,31 +319,9 @@ std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedSte
   return o.str();
 }
 
-int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
-                std::ostream& err) {
-  // The CSV goes to a temporary file beside its destination, renamed at the end.
-  const std::string temp = options.csv_path + ".tmp";
-  std::ofstream file;
-  if (!options.csv_path.empty()) {
-    file.open(temp, std::ios::out | std::ios::trunc | std::ios::binary);
-    if (!file) {
-      err << "liftplan: error: simulate: --csv " << options.csv_path
-          << ": cannot write a file there\n";
-      return kExitBadInput;
-    }
-  }
-  const auto discard = [&]() {
-    if (options.csv_path.empty()) return;
-    file.close();
-    std::remove(temp.c_str());
-  };
-
-  std::vector<SimulatedStep> steps;
-  const int code = SimulatePlan(model, options, steps, file.is_open() ? &file : nullptr, err);
-  if (code == kExitBadInput && steps.empty()) {
-    discard();
-    return code;
-  }
+std::string SimulateText(const SceneModel& model, const SimulateOptions& options,
+                         const std::vector<SimulatedStep>& steps) {
+  std::ostringstream out;
   out << "scene " << model.file << (model.name.empty() ? "" : ": " + model.name) << "\n";
   out << "simulate: time step " << FormatFixed(options.dt_sec * 1e3, 3) << " ms; settling "
       << "with damping " << FormatFixed(options.settle_damping_per_sec, 3) << " 1/s until every "
@@ -351,18 +330,135 @@ int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::os
   for (size_t i = 0; i < steps.size(); ++i) {
     out << SimulatedStepText(model, static_cast<int>(i), steps[i]) << "\n";
   }
-  if (code != kExitOk) {
-    discard();
-    return code;
+  return out.str();
+}
+
+namespace {
+
+void PoseJson(JsonWriter& w, const Pose& X) {
+  w.BeginObject();
+  w.Key("position").BeginArray();
+  for (int i = 0; i < 3; ++i) w.Number(X.p[i]);
+  w.EndArray();
+  w.Key("quaternion").BeginArray();
+  const Eigen::Vector4d q = QuaternionWxyz(X.R);
+  for (int i = 0; i < 4; ++i) w.Number(q[i]);
+  w.EndArray();
+  w.EndObject();
+}
+
+void SimulatedStepJson(const SceneModel& m, const SimulatedStep& s, JsonWriter& w) {
+  w.BeginObject();
+  w.Key("name").String(s.name);
+  w.Key("start").Number(s.start_sec);
+  w.Key("end").Number(s.end_sec);
+  w.Key("duration").Number(s.move_sec);
+  w.Key("governing_actuator");
+  if (s.governing >= 0) {
+    w.String(m.actuators[s.governing].name);
+  } else {
+    w.Null();
   }
-  if (!options.csv_path.empty()) {
-    file.close();
-    if (!file || std::rename(temp.c_str(), options.csv_path.c_str()) != 0) {
-      std::remove(temp.c_str());
-      err << "liftplan: error: simulate: --csv " << options.csv_path
-          << ": cannot write a file there\n";
-      return kExitBadInput;
+  w.Key("wait").Number(s.wait_sec);
+  w.Key("settle").Number(s.settle_sec);
+  w.Key("settled").Bool(s.settled);
+
+  const auto bodies_of = [&](const char* key, auto keep) {
+    w.Key(key).BeginObject();
+    for (size_t b = 0; b < m.bodies.size() && b < s.poses.size(); ++b) {
+      if (!keep(m.bodies[b].role)) continue;
+      w.Key(m.bodies[b].name);
+      PoseJson(w, s.poses[b]);
     }
+    w.EndObject();
+  };
+  bodies_of("bodies", [](BodyRole r) { return r != BodyRole::kHook && r != BodyRole::kLoad; });
+  bodies_of("hooks", [](BodyRole r) { return r == BodyRole::kHook; });
+  bodies_of("loads", [](BodyRole r) { return r == BodyRole::kLoad; });
+
+  w.Key("supports").BeginObject();
+  for (size_t b = 0; b < m.bodies.size() && b < s.support_reaction.size(); ++b) {
+    if (!IsSupported(m.bodies[b])) continue;
+    w.Key(m.bodies[b].name).BeginObject();
+    w.Key("reaction").Number(s.support_reaction[b]);
+    w.Key("landed").Bool(s.support_reaction[b] > 0.0);
+    w.EndObject();
+  }
+  w.EndObject();
+
+  w.Key("ropes").BeginObject();
+  for (size_t r = 0; r < m.ropes.size() && r < s.rope_tension.size(); ++r) {
+    w.Key(m.ropes[r].name).BeginObject();
+    w.Key("active").Bool(s.statics.statics.ropes[r].active);
+    w.Key("tension").Number(s.rope_tension[r]);
+    w.Key("max_tension").Number(s.max_rope_tension[r]);
+    w.EndObject();
+  }
+  w.EndObject();
+
+  w.Key("reactions").BeginObject();
+  for (size_t k = 0; k < m.cranes.size() && k < s.bases.size(); ++k) {
+    const Wrench& x = s.bases[k];
+    w.Key(m.cranes[k].name + ".base").BeginObject();
+    const auto vec = [&w](const char* key, const Eigen::Vector3d& v) {
+      w.Key(key).BeginArray();
+      for (int i = 0; i < 3; ++i) w.Number(v[i]);
+      w.EndArray();
+    };
+    vec("force", x.force);
+    vec("moment", x.moment);
+    vec("point", x.point);
+    w.EndObject();
+  }
+  w.EndObject();
+
+  w.Key("actuators").BeginObject();
+  for (size_t a = 0; a < m.actuators.size() && a < s.actuator_value.size(); ++a) {
+    w.Key(m.actuators[a].name).BeginObject();
+    w.Key("value").Number(s.actuator_value[a]);
+    w.EndObject();
+  }
+  w.EndObject();
+  w.EndObject();
+}
+
+}  // namespace
+
+std::string SimulateJson(const SceneModel& model, const SimulateOptions& options,
+                         const std::vector<SimulatedStep>& steps) {
+  JsonWriter w;
+  w.BeginObject();
+  w.Key("time_step").Number(options.dt_sec);
+  w.Key("settling").BeginObject();
+  w.Key("damping").Number(options.settle_damping_per_sec);
+  w.Key("speed").Number(options.settle_speed);
+  w.Key("hold").Number(options.settle_hold_sec);
+  w.EndObject();
+  w.Key("steps").BeginArray();
+  for (const SimulatedStep& s : steps) SimulatedStepJson(model, s, w);
+  w.EndArray();
+  w.EndObject();
+  return w.str() + "\n";
+}
+
+int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                std::ostream& err) {
+  // The CSV: opened before the run so that a path that cannot be written fails at once.
+  OutputFile csv;
+  std::string error;
+  if (!options.csv_path.empty() && !csv.Open(options.csv_path, error)) {
+    err << "liftplan: error: simulate: --csv " << options.csv_path << ": " << error << "\n";
+    return kExitBadInput;
+  }
+  std::vector<SimulatedStep> steps;
+  const int code =
+      SimulatePlan(model, options, steps, options.csv_path.empty() ? nullptr : &csv.stream(), err);
+  if (code == kExitBadInput && steps.empty()) return code;  // `csv` discards the file
+  out << (options.json ? SimulateJson(model, options, steps) : SimulateText(model, options, steps));
+  if (code != kExitOk) return code;
+  if (!options.csv_path.empty() && !csv.Commit(error)) {
+    err << "liftplan: error: simulate: --csv " << options.csv_path << ": " << error << "\n";
+    return kExitBadInput;
   }
   return kExitOk;
 }

@@ -24,17 +24,17 @@
 //   every rope over the step.
 //
 // Output.
-// - Text on `out`: one line per step: name, times, governing actuator, final hook positions,
-//   each supported load landed (with what its supports carry) or clear of its supports,
-//   the largest rope tension in the step.
+// - Text on `out` (SimulateText): one line per step: name, times, governing actuator, final
+//   hook positions, each supported load landed (with what its supports carry) or clear of its
+//   supports, the largest rope tension in the step. With `json`, the same per step as an object
+//   (SimulateJson).
 // - CSV (csv_path): a row every sample_sec of simulated time (rounded to whole steps, at least
 //   one): time[s], step, NAME.x[m] NAME.y[m] NAME.z[m] per hook and load (body origin, vessel
 //   frame), NAME.tension[N] per rope (line tension, one part; 0 while inactive), NAME.support[N]
 //   per load with supports (what its support plane carries, vertical; 0 when clear), and per crane
 //   CRANE.base.fx[N] .. fz[N], mx[N*m] .. mz[N*m] (what the vessel exerts on the crane, vessel
-//   axes, about the base point). Written to a temporary file beside it and renamed when the run
-//   succeeds; nothing is left at csv_path on an error.
-// Deterministic: the same scene and options give byte-identical text and CSV.
+//   axes, about the base point). Written through OutputFile (see RunSimulate).
+// Deterministic: the same scene and options give byte-identical text, JSON and CSV.
 #pragma once
 
 #include <ostream>
@@ -50,7 +50,8 @@ namespace liftplan {
 
 struct SimulateOptions {
   double dt_sec = 1e-3;                 // fixed time step, s
-  std::string csv_path;                 // empty: no CSV
+  std::string csv_path;                 // empty: no CSV (written by RunSimulate)
+  bool json = false;                    // RunSimulate: JSON (SimulateJson) instead of text
   double sample_sec = 0.1;              // CSV row interval, s
   double settle_damping_per_sec = 1.0;  // settling damping rate, 1/s (0: settle undamped)
   double settle_speed = 1e-3;           // m/s for COG speeds, rad/s for angular speeds
@@ -86,9 +87,27 @@ struct SimulatedStep {
 int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
                  std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err);
 
-// The command: SimulatePlan, the text on `out`, the CSV written atomically to csv_path.
+// The command: SimulatePlan, its text (or with options.json its JSON) on `out`, and the CSV
+// written to csv_path through OutputFile (output_files.h): a file gets a temporary file beside
+// it that is renamed over it when the run succeeds (nothing is left on an error); a symbolic link
+// keeps pointing at its target, which is replaced so; /dev/stdout, a FIFO or a terminal get the
+// rows as they are made.
 int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
                 std::ostream& err);
+
+// What RunSimulate prints: the scene, the time step and settling criteria, one line per step.
+std::string SimulateText(const SceneModel& model, const SimulateOptions& options,
+                         const std::vector<SimulatedStep>& steps);
+
+// The same for programs: {"time_step" (s), "settling": {"damping" (1/s), "speed" (m/s, rad/s),
+// "hold" (s)}, "steps": [STEP, ...]}. A STEP holds the keys of `liftplan solve --json` that a
+// time-domain step has, read from the world at its end: "bodies", "hooks", "loads" (position m,
+// quaternion w x y z), "supports" ({"reaction" N, "landed"}), "ropes" ({"active", "tension" N,
+// "max_tension" N over the step}), "reactions" (CRANE.base {"force" N, "moment" N*m, "point"
+// m}), "actuators" ({"value"}); and the times in s: "start", "end", "duration" of the move with
+// its "governing_actuator" (null when nothing moved), "wait", "settle" and "settled".
+std::string SimulateJson(const SceneModel& model, const SimulateOptions& options,
+                         const std::vector<SimulatedStep>& steps);
 
 // One step as its line of text (no newline at the end).
 std::string SimulatedStepText(const SceneModel& model, int index, const SimulatedStep& step);

@@ -7,6 +7,7 @@ add_executable(liftplan_tests
   document_test.cpp
   malformed_test.cpp
   model_test.cpp
+  output_files_test.cpp
   planner_test.cpp
   statics_test.cpp
   physics_test.cpp
@@ -25,6 +26,10 @@ target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GT
 target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The command itself, for the tests that run it as a process (concurrent runs, kills).
+set_source_files_properties(output_files_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
+add_dependencies(liftplan_tests liftplan)
 gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The installed command itself, as a user runs it.

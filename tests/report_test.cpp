@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <stdlib.h>  // mkdtemp
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,9 @@
 
 #include "cli.h"
 #include "compile/compiler.h"
+#include "output_files.h"
 #include "static_plan.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
@@ -232,10 +235,11 @@ TEST(ReportScenes, EveryShippedSceneIsListed) {
                                    "tandem_heavy_lift.yaml"}));
 }
 
-// A pre-existing report folder with a file of its own.
+// An earlier report folder (it holds the marker) with a file of its own.
 fs::path MakeOldReport(const fs::path& dir) {
   const fs::path out = dir / "report";
   fs::create_directories(out);
+  std::ofstream(out / kReportMarker) << kReportMarkerText << "\nversion 0.1.0\n";
   std::ofstream(out / "index.html") << "old report\n";
   return out;
 }
@@ -307,6 +311,49 @@ TEST(ReportAtomic, ReplacesAnOldReport) {
   EXPECT_FALSE(fs::exists(out / "stale.txt"));
   EXPECT_NE(Read(out / "index.html"), "old report\n");
   EXPECT_EQ(Listing(tmp.path()).size(), Listing(out).size() + 1);  // just the folder itself
+}
+
+// `report --json` prints results.json on stdout once the folder is written; progress stays on
+// stderr. Nothing is printed when nothing is written.
+TEST(ReportJson, PrintsResultsJsonOnceTheFolderIsWritten) {
+  TempFolder tmp;
+  const fs::path out = tmp.path() / "report";
+  const CliRun run =
+      Cli({"report", kScenes + "/e4_simple_crane.yaml", "--out", out.string(), "--json"});
+  ASSERT_EQ(run.code, kExitOk) << run.err;
+  EXPECT_EQ(run.out, Read(out / "results.json"));
+  EXPECT_NE(run.err.find("report: step 1/1 'lift'"), std::string::npos) << run.err;
+  const YAML::Node json = YAML::Load(run.out);
+  ASSERT_EQ(json["steps"].size(), 1u);
+  EXPECT_EQ(json["steps"][0]["name"].as<std::string>(), "lift");
+  EXPECT_TRUE(json["steps"][0]["converged"].as<bool>());
+  EXPECT_TRUE(json["steps"][0]["hooks"]["crane.main_hook"]["position"].IsSequence());
+  for (const YAML::Node& check : json["steps"][0]["checks"]) EXPECT_TRUE(check["ok"].as<bool>());
+
+  const CliRun failed = Cli({"report", kData + "/statics_unheld_until_attached.yaml", "--out",
+                             (tmp.path() / "other").string(), "--json"});
+  EXPECT_EQ(failed.code, kExitNotConverged);
+  EXPECT_EQ(failed.out, "");
+  EXPECT_FALSE(fs::exists(tmp.path() / "other"));
+}
+
+// A folder of someone else's files is refused before anything is solved or written.
+TEST(ReportAtomic, AFolderThatIsNotAReportIsRefused) {
+  const SceneModel model = Load(kScenes + "/e4_simple_crane.yaml");
+  TempFolder tmp;
+  const fs::path out = tmp.path() / "report";
+  fs::create_directories(out);
+  std::ofstream(out / "index.html") << "my own page\n";
+  const std::set<std::string> before = Listing(tmp.path());
+  std::ostringstream progress, err;
+  EXPECT_EQ(WriteReport(model, out.string(), progress, err), kExitBadInput);
+  EXPECT_EQ(err.str(), "liftplan: error: report: '" + out.string() +
+                           "' holds files that are not a liftplan report ('index.html'); "
+                           "expected a new folder name, an empty folder or an earlier report; "
+                           "nothing was written\n");
+  EXPECT_EQ(progress.str(), "");
+  EXPECT_EQ(Listing(tmp.path()), before);
+  EXPECT_EQ(Read(out / "index.html"), "my own page\n");
 }
 
 TEST(ReportCharts, SweepReactionsAgainstTheVariedValue) {

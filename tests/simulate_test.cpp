@@ -4,6 +4,7 @@
 #include "simulate.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -319,6 +320,103 @@ TEST(SimulateSupports, SheerLegSettlesLikeStatics) {
       EXPECT_LT(std::abs(dz), 1e-3);
     }
   }
+  // The JSON of the same steps says the same: landed (with the reaction) or clear.
+  const YAML::Node json = YAML::Load(SimulateJson(m, Fast(), steps));
+  ASSERT_EQ(json["steps"].size(), steps.size());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const YAML::Node support = json["steps"][i]["supports"]["topside"];
+    EXPECT_EQ(support["reaction"].as<double>(), steps[i].support_reaction[topside]);
+    EXPECT_EQ(support["landed"].as<bool>(), steps[i].support_reaction[topside] > 0.0);
+  }
+  EXPECT_TRUE(json["steps"][0]["supports"]["topside"]["landed"].as<bool>());   // on the jacket
+  EXPECT_FALSE(json["steps"][2]["supports"]["topside"]["landed"].as<bool>());  // hoisted clear
+  EXPECT_TRUE(json["steps"][4]["supports"]["topside"]["landed"].as<bool>());   // on the barge
+}
+
+// `simulate --json`: only JSON on stdout; per step the times, the move's governing actuator, the
+// final state and the largest rope tension, each the very number the run computed (the JSON
+// reads back to the same doubles), and the state settled where statics puts it.
+TEST(SimulateJson, PrintsEveryStepsTimesAndFinalState) {
+  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const std::vector<SimulatedStep> steps = Simulate(m);
+  const CliRun run = Cli({"simulate", kData + "simulate_e4_lower.yaml", "--dt", "0.01", "--json"});
+  ASSERT_EQ(run.code, kExitOk) << run.err;
+  EXPECT_EQ(run.err, "");
+  ASSERT_EQ(run.out.front(), '{');
+  ASSERT_EQ(run.out.substr(run.out.size() - 2), "}\n");
+  EXPECT_EQ(run.out.find("scene "), std::string::npos);  // no text mixed in
+  const YAML::Node json = YAML::Load(run.out);
+  EXPECT_EQ(json["time_step"].as<double>(), 0.01);
+  EXPECT_EQ(json["settling"]["damping"].as<double>(), 1.0);
+  EXPECT_EQ(json["settling"]["speed"].as<double>(), 1e-3);
+  EXPECT_EQ(json["settling"]["hold"].as<double>(), 1.0);
+  ASSERT_EQ(json["steps"].size(), 2u);
+  const YAML::Node lift = json["steps"][0], lower = json["steps"][1];
+  EXPECT_EQ(lift["name"].as<std::string>(), "lift");
+  EXPECT_EQ(lower["name"].as<std::string>(), "lower");
+  EXPECT_TRUE(lift["governing_actuator"].IsNull());  // the first step starts at its equilibrium
+  EXPECT_EQ(lift["duration"].as<double>(), 0.0);
+  EXPECT_EQ(lower["governing_actuator"].as<std::string>(), "crane.hoist_winch");
+  EXPECT_EQ(lower["start"].as<double>(), lift["end"].as<double>());
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const YAML::Node j = json["steps"][i];
+    const SimulatedStep& s = steps[i];
+    EXPECT_EQ(j["start"].as<double>(), s.start_sec);
+    EXPECT_EQ(j["end"].as<double>(), s.end_sec);
+    EXPECT_EQ(j["duration"].as<double>(), s.move_sec);
+    EXPECT_EQ(j["wait"].as<double>(), s.wait_sec);
+    EXPECT_EQ(j["settle"].as<double>(), s.settle_sec);
+    EXPECT_TRUE(j["settled"].as<bool>());
+    EXPECT_NEAR(j["end"].as<double>() - j["start"].as<double>(),
+                j["duration"].as<double>() + j["wait"].as<double>() + j["settle"].as<double>(),
+                1e-9);
+    const int hook = m.FindBody("crane.main_hook");
+    const YAML::Node p = j["hooks"]["crane.main_hook"]["position"];
+    ASSERT_EQ(p.size(), 3u);
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(p[a].as<double>(), s.poses[hook].p[a]);
+    EXPECT_EQ(j["hooks"]["crane.main_hook"]["quaternion"].size(), 4u);
+    EXPECT_TRUE(j["loads"]["payload"]);
+    // Settled where statics has it (as ExpectSettledLikeStatics asserts on the structs).
+    const Eigen::Vector3d hook_json(p[0].as<double>(), p[1].as<double>(), p[2].as<double>());
+    EXPECT_LT((hook_json - s.statics.statics.poses[hook].p).norm(), 3e-3) << s.name;
+    const YAML::Node hoist = j["ropes"]["crane.hoist"];
+    const int r = m.FindRope("crane.hoist");
+    EXPECT_TRUE(hoist["active"].as<bool>());
+    EXPECT_EQ(hoist["tension"].as<double>(), s.rope_tension[r]);
+    EXPECT_EQ(hoist["max_tension"].as<double>(), s.max_rope_tension[r]);
+    EXPECT_GE(hoist["max_tension"].as<double>(), hoist["tension"].as<double>());
+    const YAML::Node base = j["reactions"]["crane.base"];
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(base["force"][a].as<double>(), s.bases[0].force[a]);
+      EXPECT_EQ(base["moment"][a].as<double>(), s.bases[0].moment[a]);
+    }
+    const int winch = m.FindActuator("crane.hoist_winch");
+    EXPECT_EQ(j["actuators"]["crane.hoist_winch"]["value"].as<double>(), s.actuator_value[winch]);
+  }
+  // The hook went 2 m further below the tip (hook_below_tip is along the vessel's z), to within
+  // the few mm the settled state is from statics.
+  const double dz = lower["hooks"]["crane.main_hook"]["position"][2].as<double>() -
+                    lift["hooks"]["crane.main_hook"]["position"][2].as<double>();
+  EXPECT_NEAR(dz, -2.0, 3e-3);
+}
+
+TEST(SimulateJson, AFailedRunPrintsTheStepsItRanAndSaysWhy) {
+  SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  // A winch range that holds the first step's payout but not the second's (2 m more hook).
+  const int winch = m.FindActuator("crane.hoist_winch");
+  const double lift = StaticPlan(m).RunStep(0).statics.actuator_value[winch];
+  m.actuators[winch].min = lift - 1.0;
+  m.actuators[winch].max = lift + 0.5;
+  SimulateOptions o = Fast();
+  o.json = true;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunSimulate(m, o, out, err), kExitCheckFailed);
+  EXPECT_NE(err.str().find("step 'lower': actuator 'crane.hoist_winch': the step needs"),
+            std::string::npos)
+      << err.str();
+  const YAML::Node json = YAML::Load(out.str());
+  ASSERT_EQ(json["steps"].size(), 1u);
+  EXPECT_EQ(json["steps"][0]["name"].as<std::string>(), "lift");
 }
 
 // Errors: an unwritable CSV and an unsupported model are bad input, and leave no file.
@@ -328,7 +426,10 @@ TEST(SimulateErrors, UnwritableCsvIsBadInput) {
   o.csv_path = ::testing::TempDir() + "no_such_dir/out.csv";
   std::ostringstream out, err;
   EXPECT_EQ(RunSimulate(m, o, out, err), kExitBadInput);
-  EXPECT_NE(err.str().find("cannot write"), std::string::npos) << err.str();
+  EXPECT_EQ(err.str(), "liftplan: error: simulate: --csv " + o.csv_path +
+                           ": cannot create a file in '" + ::testing::TempDir() +
+                           "no_such_dir': No such file or directory\n");
+  EXPECT_EQ(out.str(), "");
 }
 
 TEST(SimulateErrors, UnsupportedModelIsBadInputAndWritesNothing) {
