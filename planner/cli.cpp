@@ -97,7 +97,8 @@ constexpr const char* kSimulateUsage =
     "  --json      print {\"time_step\", \"settling\", \"steps\": [{name, start, end, duration,\n"
     "              governing_actuator, wait, settle, settled, bodies, hooks, loads, supports,\n"
     "              ropes (tension, max_tension), reactions, actuators}]} instead of the text:\n"
-    "              the state at the end of each step, keys as in 'liftplan solve --json'.\n"
+    "              the state at the end of each step, keys as in 'liftplan solve --json'\n"
+    "              (not with --csv /dev/stdout: both would go to standard output).\n"
     "\n"
     "Exit 1 when a step needs an actuator value outside its range, 2 for a model the time\n"
     "domain does not support yet or an unwritable CSV, 3 when a step's statics target cannot\n"
@@ -455,6 +456,11 @@ int Simulate(const SceneModel& model, const Options& o, std::ostream& out, std::
       return kExitBadInput;
     }
     options.dt_sec = q.value;
+  }
+  if (o.json && IsStandardOutput(o.csv)) {
+    err << "liftplan: error: simulate: --json and --csv " << o.csv
+        << " would both write to standard output; give --csv a file\n";
+    return kExitBadInput;
   }
   options.csv_path = o.csv;
   options.json = o.json;

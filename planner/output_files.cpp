@@ -326,6 +326,13 @@ void OutputFile::Discard() {
   state_.reset();
 }
 
+bool IsStandardOutput(const std::string& path) {
+  fs::path resolved;
+  int fd = -1;
+  std::string error;
+  return !path.empty() && ResolveLinks(path, resolved, fd, error) && fd == 1;
+}
+
 bool WriteOutputFile(const std::string& path, const std::string& text, std::string& error) {
   OutputFile file;
   if (!file.Open(path, error)) return false;
@@ -440,9 +447,14 @@ bool OutputFolder::Commit(std::string& error) {
   if (renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     if (!IsReplaceable(staging_)) {
       // It changed since Create looked at it: put it back.
-      renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE);
       error = Quoted(target_) + " was replaced by a folder that is not a liftplan report while " +
-              "the report was written; it is left as it is";
+              "the report was written";
+      if (renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+        error += "; it is now " + Quoted(staging_) + " (" + Why() + ")";
+        staging_.clear();  // not ours to remove
+        return false;
+      }
+      error += "; it is left as it is";
       return false;
     }
     committed_ = true;

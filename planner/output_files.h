@@ -67,6 +67,10 @@ class OutputFile {
   std::unique_ptr<State> state_;
 };
 
+// True when `path` (links followed) is this process's standard output: /dev/stdout, /dev/fd/1,
+// /proc/self/fd/1 or a link to one of them.
+bool IsStandardOutput(const std::string& path);
+
 // `text` written to `path` as OutputFile writes it.
 bool WriteOutputFile(const std::string& path, const std::string& text, std::string& error);
 

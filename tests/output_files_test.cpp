@@ -320,6 +320,25 @@ TEST(OutputCsv, TwoRunsAtOnceOnOneFileLeaveOneWholeRun) {
   }
 }
 
+// A kill once the temporary file is whole but before it is renamed leaves the old file; the
+// next run removes the killed run's temporary file.
+TEST(OutputCsv, AKillBeforeTheRenameLeavesTheOldFile) {
+  TempFolder tmp;
+  const fs::path f = tmp.path() / "out.csv";
+  Write(f, "the last run\n");
+  EXPECT_EQ(RunLiftplan(SimulateArgs(f.string()), {"LIFTPLAN_TEST_CRASH_AT=before-rename"}),
+            kCrashExitCode);
+  EXPECT_EQ(Read(f), "the last run\n");
+  std::set<std::string> names = Names(tmp.path());
+  ASSERT_EQ(names.size(), 2u);
+  names.erase("out.csv");
+  EXPECT_EQ(names.begin()->rfind(".out.csv.liftplan-", 0), 0u) << *names.begin();
+  EXPECT_EQ(Read(tmp.path() / *names.begin()), ReferenceCsv());  // whole, just not in place
+  EXPECT_EQ(RunLiftplan(SimulateArgs(f.string())), kExitOk);
+  EXPECT_EQ(Read(f), ReferenceCsv());
+  EXPECT_EQ(Names(tmp.path()), (std::set<std::string>{"out.csv"}));
+}
+
 TEST(OutputCsv, AnExistingTmpFileAndALinkSurvive) {
   TempFolder tmp;
   Write(tmp.path() / "out.csv.tmp", "someone's data\n");
@@ -345,6 +364,21 @@ TEST(OutputCsv, DevStdoutStreamsTheRowsBeforeTheResults) {
   EXPECT_EQ(output.compare(reference.size(), 6, "scene "), 0) << output.substr(reference.size());
   EXPECT_NE(output.find("step 2 'lower':"), std::string::npos);
   EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+}
+
+TEST(OutputCsv, JsonAndCsvOnStandardOutputAtOnceAreRefused) {
+  TempFolder tmp;
+  fs::create_symlink("/dev/stdout", tmp.path() / "out.csv");
+  for (const std::string& csv : {std::string("/dev/stdout"), std::string("/proc/self/fd/1"),
+                                 (tmp.path() / "out.csv").string()}) {
+    const CliRun run = Cli({"simulate", kLowerScene, "--json", "--csv", csv});
+    EXPECT_EQ(run.code, kExitBadInput) << csv;
+    EXPECT_EQ(run.err, "liftplan: error: simulate: --json and --csv " + csv +
+                           " would both write to standard output; give --csv a file\n");
+    EXPECT_EQ(run.out, "");
+  }
+  EXPECT_FALSE(IsStandardOutput("/dev/stderr"));
+  EXPECT_FALSE(IsStandardOutput((tmp.path() / "other.csv").string()));
 }
 
 TEST(OutputCsv, AnUnwritablePlaceIsBadInputWithTheReason) {
