@@ -121,8 +121,16 @@ pid_t Start(const std::vector<std::string>& args, const std::vector<std::string>
   for (std::string& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::vector<std::string> env_s(env);
+  bool lsan_options = false;
   for (char** e = environ; *e != nullptr; ++e) {
     if (std::strncmp(*e, "LIFTPLAN_TEST_CRASH_AT=", 23) != 0) env_s.push_back(*e);
+    lsan_options = lsan_options || std::strncmp(*e, "LSAN_OPTIONS=", 13) == 0;
+  }
+  // Under the sanitizers the command that renders needs OSMesa's known leak suppressed, as
+  // liftplan_tests has it built in (tests/lsan.supp).
+  if (!lsan_options) {
+    env_s.push_back("LSAN_OPTIONS=suppressions=" + std::string(LIFTPLAN_SOURCE_DIR) +
+                    "/tests/lsan.supp");
   }
   std::vector<char*> envp;
   for (std::string& e : env_s) envp.push_back(e.data());
