@@ -3,6 +3,8 @@ add_library(liftplan_planner STATIC
   checks.cpp
   cli.cpp
   expect.cpp
+  lifts.cpp
+  path_checks.cpp
   report.cpp
   results.cpp
   simulate.cpp

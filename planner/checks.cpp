@@ -13,6 +13,20 @@ std::string Percent(double fraction) { return FormatFixed(100.0 * fraction, 0) +
 
 bool IsHanging(BodyRole role) { return role != BodyRole::kCranePart; }
 
+// "(stated)" or the guideline a default comes from, for the results.
+std::string Basis(bool stated, const char* guideline) {
+  return stated ? std::string("stated") : std::string(guideline) + " default";
+}
+
+// The factors on a static load for people: " x 1.05 contingency x DAF 1.20 x SKL 1.25".
+std::string Factors(double contingency, double daf, double skew) {
+  std::string out;
+  if (contingency != 1.0) out += " x " + FormatFixed(contingency, 3) + " contingency";
+  if (daf != 1.0) out += " x DAF " + FormatFixed(daf, 2);
+  if (skew != 1.0) out += " x SKL " + FormatFixed(skew, 2);
+  return out;
+}
+
 double Lerp(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (at <= x.front()) return y.front();
   if (at >= x.back()) return y.back();
@@ -36,6 +50,10 @@ double OffshoreDaf(double shl_kg) {
   return 1.10;
 }
 
+double BendingEfficiency(double pin_diameter, double rope_diameter) {
+  return 1.0 - 0.5 / std::sqrt(pin_diameter / rope_diameter);
+}
+
 double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside) {
   inside = radius >= chart.radius.front() - 1e-9 && radius <= chart.radius.back() + 1e-9;
   if (!inside) return 0.0;
@@ -48,11 +66,15 @@ double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside) 
 
 StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), clearance_(model) {}
 
-std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
+std::vector<CheckResult> StepChecker::Check(const StaticsResult& s,
+                                            const std::vector<LiftBasis>& lifts) const {
   std::vector<CheckResult> out;
   const CheckSettings& settings = model_.checks;
   const Eigen::Vector3d g = GravityInVessel(model_);
   const Eigen::Vector3d up = -g.normalized();
+  const auto lift_of = [&](int lift) -> const LiftBasis* {
+    return lift >= 0 ? &lifts[static_cast<size_t>(lift)] : nullptr;
+  };
 
   // Rope paths of the equilibrium: which ropes touch which bodies, and their pull on each hook.
   std::vector<RopePath> paths(model_.ropes.size());
@@ -63,7 +85,9 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
   }
 
   // Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
-  // gravity, less the hook's own weight); times the DAF it must fit under the SWL at the radius.
+  // gravity, less the hook's own weight), with the lift's weight contingency. An in-air chart
+  // takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
+  // 10.3.3). A chart whose SWL includes the hook block compares it with the hook's mass added.
   for (const LoadChart& chart : model_.load_charts) {
     const Body& hook = model_.bodies[chart.hook];
     Eigen::Vector3d pull = Eigen::Vector3d::Zero();
@@ -78,8 +102,12 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
         if (span.body_b == chart.hook) pull -= f * u;
       }
     }
+    const LiftBasis* lift = lift_of(LiftOfBody(lifts, chart.hook));
+    const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
+    const bool in_air = chart.basis == LoadChart::Basis::kInAir;
+    const double daf = in_air ? (lift != nullptr ? lift->daf : 1.0) : 1.0;
     const double shl = std::max(0.0, pull.dot(up) / model_.gravity - hook.mass);
-    const double daf = settings.daf_offshore ? OffshoreDaf(shl) : settings.daf;
+    const double block = chart.includes_hook_block ? hook.mass : 0.0;
     const Eigen::Vector3d d = s.poses[chart.hook].p - model_.cranes[hook.crane].base;
     const double radius = std::hypot(d.x(), d.y());
     bool inside = false;
@@ -87,23 +115,41 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     CheckResult c;
     c.kind = "load_chart";
     c.subject = hook.name;
-    c.value = daf * shl;
+    c.value = daf * shl * contingency + block;
     c.limit = swl;
     c.utilisation = swl > 0.0 ? c.value / swl : 0.0;
     c.ok = inside && c.value <= swl;
-    c.text = "dynamic hook load " + FormatMass(c.value) + " (" + FormatMass(shl) + " x DAF " +
-             FormatFixed(daf, 2) + ") at radius " + FormatLength(radius) +
+    c.text = std::string(in_air ? "dynamic hook load " : "hook load ") + FormatMass(c.value) +
+             " (" + FormatMass(shl) + Factors(contingency, daf, 1.0) +
+             (block > 0.0 ? " + hook block " + FormatMass(block) : std::string()) +
+             (in_air ? (lift != nullptr ? ", DAF of the " + lift->name : std::string())
+                     : std::string(", sea-state chart at Hs ") + FormatLength(settings.hs) +
+                           ": no DAF") +
+             ") at radius " + FormatLength(radius) +
              (inside ? ", SWL " + FormatMass(swl) + ": " + Percent(c.utilisation)
                      : ", outside the load chart (" + FormatLength(chart.radius.front()) + " to " +
                            FormatLength(chart.radius.back()) + ")");
     out.push_back(c);
   }
 
-  // Ropes: tension against MBL over the safety factor; slack lines.
+  // Ropes: the dynamic line tension against MBL over the safety factor (crane ropes: the
+  // tension with the contingency and the DAF of the lift on their hook; slings and grommets
+  // also times the skew load factor; tugger lines hold their winch's constant tension); slack
+  // lines.
   for (size_t r = 0; r < model_.ropes.size(); ++r) {
     const Rope& rope = model_.ropes[r];
     const RopeState& rs = s.ropes[r];
     if (!rs.active) continue;
+    const bool sling = rope.kind == Rope::Kind::kSling || rope.kind == Rope::Kind::kGrommet;
+    const LiftBasis* lift = lift_of(LiftOfRope(model_, lifts, static_cast<int>(r)));
+    const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
+    const double daf = lift != nullptr ? lift->daf : 1.0;
+    const double skew = lift != nullptr && sling ? lift->skew : 1.0;
+    const double factor = contingency * daf * skew;
+    const std::string factors =
+        rope.kind == Rope::Kind::kTugger
+            ? std::string(" (constant-tension winch)")
+            : " (" + FormatForce(rs.line_tension) + Factors(contingency, daf, skew) + ")";
     if (rope.mbl > 0.0) {
       const double sf = rope.kind == Rope::Kind::kRope     ? settings.rope_safety_factor
                         : rope.kind == Rope::Kind::kTugger ? settings.tugger_safety_factor
@@ -111,12 +157,32 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
       CheckResult c;
       c.kind = "rope_mbl";
       c.subject = rope.name;
-      c.value = rs.line_tension;
+      c.value = rs.line_tension * factor;
       c.limit = rope.mbl / sf;
       c.utilisation = c.value / c.limit;
       c.ok = c.value <= c.limit;
-      c.text = "tension " + FormatForce(c.value) + " against MBL " + FormatForce(rope.mbl) + " / " +
+      c.text = (rope.kind == Rope::Kind::kTugger ? "tension " : "dynamic tension ") +
+               FormatForce(c.value) + factors + " against MBL " + FormatForce(rope.mbl) + " / " +
                FormatFixed(sf, 2) + " = " + FormatForce(c.limit) + ": " + Percent(c.utilisation);
+      out.push_back(c);
+    }
+    if (sling && rope.swl > 0.0) {
+      const bool grommet = rope.kind == Rope::Kind::kGrommet;
+      const double efficiency = grommet ? BendingEfficiency(rope.pin_diameter, rope.diameter) : 1.0;
+      CheckResult c;
+      c.kind = "rigging_swl";
+      c.subject = rope.name;
+      c.value = rs.line_tension * rope.parts * factor / model_.gravity;
+      c.limit = rope.swl * efficiency / model_.gravity;
+      c.utilisation = c.value / c.limit;
+      c.ok = c.value <= c.limit;
+      c.text = "dynamic load " + FormatMass(c.value) + " (" +
+               FormatForce(rs.line_tension * rope.parts) + Factors(contingency, daf, skew) +
+               ") against SWL " + FormatMass(rope.swl / model_.gravity) +
+               (grommet ? " x bending " + FormatFixed(efficiency, 3) + " over a " +
+                              FormatLength(rope.pin_diameter) + " pin = " + FormatMass(c.limit)
+                        : std::string()) +
+               ": " + Percent(c.utilisation);
       out.push_back(c);
     }
     if (rope.kind != Rope::Kind::kTugger) {
@@ -142,6 +208,55 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     }
   }
 
+  // Rigging SWLs of hooks, spreader bars and shackles: the load that hangs from the item (what
+  // it exerts along gravity on the bodies coupled below it and on the slings from it), with the
+  // contingency and the lift's DAF; shackles, which carry one sling, also the skew load factor.
+  {
+    std::vector<double> below(model_.bodies.size(), 0.0);
+    size_t e = 0;
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      const int parent = model_.bodies[b].primary.parent;
+      if (parent != kVessel) below[parent] += up.dot(s.couplings[b].force);
+      for (const Coupling& x : model_.bodies[b].extra) {
+        if (x.parent != kVessel) below[x.parent] += up.dot(s.extra_couplings[e].force);
+        ++e;
+      }
+    }
+    for (size_t r = 0; r < model_.ropes.size(); ++r) {
+      const Rope& rope = model_.ropes[r];
+      if (!s.ropes[r].active || rope.kind == Rope::Kind::kRope ||
+          rope.kind == Rope::Kind::kTugger) {
+        continue;
+      }
+      for (const RopeSpan& span : paths[r].spans) {
+        const double len = span.Length();
+        if (len < 1e-12 || span.body_a == kVessel || span.body_a != rope.path[0].body) continue;
+        const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
+        below[span.body_a] -= span.multiplicity * s.ropes[r].line_tension * up.dot(u);
+      }
+    }
+    for (size_t b = 0; b < model_.bodies.size(); ++b) {
+      const Body& body = model_.bodies[b];
+      if (!(body.swl > 0.0)) continue;
+      const LiftBasis* lift = lift_of(LiftOfBody(lifts, static_cast<int>(b)));
+      const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
+      const double daf = lift != nullptr ? lift->daf : 1.0;
+      const double skew = lift != nullptr && body.role == BodyRole::kShackle ? lift->skew : 1.0;
+      const double load = std::max(0.0, below[b]) / model_.gravity;
+      CheckResult c;
+      c.kind = "rigging_swl";
+      c.subject = body.name;
+      c.value = load * contingency * daf * skew;
+      c.limit = body.swl / model_.gravity;
+      c.utilisation = c.value / c.limit;
+      c.ok = c.value <= c.limit;
+      c.text = "dynamic load " + FormatMass(c.value) + " (" + FormatMass(load) +
+               Factors(contingency, daf, skew) + ") against SWL " + FormatMass(c.limit) + ": " +
+               Percent(c.utilisation);
+      out.push_back(c);
+    }
+  }
+
   // Clearance: every hanging body against the vessel's hull and every crane part it is not
   // coupled or roped to.
   const auto linked = [&](int hanging, int standing) {
@@ -162,6 +277,8 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     }
     return false;
   };
+  const std::string margin_text = ", margin " + FormatLength(settings.clearance) + " (" +
+                                  Basis(settings.clearance_stated, "0027/ND 16.2.1") + ")";
   for (size_t h = 0; h < model_.bodies.size(); ++h) {
     if (!IsHanging(model_.bodies[h].role) || !clearance_.HasShape(static_cast<int>(h))) continue;
     double nearest = 1e300;
@@ -187,9 +304,10 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     c.value = nearest;
     c.limit = settings.clearance;
     c.ok = nearest >= settings.clearance;
+    c.other = other;
     c.text = (nearest < 0.0 ? "clashes with " + other + " (" + FormatLength(-nearest) + " deep)"
                             : FormatLength(nearest) + " from " + other) +
-             ", margin " + FormatLength(settings.clearance);
+             margin_text;
     out.push_back(c);
   }
 
@@ -204,7 +322,8 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     c.limit = settings.max_tilt;
     c.ok = c.value <= c.limit;
     c.utilisation = c.limit > 0.0 ? c.value / c.limit : 0.0;
-    c.text = "tilt " + FormatAngle(c.value) + " from the vertical, limit " + FormatAngle(c.limit);
+    c.text = "tilt " + FormatAngle(c.value) + " from the vertical, limit " + FormatAngle(c.limit) +
+             " (" + Basis(settings.max_tilt_stated, "0027/ND 5.3.2") + ")";
     out.push_back(c);
   }
 
@@ -219,7 +338,7 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s) const {
     c.kind = "actuator_range";
     c.subject = act.name;
     c.value = v;
-    c.limit = v < act.min ? act.min : act.max;
+    c.limit = v - act.min < act.max - v ? act.min : act.max;  // the nearer one
     c.ok = v >= act.min - 1e-9 && v <= act.max + 1e-9;
     c.text = show(v) + " within " + show(act.min) + " to " + show(act.max);
     if (!c.ok) c.text = show(v) + " outside " + show(act.min) + " to " + show(act.max);

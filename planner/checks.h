@@ -1,25 +1,49 @@
 // The limit checks of a lift step: load charts with the dynamic amplification factor, rope
-// tension against MBL and a safety factor, slack ropes, clearance, load tilt, actuator ranges.
+// tension against MBL and a safety factor, rigging SWLs, slack ropes, clearance, load tilt,
+// actuator ranges. The design basis (DAF, weight contingency, skew load factor) is the lift's
+// (lifts.h); defaults follow GL Noble Denton 0027/ND rev. 11.2.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "compile/scene_model.h"
+#include "lifts.h"
 #include "model/kinematics.h"
 #include "physics/clearance.h"
 #include "statics/statics.h"
 
 namespace liftplan {
 
+// One instant of a check along a step's move (path_checks.h).
+struct CheckInstant {
+  double time = 0.0;      // s into the step
+  double fraction = 0.0;  // of the move: the references' ramp parameter, 0 to 1
+  double value = 0.0;
+  double limit = 0.0;
+  double utilisation = 0.0;
+  bool ok = true;
+  std::string other;  // clearance: the body it is nearest to
+  std::string text;
+};
+
 struct CheckResult {
-  std::string kind;     // load_chart, rope_mbl, slack_rope, clearance, load_tilt, actuator_range
+  // load_chart, rope_mbl, rigging_swl, slack_rope, clearance, load_tilt, actuator_range; `move`
+  // when the quasi-static path of a move could not be followed.
+  std::string kind;
   std::string subject;  // qualified name of what is checked ("crane.main_hook")
-  double value = 0.0;   // SI: kg for load charts, N, m, rad
-  double limit = 0.0;   // same unit as value
+  // At the end of the step (the equilibrium the step reaches):
+  double value = 0.0;  // SI: kg for load charts and rigging, N, m, rad
+  double limit = 0.0;  // same unit as value
+  // False when the check fails at the end of the step or anywhere along its move.
   bool ok = true;
   double utilisation = 0.0;  // value / limit where that means something, else 0
+  std::string other;         // clearance: the body it is nearest to
   std::string text;          // one line for people
+  // Along the move: the worst instant of every sub-step (and the end). Not set for the first
+  // step (the set-up, which has no move) or for sweep points.
+  bool along_move = false;
+  CheckInstant worst;
 };
 
 // DAF of the offshore rule (GL Noble Denton 0027/ND rev. 11.2) for a static hook load in kg:
@@ -32,10 +56,15 @@ double OffshoreDaf(double static_hook_load_kg);
 // chart; outside it the SWL is 0.
 double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside);
 
+// Bending reduction of a grommet's capacity over a pin, 0027/ND 7: 1 - 0.5 / sqrt(D / d).
+double BendingEfficiency(double pin_diameter, double rope_diameter);
+
 class StepChecker {
  public:
   explicit StepChecker(const SceneModel& model);
-  std::vector<CheckResult> Check(const StaticsResult& statics) const;
+  // Every check at one equilibrium, with the lifts' design basis.
+  std::vector<CheckResult> Check(const StaticsResult& statics,
+                                 const std::vector<LiftBasis>& lifts) const;
 
  private:
   const SceneModel& model_;

@@ -1,6 +1,7 @@
 #include "results.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -60,6 +61,50 @@ std::string Triple(const Eigen::Vector3d& v, double scale, int decimals) {
   return out;
 }
 
+// The limits and factors every step is checked with, and where each comes from.
+void WriteDesignBasisJson(const SceneModel& m, JsonWriter& w) {
+  const CheckSettings& c = m.checks;
+  const auto basis = [](bool stated, const char* guideline) {
+    return stated ? std::string("stated") : std::string(guideline);
+  };
+  w.Key("design_basis").BeginObject();
+  w.Key("clearance").Number(c.clearance);
+  w.Key("clearance_basis").String(basis(c.clearance_stated, "0027/ND 16.2.1"));
+  w.Key("max_tilt").Number(c.max_tilt);
+  w.Key("max_tilt_basis").String(basis(c.max_tilt_stated, "0027/ND 5.3.2"));
+  w.Key("weight_contingency").Number(c.weight_contingency);
+  w.Key("weight_contingency_basis")
+      .String(basis(c.weight_contingency_stated, "0027/ND 6.2.1, 0001/ND 8"));
+  w.Key("daf").String(c.daf_offshore ? "offshore" : FormatFixed(c.daf, 3));
+  w.Key("rope_safety_factor").Number(c.rope_safety_factor);
+  w.Key("sling_safety_factor").Number(c.sling_safety_factor);
+  w.Key("tugger_safety_factor").Number(c.tugger_safety_factor);
+  w.Key("hs").Number(c.hs);
+  w.EndObject();
+}
+
+std::string DesignBasisText(const SceneModel& m) {
+  const CheckSettings& c = m.checks;
+  const auto basis = [](bool stated, const char* guideline) {
+    return stated ? std::string(" (stated)") : " (" + std::string(guideline) + ")";
+  };
+  return "  design basis: clearance " + FormatLength(c.clearance) +
+         basis(c.clearance_stated, "0027/ND 16.2.1") + ", load tilt " + FormatAngle(c.max_tilt) +
+         basis(c.max_tilt_stated, "0027/ND 5.3.2") + ", weight contingency " +
+         FormatFixed(c.weight_contingency, 3) +
+         basis(c.weight_contingency_stated, "0027/ND 6.2.1") + ", DAF " +
+         (c.daf_offshore ? std::string("offshore rule (0027/ND 5.5)") : FormatFixed(c.daf, 2)) +
+         ", safety factors rope " + FormatFixed(c.rope_safety_factor, 2) + ", sling " +
+         FormatFixed(c.sling_safety_factor, 2) + ", tugger " +
+         FormatFixed(c.tugger_safety_factor, 2) + "\n";
+}
+
+// "at 12.3 s (45 % of the move)"
+std::string When(const CheckInstant& x) {
+  return "at " + FormatFixed(x.time, 1) + " s (" + FormatFixed(100.0 * x.fraction, 0) +
+         " % of the move)";
+}
+
 }  // namespace
 
 std::vector<std::string> StepWarnings(const SceneModel& m, const StepResult& step) {
@@ -68,6 +113,26 @@ std::vector<std::string> StepWarnings(const SceneModel& m, const StepResult& ste
   for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
     if (s.ropes[r].active && s.ropes[r].slack && m.ropes[r].kind != Rope::Kind::kTugger) {
       out.push_back("rope '" + m.ropes[r].name + "' is slack");
+    }
+  }
+  // Capacity that nothing checks: a crane without a load chart, or a hook without one on a
+  // crane that has charts for its other hooks.
+  for (size_t k = 0; k < m.cranes.size(); ++k) {
+    if (m.cranes[k].hooks.empty()) continue;
+    const auto charted = [&](int hook) {
+      return std::any_of(m.load_charts.begin(), m.load_charts.end(),
+                         [&](const LoadChart& c) { return c.hook == hook; });
+    };
+    const bool any = std::any_of(m.cranes[k].hooks.begin(), m.cranes[k].hooks.end(), charted);
+    if (!any) {
+      out.push_back("crane '" + m.cranes[k].name + "': no load chart: crane capacity not checked");
+      continue;
+    }
+    for (int hook : m.cranes[k].hooks) {
+      if (!charted(hook)) {
+        out.push_back("hook '" + m.bodies[hook].name +
+                      "': no load chart: crane capacity not checked");
+      }
     }
   }
   return out;
@@ -106,6 +171,14 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   bodies_of("bodies", [](BodyRole r) { return r != BodyRole::kHook && r != BodyRole::kLoad; });
   bodies_of("hooks", [](BodyRole r) { return r == BodyRole::kHook; });
   bodies_of("loads", [](BodyRole r) { return r == BodyRole::kLoad; });
+  // Hook heights as the plan sets them: the hook's origin above the deck (vessel z less
+  // deck_height), m.
+  w.Key("hook_heights").BeginObject();
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (m.bodies[b].role != BodyRole::kHook) continue;
+    w.Key(m.bodies[b].name).Number(s.poses[b].p.z() - m.vessel.deck_height);
+  }
+  w.EndObject();
 
   w.Key("supports").BeginObject();
   for (size_t b = 0; b < m.bodies.size(); ++b) {
@@ -177,6 +250,40 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   } else {
     w.Null();
   }
+  WriteDesignBasisJson(m, w);
+  w.Key("lifts").BeginArray();
+  for (const LiftBasis& lift : step.lifts) {
+    w.BeginObject();
+    w.Key("name").String(lift.name);
+    const auto names = [&](const char* key, const std::vector<int>& bodies) {
+      w.Key(key).BeginArray();
+      for (int b : bodies) w.String(m.bodies[b].name);
+      w.EndArray();
+    };
+    names("hooks", lift.hooks);
+    names("loads", lift.loads);
+    names("rigging", lift.rigging);
+    w.Key("slings").BeginArray();
+    for (int r : lift.slings) w.String(m.ropes[r].name);
+    w.EndArray();
+    w.Key("net_mass").Number(lift.net_mass);
+    w.Key("rigging_mass").Number(lift.rigging_mass);
+    w.Key("static_hook_load").Number(lift.static_hook_load);
+    w.Key("daf").Number(lift.daf);
+    w.Key("daf_basis").String(lift.daf_basis);
+    w.Key("indeterminate").Bool(lift.indeterminate);
+    w.Key("skew_load_factor").Number(lift.skew);
+    w.Key("skew_computed");
+    if (lift.skew_computed > 0.0) {
+      w.Number(lift.skew_computed);
+    } else {
+      w.Null();
+    }
+    w.Key("skew_basis").String(lift.skew_basis);
+    w.EndObject();
+  }
+  w.EndArray();
+  w.Key("move_instants").Int(step.move_instants);
   w.Key("checks").BeginArray();
   for (const CheckResult& c : step.checks) {
     w.BeginObject();
@@ -186,7 +293,21 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
     w.Key("limit").Number(c.limit);
     w.Key("ok").Bool(c.ok);
     w.Key("utilisation").Number(c.utilisation);
+    if (!c.other.empty()) w.Key("other").String(c.other);
     w.Key("text").String(c.text);
+    if (c.along_move) {
+      const CheckInstant& x = c.worst;
+      w.Key("worst").BeginObject();
+      w.Key("time").Number(x.time);
+      w.Key("fraction").Number(x.fraction);
+      w.Key("value").Number(x.value);
+      w.Key("limit").Number(x.limit);
+      w.Key("utilisation").Number(x.utilisation);
+      w.Key("ok").Bool(x.ok);
+      if (!x.other.empty()) w.Key("other").String(x.other);
+      w.Key("text").String(x.text);
+      w.EndObject();
+    }
     w.EndObject();
   }
   w.EndArray();
@@ -226,11 +347,22 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
   size_t width = 8;
   for (const Body& b : m.bodies) width = std::max(width, b.name.size() + 2);
   for (const Rope& r : m.ropes) width = std::max(width, r.name.size() + 2);
-  o << "  " << Pad("hook/load", width) << "       x [m]     y [m]     z [m]\n";
+  if (index == 0) o << DesignBasisText(m);
+  for (const LiftBasis& lift : step.lifts) {
+    o << "  " << lift.name << ": static hook load " << FormatMass(lift.static_hook_load) << " ("
+      << FormatMass(lift.net_mass) << " x " << FormatFixed(m.checks.weight_contingency, 3)
+      << " + rigging " << FormatMass(lift.rigging_mass) << "), DAF " << FormatFixed(lift.daf, 2)
+      << ", skew load factor " << FormatFixed(lift.skew, 2) << " (" << lift.skew_basis << ")\n";
+  }
+  // x, y, z in the vessel frame (z from its origin, the keel datum); the hook height as the plan
+  // sets it, above the deck.
+  o << "  " << Pad("hook/load", width) << "       x [m]     y [m]     z [m]  above deck [m]\n";
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     const BodyRole role = m.bodies[b].role;
     if (role != BodyRole::kHook && role != BodyRole::kLoad) continue;
-    o << "  " << Pad(m.bodies[b].name, width) << Triple(s.poses[b].p, 1.0, 3) << "\n";
+    const std::string height = FormatFixed(s.poses[b].p.z() - m.vessel.deck_height, 3);
+    o << "  " << Pad(m.bodies[b].name, width) << Triple(s.poses[b].p, 1.0, 3)
+      << std::string(height.size() < 16 ? 16 - height.size() : 1, ' ') << height << "\n";
   }
   for (size_t b = 0; b < m.bodies.size() && b < s.support_reaction.size(); ++b) {
     if (m.bodies[b].supports.vertices.empty()) continue;
@@ -272,9 +404,15 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
       o << ", governed by " << m.actuators[step.governing_actuator].name;
     o << "\n";
   }
+  if (step.move_instants > 0) {
+    o << "  checked at " << step.move_instants << " instants along the move\n";
+  }
   for (const CheckResult& c : step.checks) {
-    o << "  " << (c.ok ? "ok    " : "FAIL  ") << Pad(c.kind, 15) << Pad(c.subject, width) << c.text
-      << "\n";
+    o << "  " << (c.ok ? "ok    " : "FAIL  ") << Pad(c.kind, 15) << Pad(c.subject, width) << c.text;
+    if (c.along_move && c.worst.fraction < 1.0 && c.worst.text != c.text) {
+      o << "; worst " << When(c.worst) << ": " << c.worst.text;
+    }
+    o << "\n";
   }
   for (const std::string& text : StepWarnings(m, step)) o << "  warning: " << text << "\n";
   return o.str();
@@ -286,7 +424,11 @@ bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err)
     for (const CheckResult& c : step.checks) {
       if (c.ok) continue;
       err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
-          << ": " << c.text << "\n";
+          << ": "
+          << (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
+                  ? When(c.worst) + ": " + c.worst.text
+                  : c.text)
+          << "\n";
       failed = true;
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace liftplan {
 
@@ -21,7 +22,9 @@ double MoveDuration(const Actuator& a, double from, double to, double load) {
 
 void StaticPlan::Finish(StepResult& r, const std::vector<double>& values_before,
                         const std::vector<double>& loads_before, double wait) {
-  r.checks = checker_.Check(r.statics);
+  r.lifts = lifts_;
+  ApplySkewLoadFactors(model_, r.statics, Inputs(), r.lifts);
+  r.checks = checker_.Check(r.statics, r.lifts);
   double longest = 0.0;
   for (size_t a = 0; a < model_.actuators.size(); ++a) {
     if (values_before.empty() || r.statics.actuator_value.size() != values_before.size()) break;
@@ -37,8 +40,31 @@ void StaticPlan::Finish(StepResult& r, const std::vector<double>& values_before,
   r.duration = longest + wait;
 }
 
+SolveInputs StaticPlan::Inputs() const {
+  return {&config_,         &targets_,           &rope_active_,
+          &tugger_tension_, &constraint_forces_, &support_height_};
+}
+
+// Every check along the move that led to r's equilibrium (path_checks.h): `in` holds where the
+// move started and the references before it.
+void StaticPlan::CheckMove(StepResult& r, MoveInputs in, double wait) const {
+  in.start = &last_;
+  in.end_config = config_;
+  in.targets = targets_;
+  in.tugger_tension = tugger_tension_;
+  in.rope_active = rope_active_;
+  in.support_height = support_height_;
+  in.move_duration = std::max(0.0, r.duration - wait);
+  r.move_instants = mover_.Check(in, r.statics, r.lifts, r.checks);
+}
+
 StaticPlan::StaticPlan(const SceneModel& model)
-    : model_(model), solver_(model), checker_(model), config_(solver_.kinematics().Initial()) {
+    : model_(model),
+      solver_(model),
+      checker_(model),
+      mover_(model, solver_, checker_),
+      lifts_(FindLifts(model)),
+      config_(solver_.kinematics().Initial()) {
   for (const Rope& r : model.ropes) {
     rope_active_.push_back(r.initially_active);
     tugger_tension_.push_back(r.tension);
@@ -108,6 +134,11 @@ std::vector<StepResult> StaticPlan::Run(int last_step) {
 StepResult StaticPlan::RunStep(int index) {
   const PlanStep& step = model_.plan.at(static_cast<size_t>(index));
   const std::vector<StaticsTarget> previous_targets = targets_;
+  MoveInputs move;
+  move.start_config = config_;
+  move.start_constraint_forces = constraint_forces_;
+  move.previous_targets = targets_;
+  move.previous_tugger_tension = tugger_tension_;
   ApplyStep(step);
   StepResult r;
   r.name = step.name;
@@ -117,6 +148,8 @@ StepResult StaticPlan::RunStep(int index) {
   r.statics = SolveTowards(previous_targets);
   constraint_forces_ = r.statics.constraint_forces;
   if (r.statics.converged) Finish(r, before, loads_, step.wait);
+  if (r.statics.converged && index > 0) CheckMove(r, std::move(move), step.wait);
+  last_ = r.statics;
   loads_ = r.statics.actuator_load;
   last_name_ = step.name;
   return r;
@@ -138,7 +171,13 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_,
                             support_height_);
   constraint_forces_ = r.statics.constraint_forces;
-  if (r.statics.converged) r.checks = checker_.Check(r.statics);
+  if (r.statics.converged) {
+    r.lifts = lifts_;
+    const SolveInputs in{
+        &config_, &targets, &rope_active_, &tugger_tension_, &constraint_forces_, &support_height_};
+    ApplySkewLoadFactors(model_, r.statics, in, r.lifts);
+    r.checks = checker_.Check(r.statics, r.lifts);
+  }
   return r;
 }
 

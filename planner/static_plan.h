@@ -7,6 +7,8 @@
 
 #include "checks.h"
 #include "compile/scene_model.h"
+#include "lifts.h"
+#include "path_checks.h"
 #include "statics/statics.h"
 
 namespace liftplan {
@@ -20,6 +22,11 @@ struct StepResult {
   // larger of its loads before and after the move; plus the step's wait. s.
   double duration = 0.0;
   int governing_actuator = -1;  // the actuator whose move takes longest, or -1
+  // The design basis of every lift at this step (DAF, contingency, skew load factor).
+  std::vector<LiftBasis> lifts;
+  // How many instants of the move were checked (path_checks.h), the end included; 0 for the
+  // first step (the set-up) and sweep points, which are checked at their equilibrium only.
+  int move_instants = 0;
 };
 
 // Seconds an actuator needs to move from `from` to `to` carrying at most `load` (N or N*m): at
@@ -51,9 +58,15 @@ class StaticPlan {
   void Finish(StepResult& r, const std::vector<double>& values_before,
               const std::vector<double>& loads_before, double wait);
 
+  void CheckMove(StepResult& r, MoveInputs in, double wait) const;
+  SolveInputs Inputs() const;
+
   const SceneModel& model_;
   StaticsSolver solver_;
   StepChecker checker_;
+  MoveChecker mover_;
+  std::vector<LiftBasis> lifts_;
+  StaticsResult last_;  // the last step's equilibrium: where the next move starts
   std::vector<double> loads_;
   Configuration config_;
   std::vector<StaticsTarget> targets_;

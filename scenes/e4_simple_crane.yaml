@@ -91,6 +91,12 @@ loads:
     cog: [0 m, 0 m, -1.5 m]
     shape: {box: [4 m, 4 m, 2 m], center: [0 m, 0 m, -1.6 m]}
 
+# The payload is lifted just clear of the deck in this one-step plan: its 1.2 m is a clearance
+# to the deck it leaves, not to a structure, so the margin is 1 m rather than 0027/ND 16.2.1's
+# 3 m. The hoist rope's factor applies to the dynamic line pull (DAF and weight contingency);
+# crane rules set 3 (large SWL) to 5 (small SWL) on the dynamic rope force: 4 is stated here.
+checks: {clearance: 1 m, rope_safety_factor: 4}
+
 plan:
   - name: lift
     set:

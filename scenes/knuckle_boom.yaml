@@ -113,6 +113,10 @@ loads:
     cog: [0 m, 0 m, -1.5 m]
     shape: {box: [3 m, 3 m, 3 m], center: [0 m, 0 m, -1.5 m]}
 
+# The module hangs 1.4 m above the deck it was lifted from, at both outreaches: a clearance to
+# the deck it leaves, not to a structure, so the margin is 1 m rather than 0027/ND 16.2.1's 3 m.
+checks: {clearance: 1 m}
+
 plan:
   - name: high-outreach
     set:

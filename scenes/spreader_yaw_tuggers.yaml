@@ -142,6 +142,12 @@ tuggers:
     from: {body: vessel, vertex: fairlead_aft}
     to: {body: module, vertex: tug_aft}
 
+# The spreader bar swings 2.3 m under the crane's own jib tip while the module turns, so the
+# margin is 2 m rather than 0027/ND 16.2.1's 3 m. The hoist ropes' factor applies to the dynamic
+# line pull (DAF and weight contingency); crane rules set 3 (large SWL) to 5 (small SWL) on the
+# dynamic rope force: 4 is stated here.
+checks: {clearance: 2 m, rope_safety_factor: 4}
+
 plan:
   - name: rig
     set: {crane.slew: 0 deg, crane.luff: 55 deg, crane.hook_height: 18 m}

@@ -3,8 +3,6 @@
 # Figure 8: a load longer than the distance between the cranes).
 # Vessel frame: origin on the keel at midship, x to the bow, y to port, z up; main deck at
 # 10 m. Both cranes stand 4 m to port of the centre line, 40 m apart; the quay is to port.
-# Slewing further than 150 deg would swing the load into the aft crane's own jib: the clearance
-# check says so (try --set plan.3.set.aft.slew=165deg --set plan.3.set.fwd.slew=165deg).
 # The jibs luff by joint drives at their heel pins (the luffing tackles are internal to each
 # crane). The 62 m load hangs pinned from both hooks at lugs 40 m apart; both cranes slew
 # together, so the hooks stay 40 m apart and the load swings inboard over the hatch.
@@ -104,7 +102,12 @@ loads:
     couplings:
       fwd_lug: {to: fwd.hook, at: eye, vertex: lug_fwd, joint: pinned}
 
-checks: {clearance: 1 m}
+# At 150 deg the 62 m module hangs 1.65 m beside the forward crane's jib, the closest it comes
+# in this plan; 1.5 m is stated as the margin, below 0027/ND 16.2.1's 3 m to structures, for
+# this demonstration of the geometry (a job would stop the slew short of it). Every check holds
+# along each move, not only where it ends: slewing on to 220 deg in one step swings the module
+# through the aft jib near 165 deg (try --set plan.3.set.aft.slew=220deg --set plan.3.set.fwd.slew=220deg).
+checks: {clearance: 1.5 m}
 
 plan:
   - name: rig-at-the-quay

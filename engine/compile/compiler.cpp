@@ -1573,6 +1573,9 @@ class Compiler {
     if (const DocNode* n = r.Get("diameter")) {
       ReadPositive(n, Dimension::kLength, r.What("diameter"), rope.diameter);
     }
+    if (rope.kind == Rope::Kind::kSling || rope.kind == Rope::Kind::kGrommet) {
+      ReadRiggingSwl(r, rope);
+    }
     if (const DocNode* n = r.Get("damping")) {
       double d = 0.0;
       if (ReadNonNegative(n, Dimension::kDimensionless, r.What("damping"), d)) {
@@ -1587,6 +1590,27 @@ class Compiler {
       }
     }
     r.Finish();
+  }
+
+  // A sling's or grommet's `swl` (the whole item, a mass); a grommet with one also needs the
+  // `pin_diameter` it bends over, for its reduced capacity.
+  void ReadRiggingSwl(MapReader& r, Rope& rope) {
+    const DocNode* n = r.Get("swl");
+    double swl_mass = 0.0;
+    if (n != nullptr && ReadPositive(n, Dimension::kMass, r.What("swl"), swl_mass)) {
+      rope.swl = swl_mass * model_.gravity;
+    }
+    if (rope.kind != Rope::Kind::kGrommet) return;
+    const DocNode* pin = r.Get("pin_diameter");
+    if (pin != nullptr) {
+      ReadPositive(pin, Dimension::kLength, r.What("pin_diameter"), rope.pin_diameter);
+    }
+    if (n != nullptr && (pin == nullptr || rope.diameter == 0.0)) {
+      Error(n->loc, r.What("swl") +
+                        ": expected 'pin_diameter' (the smallest pin the grommet bends over) and "
+                        "'diameter' beside it, for its reduced capacity, found " +
+                        (pin == nullptr ? "no pin_diameter" : "no diameter"));
+    }
   }
 
   void CheckRopePath(const Rope& rope, const DocNode& path, const std::string& what) {
@@ -1977,6 +2001,28 @@ class Compiler {
       const DocNode* radius = r.Need("radius", "a list of increasing radii");
       const DocNode* swl = r.Need("swl", "a list of safe working loads, one per radius");
       const DocNode* hs = r.Get("hs");
+      chart.basis = hs != nullptr ? LoadChart::Basis::kSeaState : LoadChart::Basis::kInAir;
+      if (const DocNode* b = r.Get("basis")) {
+        if (b->IsScalar() && (b->scalar == "in_air" || b->scalar == "sea_state")) {
+          chart.basis =
+              b->scalar == "in_air" ? LoadChart::Basis::kInAir : LoadChart::Basis::kSeaState;
+          if (hs != nullptr && chart.basis == LoadChart::Basis::kInAir) {
+            Error(b->loc, r.What("basis") +
+                              ": expected 'sea_state' for a chart given per 'hs', got 'in_air'");
+          }
+        } else {
+          Error(b->loc, r.What("basis") + ": expected 'in_air' or 'sea_state', found " +
+                            (b->IsScalar() ? Quote(b->scalar) : b->Describe()));
+        }
+      }
+      if (const DocNode* b = r.Get("includes_hook_block")) {
+        if (b->IsScalar() && (b->scalar == "true" || b->scalar == "false")) {
+          chart.includes_hook_block = b->scalar == "true";
+        } else {
+          Error(b->loc, r.What("includes_hook_block") + ": expected true or false, found " +
+                            (b->IsScalar() ? Quote(b->scalar) : b->Describe()));
+        }
+      }
       r.Finish();
       if (radius == nullptr || swl == nullptr) continue;
       if (!ReadQuantityList(radius, Dimension::kLength, r.What("radius"), chart.radius) ||
@@ -2066,10 +2112,30 @@ class Compiler {
     factor("sling_safety_factor", c.sling_safety_factor);
     factor("tugger_safety_factor", c.tugger_safety_factor);
     if (const DocNode* x = r.Get("clearance")) {
-      ReadNonNegative(x, Dimension::kLength, r.What("clearance"), c.clearance);
+      c.clearance_stated = ReadNonNegative(x, Dimension::kLength, r.What("clearance"), c.clearance);
     }
-    if (const DocNode* x = r.Get("max_tilt"))
+    if (const DocNode* x = r.Get("max_tilt")) {
       ReadAngleWithin(x, r.What("max_tilt"), 90.0, c.max_tilt);
+      c.max_tilt_stated = true;
+    }
+    if (const DocNode* x = r.Get("weight_contingency")) {
+      double v = 0.0;
+      if (ReadQuantity(x, Dimension::kDimensionless, r.What("weight_contingency"), v)) {
+        if (v < 1.0) {
+          Error(x->loc, r.What("weight_contingency") +
+                            ": expected a factor of at least 1 such as '1.05', got " +
+                            Quote(x->scalar));
+        } else {
+          c.weight_contingency = v;
+          c.weight_contingency_stated = true;
+        }
+      }
+    }
+    factor("skew_load_factor", c.skew_load_factor);
+    if (const DocNode* x = r.Get("sling_length_tolerance")) {
+      ReadPositive(x, Dimension::kLength, r.What("sling_length_tolerance"),
+                   c.sling_length_tolerance);
+    }
     if (const DocNode* x = r.Get("hs")) ReadNonNegative(x, Dimension::kLength, r.What("hs"), c.hs);
     r.Finish();
   }

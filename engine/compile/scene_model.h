@@ -142,16 +142,21 @@ struct Rope {
   std::string name;  // qualified: "crane.hoist", "sling_1", "tugger_ps"
   Kind kind = Kind::kRope;
   int crane = -1;
-  std::vector<RopePoint> path;   // starts and ends at a winch or thimble, sheaves between
-  int parts = 1;                 // parts of line in the last span (a tackle between block and hook)
-  double ea = 0.0;               // N, axial stiffness of one part
-  double weight = 0.0;           // kg/m, of one part
-  double mbl = 0.0;              // N, minimum breaking load of one part (0: not given)
-  double diameter = 0.0;         // m (0: not given)
-  double damping = 0.02;         // fraction of critical, material damping
-  double length = 0.0;           // m, unstretched length of one part end to end; a winch rope's
-                                 // initial paid-out length (0: taken from the initial geometry)
-  double tension = 0.0;          // N, tugger winch constant tension (tuggers only)
+  std::vector<RopePoint> path;  // starts and ends at a winch or thimble, sheaves between
+  int parts = 1;                // parts of line in the last span (a tackle between block and hook)
+  double ea = 0.0;              // N, axial stiffness of one part
+  double weight = 0.0;          // kg/m, of one part
+  double mbl = 0.0;             // N, minimum breaking load of one part (0: not given)
+  double diameter = 0.0;        // m (0: not given)
+  double damping = 0.02;        // fraction of critical, material damping
+  double length = 0.0;          // m, unstretched length of one part end to end; a winch rope's
+                                // initial paid-out length (0: taken from the initial geometry)
+  double tension = 0.0;         // N, tugger winch constant tension (tuggers only)
+  // Slings and grommets: safe working load of the whole sling or grommet (all parts), N (weight);
+  // 0: none given. A grommet's is reduced for bending over `pin_diameter` (the smallest pin,
+  // trunnion or hook it bends over), by 1 - 0.5 / sqrt(pin_diameter / diameter).
+  double swl = 0.0;
+  double pin_diameter = 0.0;     // m, grommets (0: not given)
   bool initially_active = true;  // false when the plan attaches it in a later step
   SourceLoc loc;
 };
@@ -182,6 +187,11 @@ struct Controller {
 
 // Safe working load against radius for one hook; with significant wave heights, one row per Hs.
 struct LoadChart {
+  // In air (static: the check applies the DAF) or for a sea state (the SWL already allows for
+  // the dynamics: no DAF, GL Noble Denton 0027/ND 10.3.3). Charts with `hs` are for a sea state.
+  enum class Basis { kInAir, kSeaState };
+  Basis basis = Basis::kInAir;
+  bool includes_hook_block = false;  // the SWL includes the hook block (0027/ND 13.7.3d)
   int hook = -1;
   std::vector<double> radius;            // m, increasing
   std::vector<double> hs;                // m, increasing; empty: one curve, in air / harbour
@@ -243,18 +253,31 @@ struct Vessel {
   SourceLoc loc;
 };
 
-// Limits the planner checks every step against (the scene's `checks:` section).
+// Limits the planner checks every step against (the scene's `checks:` section). The defaults
+// follow GL Noble Denton 0027/ND rev. 11.2; `*_stated` tells whether the scene gave the value.
 struct CheckSettings {
-  // Dynamic amplification factor of the static hook load: the offshore rule of GL Noble Denton
-  // 0027/ND (1 + 0.25 sqrt(100/SHL) up to 100 t, then 1.25, 1.20, 1.15, 1.10), or a fixed value.
+  // Dynamic amplification factor of the lift's static hook load: the offshore rule of 0027/ND
+  // 5.5 (1 + 0.25 sqrt(100/SHL) up to 100 t, then 1.25, 1.20, 1.15, 1.10), or a fixed value.
   bool daf_offshore = true;
   double daf = 1.0;                   // when not daf_offshore
   double rope_safety_factor = 5.0;    // hoist, luffing and tackle ropes: MBL / line tension
   double sling_safety_factor = 2.25;  // slings and grommets
   double tugger_safety_factor = 3.0;
-  double clearance = 1.0;             // m, between hanging and standing bodies
-  double max_tilt = 0.0872664625997;  // rad (5 deg), of a load's z axis from the vessel's
-  double hs = 0.0;                    // m, significant wave height for sea-state load charts
+  double clearance = 3.0;  // m, between hanging and standing bodies (0027/ND 16.2.1)
+  bool clearance_stated = false;
+  double max_tilt = 0.0349065850399;  // rad (2 deg, 0027/ND 5.3.2), of a load's z axis
+  bool max_tilt_stated = false;
+  double hs = 0.0;  // m, significant wave height for sea-state load charts
+  // Design weight = net weight x contingency (0027/ND 6.2.1, 0001/ND 8): on the loads' masses.
+  double weight_contingency = 1.05;
+  bool weight_contingency_stated = false;
+  // Skew load factor of indeterminate lifts (more than three slings or grommets on one load):
+  // 0: not stated, the larger of 1.25 (0027/ND 5.6.12) and the one computed from the slings'
+  // stiffness at their length tolerance.
+  double skew_load_factor = 0.0;
+  // Sling length tolerance for the computed skew load factor, m; 0: 2 sling diameters
+  // (0027/ND 5.6.12).
+  double sling_length_tolerance = 0.0;
 };
 
 // Words for people: "crane part", "spreader bar"; "winch", "slewing gear"; "sling", "tugger".
