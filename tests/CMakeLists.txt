@@ -8,6 +8,7 @@ add_executable(liftplan_tests
   malformed_test.cpp
   model_test.cpp
   planner_test.cpp
+  path_checks_test.cpp
   statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
