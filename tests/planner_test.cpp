@@ -223,11 +223,17 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
   const fs::path dir = fs::temp_directory_path() / "liftplan_expect_test";
   fs::create_directories(dir);
   const std::string file = (dir / "tandem.json").string();
-  ASSERT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--write-expect", file}).code, kExitOk);
-  EXPECT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--expect", file}).code, kExitOk);
+  // The beam hangs 2 m beside the posts by the fixture's design: below 0027/ND's 3 m default
+  // margin, so the margin is set to 1 m here (the expectation is what this test is about).
+  const std::string margin = "checks.clearance=1 m";
+  ASSERT_EQ(
+      Cli({"solve", kData + "/statics_tandem.yaml", "--set", margin, "--write-expect", file}).code,
+      kExitOk);
+  EXPECT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--set", margin, "--expect", file}).code,
+            kExitOk);
   // The aft crane's hook 1 m lower in the first step.
   const CliRun moved = Cli({"solve", kData + "/statics_tandem.yaml", "--expect", file, "--set",
-                            "plan.0.set.aft.below_tip=21 m"});
+                            "plan.0.set.aft.below_tip=21 m", "--set", margin});
   EXPECT_EQ(moved.code, kExitCheckFailed);
   EXPECT_NE(moved.err.find("step 'level': hook 'aft.hook' moved 1000.0 mm"), std::string::npos)
       << moved.err;
