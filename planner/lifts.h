@@ -18,7 +18,7 @@ namespace liftplan {
 // rule (0027/ND 5.5) or the scene's fixed factor. One basis for every hook of the lift, whether
 // it hangs or rests on its supports.
 struct LiftBasis {
-  std::string name;               // "lift of module", or "hook crane.hook" for an empty hook
+  std::string name;               // "lift of module"; an empty hook's: "lift of crane.hook"
   std::vector<int> hooks;         // body indices
   std::vector<int> loads;         // body indices
   std::vector<int> rigging;       // bodies: spreader bars, shackles

@@ -142,22 +142,22 @@ struct Rope {
   std::string name;  // qualified: "crane.hoist", "sling_1", "tugger_ps"
   Kind kind = Kind::kRope;
   int crane = -1;
-  std::vector<RopePoint> path;  // starts and ends at a winch or thimble, sheaves between
-  int parts = 1;                // parts of line in the last span (a tackle between block and hook)
-  double ea = 0.0;              // N, axial stiffness of one part
-  double weight = 0.0;          // kg/m, of one part
-  double mbl = 0.0;             // N, minimum breaking load of one part (0: not given)
-  double diameter = 0.0;        // m (0: not given)
-  double damping = 0.02;        // fraction of critical, material damping
-  double length = 0.0;          // m, unstretched length of one part end to end; a winch rope's
-                                // initial paid-out length (0: taken from the initial geometry)
-  double tension = 0.0;         // N, tugger winch constant tension (tuggers only)
+  std::vector<RopePoint> path;   // starts and ends at a winch or thimble, sheaves between
+  int parts = 1;                 // parts of line in the last span (a tackle between block and hook)
+  double ea = 0.0;               // N, axial stiffness of one part
+  double weight = 0.0;           // kg/m, of one part
+  double mbl = 0.0;              // N, minimum breaking load of one part (0: not given)
+  double diameter = 0.0;         // m (0: not given)
+  double damping = 0.02;         // fraction of critical, material damping
+  double length = 0.0;           // m, unstretched length of one part end to end; a winch rope's
+                                 // initial paid-out length (0: taken from the initial geometry)
+  double tension = 0.0;          // N, tugger winch constant tension (tuggers only)
+  bool initially_active = true;  // false when the plan attaches it in a later step
   // Slings and grommets: safe working load of the whole sling or grommet (all parts), N (weight);
   // 0: none given. A grommet's is reduced for bending over `pin_diameter` (the smallest pin,
   // trunnion or hook it bends over), by 1 - 0.5 / sqrt(pin_diameter / diameter).
   double swl = 0.0;
-  double pin_diameter = 0.0;     // m, grommets (0: not given)
-  bool initially_active = true;  // false when the plan attaches it in a later step
+  double pin_diameter = 0.0;  // m, grommets (0: not given)
   SourceLoc loc;
 };
 
