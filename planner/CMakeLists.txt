@@ -3,7 +3,9 @@ add_library(liftplan_planner STATIC
   checks.cpp
   cli.cpp
   expect.cpp
+  lifts.cpp
   output_files.cpp
+  path_checks.cpp
   report.cpp
   results.cpp
   simulate.cpp

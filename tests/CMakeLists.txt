@@ -11,6 +11,7 @@ add_executable(liftplan_tests
   model_test.cpp
   output_files_test.cpp
   planner_test.cpp
+  path_checks_test.cpp
   statics_test.cpp
   physics_test.cpp
   scene_world_test.cpp
