@@ -22,8 +22,10 @@ if(LIFTPLAN_WERROR)
   target_compile_options(liftplan_options INTERFACE -Werror)
 endif()
 if(LIFTPLAN_SANITIZE)
+  # -O1 as the sanitizers' own documentation advises: Eigen at -O0 is tens of times slower, and
+  # the statics and time-domain suites would take most of CI's time.
   target_compile_options(liftplan_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(liftplan_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
