@@ -8,6 +8,9 @@ add_library(liftplan_engine STATIC
   compile/units.cpp
   model/kinematics.cpp
   model/rope_path.cpp
+  statics/diagnosis.cpp
+  statics/problem.cpp
+  statics/solver.cpp
   statics/statics.cpp
   physics/rope_constraint.cpp
   physics/rope_world.cpp

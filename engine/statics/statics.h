@@ -1,22 +1,24 @@
 // Statics: the equilibrium of everything that hangs or is free, for given actuator values and
 // controller references, with the loads at every coupling and crane base.
 //
-// Method (after the E4 crane model): Newton's method on the free coordinates of the coupling
-// tree. The unknowns are the free DOF of every body's coupling to its parent, the actuators that
-// an indirect controller moves (a hook-height controller's winch payout, a luff controller's
-// joint angle), and the forces of the kinematic constraints (extra couplings, cylinders). The
-// equations are the generalized forces on every free coordinate (gravity, elastic tension-only
-// ropes over their touched sheaves, constant-tension tuggers, constraint forces), the constraint
-// equations, and the controllers' reference equations. The Jacobian is taken by central
-// differences of these exact force balances; a backtracking line search keeps every step
-// reducing the scaled residual. Indifferent DOF (a hook's yaw on one rope) stay where the warm
-// start put them.
+// The hanging system is conservative: gravity, elastic tension-only ropes (energy
+// EA (L - L0)^2 / (2 L0) while taut), constant-tension tuggers (T L), rope weight lumped at the
+// rope's points, compression-only supports (k d^2 / 2) with stick springs. Its equilibrium is a
+// stationary point, in practice a minimum, of that potential energy subject to the kinematic
+// constraints (extra couplings, cylinders; multipliers are their forces) and the controller
+// equations (one actuator unknown per solved controller). The method (engine/statics/solver.cpp
+// says why) is Newton's method on that system with the exact generalized Jacobian of the active
+// branch, a line search on the residual, and an energy-descent (SQP with a modified Hessian)
+// step where Newton cannot see the way (slack ropes, open contacts, indefinite stiffness); then
+// continuation of the references when a direct solve stalls. Indifferent DOF (a hook's yaw on
+// one rope) stay where the warm start put them (minimum-norm steps).
 //
-// Convergence: every generalized force below 1e-8 of the total weight (N; N*m per metre for
-// moments), every constraint below 1e-9 m or rad, every controller within 1e-9 m or rad.
+// Convergence (StaticsSettings): every generalized force below 1e-8 of the total weight (N; N*m
+// per metre for moments), every constraint and controller within 1e-9 m or rad.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,35 @@
 #include "model/kinematics.h"
 
 namespace liftplan {
+
+// Solver settings with their defaults (StaticsSettings{} is what `solve` uses).
+struct StaticsSettings {
+  // Convergence: generalized forces below this fraction of the total weight (N; moments N*m per
+  // metre), constraints and controller equations within `constraint_tolerance` (m or rad).
+  double force_tolerance = 1e-8;
+  double constraint_tolerance = 1e-9;
+  double length_scale = 10.0;  // m: moments are compared with forces over this arm
+  int max_iterations = 200;    // Newton iterations per solve (each continuation part has its own)
+  // The largest move of one body in one step: m, rad (a trust region for the energy steps).
+  double max_translation_step = 2.0;
+  double max_rotation_step = 0.5;
+  // Coulomb friction coefficient of the support planes: a vertex sticks where it stands while
+  // its stick spring needs less than mu times its normal force, and slides beyond. Infinity:
+  // it always sticks.
+  double support_friction = 0.3;
+  // A vertex that lands during a solve is held sideways by this fraction of the support's
+  // stiffness, below where it hung when the solve began.
+  double landing_stick_ratio = 1e-3;
+  // When a direct solve fails, the references are moved there from the warm start's values in
+  // this many equal parts (each tried in turn), each part solved from the last.
+  std::vector<int> continuation_parts = {4, 16, 64};
+  // Reuse the last Jacobian's factorization (across solves of one solver) while the steps it
+  // gives still contract the residual by at least this factor; 0 turns the reuse off.
+  double reuse_contraction = 0.5;
+  // A body that moves farther than this from where the solve started has run away: the solve
+  // stops and says which body went where, m.
+  double runaway_distance = 100.0;
+};
 
 struct StaticsTarget {
   int controller = -1;
@@ -54,11 +85,17 @@ struct StaticsResult {
   bool infeasible = false;
   int iterations = 0;
   std::string failure;                 // why it did not converge, for people
-  std::vector<std::string> unsettled;  // bodies whose force balance is not met
-  double force_residual = 0.0;         // N, largest generalized force on a translation
-  double moment_residual = 0.0;        // N*m, largest on a rotation
-  double constraint_residual = 0.0;    // m or rad
-  double controller_residual = 0.0;    // m or rad
+  std::vector<std::string> unsettled;  // bodies whose force balance is furthest from being met
+  // When it did not converge: the body whose balance fails most (-1: none), the unit direction
+  // of the force it is left with (vessel axes), and the ropes that hang slack from it.
+  int runaway_body = -1;
+  Eigen::Vector3d runaway_direction = Eigen::Vector3d::Zero();
+  std::vector<std::string> slack_ropes;
+  int continuation_parts = 0;        // 0: solved directly; else the parts that got there
+  double force_residual = 0.0;       // N, largest generalized force on a translation
+  double moment_residual = 0.0;      // N*m, largest on a rotation
+  double constraint_residual = 0.0;  // m or rad
+  double controller_residual = 0.0;  // m or rad
   double force_tolerance = 0.0;
   double moment_tolerance = 0.0;
 
@@ -75,9 +112,14 @@ struct StaticsResult {
   std::vector<double> support_reaction;   // per body: N, what its support plane carries
 };
 
+struct JacobianCache;
+
 class StaticsSolver {
  public:
-  explicit StaticsSolver(const SceneModel& model);
+  explicit StaticsSolver(const SceneModel& model, const StaticsSettings& settings = {});
+  ~StaticsSolver();
+  StaticsSolver(const StaticsSolver&) = delete;
+  StaticsSolver& operator=(const StaticsSolver&) = delete;
 
   // Solves from `config` (the warm start); on return `config` holds the equilibrium, or the last
   // iterate when the solver failed. `rope_active` and `tugger_tension` are per rope (empty: all
@@ -97,11 +139,33 @@ class StaticsSolver {
                       const std::vector<double>& support_height = {}) const;
 
   const Kinematics& kinematics() const { return kin_; }
+  const StaticsSettings& settings() const { return settings_; }
+
+  // The potential energy (J) of the conservative loads and the generalized forces (N, N*m) on
+  // the coupling coordinates at `config` moved by `dq` (per coupling coordinate, in the
+  // solver's order: translations m, rotations rad), constraint forces zero. The forces are
+  // minus the energy's gradient: what tests check by finite differences. The rope-weight lumps
+  // are those of `config`. Arguments as for Solve.
+  struct Potential {
+    double energy = 0.0;
+    std::vector<double> forces;
+    std::vector<bool> rotation;  // per coordinate: a rotation (else a translation)
+  };
+  Potential EvaluatePotential(const Configuration& config,
+                              const std::vector<StaticsTarget>& targets,
+                              const std::vector<double>& dq,
+                              const std::vector<bool>& rope_active = {},
+                              const std::vector<double>& tugger_tension = {},
+                              const std::vector<double>& support_height = {}) const;
 
  private:
   const SceneModel& model_;
   Kinematics kin_;
+  StaticsSettings settings_;
   std::vector<double> initial_actuator_;  // the scene's initial actuator values
+  // The last factorization, reused by the next solve while it contracts (not thread-safe: one
+  // solver per thread).
+  mutable std::unique_ptr<JacobianCache> cache_;
 };
 
 }  // namespace liftplan

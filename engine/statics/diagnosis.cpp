@@ -1,0 +1,124 @@
+// Why a statics solve found no equilibrium, in physical terms.
+#include "statics/diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace liftplan::statics_detail {
+namespace {
+
+using Eigen::Vector3d;
+
+std::string Direction(const Vector3d& u) {
+  static const char* const kNames[3][2] = {{"+x (to the bow)", "-x (aft)"},
+                                           {"+y (to port)", "-y (to starboard)"},
+                                           {"+z (up)", "-z (down)"}};
+  int i = 0;
+  u.cwiseAbs().maxCoeff(&i);
+  return kNames[i][u[i] < 0.0 ? 1 : 0];
+}
+
+bool RopeTouches(const SceneModel& model, const Rope& rope, int body) {
+  for (const RopePoint& p : rope.path) {
+    const int b = p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
+    if (b == body) return true;
+  }
+  return false;
+}
+
+// How far each body's balance is from being met, in tolerances.
+std::vector<double> Scores(const Problem& problem, const Eigen::VectorXd& F,
+                           const StaticsResult& r) {
+  std::vector<double> score(problem.model().bodies.size(), 0.0);
+  for (int j = 0; j < problem.coordinate_count(); ++j) {
+    const Unknown& u = problem.unknowns()[j];
+    const double tol = problem.IsRotation(j) ? r.moment_tolerance : r.force_tolerance;
+    score[u.body] = std::max(score[u.body], std::abs(F[j]) / tol);
+  }
+  return score;
+}
+
+}  // namespace
+
+void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettings& settings,
+              const State& start, const State& state, const Evaluation& eval,
+              const std::string& reason, StaticsResult& result) {
+  const SceneModel& model = problem.model();
+  const size_t nb = model.bodies.size();
+  (void)start;
+  (void)state;
+  const std::vector<double> score = Scores(problem, eval.residual, result);
+  int worst = -1;
+  for (size_t b = 0; b < nb; ++b) {
+    if (score[b] > 1.0 && (worst < 0 || score[b] > score[worst])) worst = static_cast<int>(b);
+  }
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "; last residual: force %.3g N, moment %.3g N*m (tolerances %.3g N, %.3g N*m)",
+                result.force_residual, result.moment_residual, result.force_tolerance,
+                result.moment_tolerance);
+  const std::string residual = text;
+  if (worst < 0) {
+    result.failure = reason + residual;
+    return;
+  }
+  for (size_t b = 0; b < nb; ++b) {
+    if (score[b] > 0.01 * score[worst] && score[b] > 1.0)
+      result.unsettled.push_back(model.bodies[b].name);
+  }
+  // The force the body (with what hangs from it) is left with, and what it stands or hangs on.
+  Vector3d net = Vector3d::Zero(), applied = Vector3d::Zero();
+  for (const AppliedForce& f : eval.forces) {
+    if (f.body == kVessel || !kin.IsAncestor(worst, f.body)) continue;
+    net += f.force;
+    if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied += f.force;
+  }
+  bool slides = false, stands = false;
+  for (Contact c : eval.contact[worst]) {
+    stands = stands || c != Contact::kOpen;
+    slides = slides || c == Contact::kSlip;
+  }
+  bool held = false;
+  for (size_t r = 0; r < model.ropes.size(); ++r) {
+    const Rope& rope = model.ropes[r];
+    if (!eval.ropes[r].active || !RopeTouches(model, rope, worst)) continue;
+    if (eval.ropes[r].slack) {
+      result.slack_ropes.push_back(rope.name);
+    } else if (rope.kind != Rope::Kind::kTugger) {
+      held = true;
+    }
+  }
+  const Body& body = model.bodies[worst];
+  result.runaway_body = worst;
+  result.runaway_direction = net.norm() > 0.0 ? Vector3d(net.normalized()) : Vector3d::Zero();
+  std::string what;
+  if (slides) {
+    const double weight = body.mass * problem.gravity().norm();
+    const double side = std::hypot(applied.x(), applied.y()) / std::max(weight, 1e-300);
+    Vector3d side_dir(applied.x(), applied.y(), 0.0);
+    std::snprintf(text, sizeof text,
+                  "%s slides off its supports toward %s: friction %.2f cannot hold the %.3g g "
+                  "sideways load",
+                  body.name.c_str(), Direction(side_dir).c_str(), settings.support_friction, side);
+    if (side_dir.norm() > 0.0) result.runaway_direction = side_dir.normalized();
+    what = text;
+  } else if (!stands && !held) {
+    std::snprintf(text, sizeof text, "%s falls toward %s: nothing holds it", body.name.c_str(),
+                  Direction(net).c_str());
+    what = text;
+  } else if (net.norm() > result.force_tolerance) {
+    std::snprintf(text, sizeof text, "%s is left with %.3g kN toward %s", body.name.c_str(),
+                  net.norm() / 1000.0, Direction(net).c_str());
+    what = text;
+  } else {
+    what = body.name + " does not settle in rotation";
+  }
+  if (!result.slack_ropes.empty()) {
+    what += "; slack:";
+    for (const std::string& r : result.slack_ropes) what += " " + r;
+  }
+  result.failure = what + residual + " (" + reason + ")";
+}
+
+}  // namespace liftplan::statics_detail

@@ -1,0 +1,178 @@
+// The statics problem of one solve, internal to engine/statics: the unknowns, the potential
+// energy of the conservative loads, and the balance equations (its gradient, the constraint
+// rows and the controller equations). Not part of the public interface.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "compile/scene_model.h"
+#include "model/kinematics.h"
+#include "model/rope_path.h"
+#include "statics/statics.h"
+
+namespace liftplan::statics_detail {
+
+// One unknown of the Newton system.
+// kActuator is one controller's s: every actuator it drives moves by it (value = initial + s).
+struct Unknown {
+  enum class Kind { kTranslation, kAngle, kBall, kActuator, kLambda };
+  Kind kind = Kind::kTranslation;
+  int body = -1;        // coupling coordinates
+  int axis = 0;         // 0..2
+  int actuator = -1;    // kActuator: the controller's first actuator
+  int lambda = -1;      // kLambda: index into the constraint list
+  int controller = -1;  // kActuator
+};
+
+// One kinematic constraint row: a suppressed DOF of an extra coupling, or a cylinder.
+struct ConstraintRow {
+  enum class Kind { kExtra, kCylinder };
+  Kind kind = Kind::kExtra;
+  int body = -1;   // kExtra: the body that owns the coupling
+  int extra = -1;  // index into body.extra
+  int dof = 0;     // 0..5
+  int actuator = -1;
+};
+
+struct Equation {
+  int controller = -1;
+  double value = 0.0;  // m or rad
+};
+
+// A force (and a free moment) applied to a body at a point, vessel axes.
+struct AppliedForce {
+  enum class Source { kGravity, kRope, kSupport, kConstraint };
+  int body = kVessel;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // m
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N*m
+  Source source = Source::kGravity;
+};
+
+struct State {
+  Configuration config;
+  Eigen::VectorXd lambda;                  // constraint forces, N or N*m
+  std::vector<std::vector<bool>> touched;  // per rope, the last contact pattern
+};
+
+// How a support vertex bears on its plane.
+enum class Contact { kOpen, kStick, kSlip };
+
+struct Evaluation {
+  std::vector<Pose> poses;
+  std::vector<AppliedForce> forces;
+  std::vector<RopeState> ropes;
+  std::vector<double> support_reaction;       // per body, N
+  std::vector<std::vector<Contact>> contact;  // per body and support vertex
+  std::vector<bool> taut;                     // per rope: the elastic branch is active
+  double energy = 0.0;  // J, potential of the conservative loads (constraint terms excluded)
+  Eigen::VectorXd residual;
+};
+
+// Rope weight lumped at the rope's points (winch drum, sheave centre, thimble): per rope and
+// path point, kg. Held fixed while Newton runs, so the weight is a set of constant forces at
+// body-fixed points (conservative); updated to the converged geometry until it no longer
+// changes (a fixed point).
+using RopeLumps = std::vector<std::vector<double>>;
+
+class Problem {
+ public:
+  Problem(const SceneModel& model, const Kinematics& kin, const StaticsSettings& settings,
+          const std::vector<StaticsTarget>& targets, const std::vector<bool>& rope_active,
+          const std::vector<double>& tugger_tension, const std::vector<double>& support_height);
+
+  // Where each support vertex sticks: where it stands at the warm start.
+  void AnchorSupports(const Configuration& start);
+
+  int size() const { return static_cast<int>(unknowns_.size()); }
+  double weight() const { return weight_; }
+  const std::vector<Unknown>& unknowns() const { return unknowns_; }
+  int coordinate_count() const { return coordinate_count_; }
+  int row_count() const { return static_cast<int>(rows_.size()); }
+  int equation_count() const { return static_cast<int>(equations_.size()); }
+  const std::vector<ConstraintRow>& rows() const { return rows_; }
+  const std::vector<Equation>& equations() const { return equations_; }
+  const std::vector<bool>& rope_active() const { return rope_active_; }
+  const std::vector<double>& support_height() const { return support_height_; }
+  const SceneModel& model() const { return model_; }
+  const Eigen::Vector3d& gravity() const { return g_; }
+
+  void ApplyDirect(Configuration& config) const;
+  // Puts the warm start on the rule: the actuators of one controller keep their offsets from
+  // `initial`, and a tugger winch that no controller drives holds its tugger's set tension.
+  void Synchronise(Configuration& config, const std::vector<double>& initial) const;
+  bool IsTension(int j) const;
+  bool IsRotation(int j) const;
+
+  // The rope-weight lumps for the geometry of `eval`.
+  RopeLumps LumpsFor(const Evaluation& eval) const;
+  void SetLumps(const RopeLumps& lumps) { lumps_ = lumps; }
+  // The largest change of a lumped weight between two lump sets, N.
+  double LumpChange(const RopeLumps& a, const RopeLumps& b) const;
+
+  // Moves the controller references from where the warm start has them (`from`, per equation)
+  // to the solve's targets by `fraction` in [0, 1].
+  void SetReferences(const std::vector<double>& from, double fraction);
+  std::vector<double> ControllerValues(const State& state) const;
+
+  // The balances at `state`. With `frozen` (the evaluation the Jacobian is taken about) every
+  // kink keeps the branch it is on there: a taut rope stays elastic, a slack one carries
+  // nothing, a support contact keeps its mode. That is the exact generalized Jacobian of the
+  // C1 energy, with no stiffness that the residual does not have.
+  void Evaluate(const State& state, Evaluation& out, const Evaluation* frozen = nullptr) const;
+
+  // Row scale: what a unit of each equation is worth. Column scale: a unit step of each unknown.
+  Eigen::VectorXd RowScale() const;
+  Eigen::VectorXd ColumnScale() const;
+  // The largest change of unknown j in one step; 0 for no limit.
+  double StepLimit(int j) const;
+  void Step(State& state, const Eigen::VectorXd& dx) const;
+
+  // Largest residuals by kind.
+  void Measure(const Eigen::VectorXd& F, StaticsResult& r) const;
+  bool Converged(const Eigen::VectorXd& F, const StaticsResult& tolerances) const;
+  std::vector<std::string> Unsettled(const Eigen::VectorXd& F, double force_tol,
+                                     double moment_tol) const;
+
+  // After convergence: why the equilibrium cannot be had (a tugger that would have to push).
+  std::string Infeasible(const Configuration& config) const;
+  // When no equilibrium was found: where the solved tuggers got to.
+  std::string TuggerHint(const Configuration& config) const;
+  double ControllerValue(int controller, const std::vector<Pose>& poses,
+                         const Configuration& config) const;
+  bool IsAngle(int controller) const;
+
+ private:
+  void AddGravity(const std::vector<Pose>& poses, Evaluation& out) const;
+  void AddRopes(const State& state, const Configuration& config, const Evaluation* frozen,
+                Evaluation& out) const;
+  void AddSupports(const Evaluation* frozen, Evaluation& out) const;
+  void AddConstraints(const State& state, const Configuration& config, Evaluation& out,
+                      Eigen::VectorXd& c) const;
+  void GeneralizedForces(const Configuration& config, Evaluation& out) const;
+  Eigen::Vector3d CoordinateAxis(const Unknown& u, const Configuration& config,
+                                 const std::vector<Pose>& poses) const;
+
+  const SceneModel& model_;
+  const Kinematics& kin_;
+  StaticsSettings settings_;
+  std::vector<bool> rope_active_;
+  std::vector<double> tugger_tension_;
+  std::vector<double> support_height_;
+  std::vector<std::vector<Eigen::Vector3d>> support_anchor_;  // per body and support vertex
+  std::vector<Unknown> unknowns_;
+  int coordinate_count_ = 0;
+  std::vector<ConstraintRow> rows_;
+  std::vector<Equation> equations_;
+  std::vector<double> target_;  // per equation, the solve's reference
+  std::vector<StaticsTarget> direct_;
+  std::vector<int> driven_;        // per actuator: the controller in force that drives it, or -1
+  std::vector<int> tugger_winch_;  // per rope: its tugger winch actuator, or -1
+  RopeLumps lumps_;
+  Eigen::Vector3d g_ = Eigen::Vector3d::Zero();
+  double weight_ = 1.0;
+};
+
+}  // namespace liftplan::statics_detail

@@ -1,0 +1,304 @@
+// The equilibrium iteration.
+//
+// Why this method. The unknowns are the coupling coordinates q, one actuator unknown s per
+// solved controller and the constraint forces lambda. For fixed s the problem is a constrained
+// minimisation, min E(q) subject to c(q) = 0, with E the potential energy of problem.h; the
+// controller equations h(q) = ref then fix s. They are not part of any variational principle
+// (paying out rope always lowers E), so the joint system is not the optimality system of one
+// merit function. We therefore combine (Nocedal & Wright, Numerical Optimization, 2nd ed.):
+// - Newton's method on the joint system F(q, s, lambda) = 0 (ch. 11), with the exact
+//   generalized Jacobian of the current branch: the energy EA max(0, L - L0)^2 / (2 L0) of a
+//   rope and k max(0, d)^2 / 2 of a support are C1, their generalized Hessian is that of the
+//   branch the iterate is on (semismooth Newton), so the Jacobian is taken by central
+//   differences with every kink frozen on that branch. No made-up stiffness: what Newton
+//   linearizes is exactly what the line search judges.
+// - The minimum-norm solution of the Newton system (truncated SVD), so directions nothing
+//   resists nor drives (a hook's yaw on one rope) do not move, and a backtracking (Armijo) line
+//   search on the scaled residual norm, on which the exact Newton direction is a descent
+//   direction wherever F is smooth.
+// - Where that fails, the residual-norm merit has a stationary point that is no equilibrium:
+//   typically a body hanging on a slack rope (no stiffness, a force left). There the energy
+//   still sees the way: an SQP step (ch. 18) for min E s.t. c = 0 at fixed s, with the Hessian
+//   made positive definite by taking the absolute value of its eigenvalues (ch. 3.4) and a
+//   floor |g_i| / Delta on each, so no mode moves more than the trust radius Delta, judged by
+//   an Armijo line search on the Lagrangian energy E - lambda . c. Gravity then takes up the
+//   slack or brings the load onto its supports, and Newton takes over again.
+// - Levenberg-Marquardt steps on the residual norm as the last resort (ch. 10.3).
+// - Continuation of the references from the warm start (statics.cpp) when a direct solve stalls.
+// This is the energy-minimisation view of tension-only cable nets (form finding: the
+// equilibrium minimises the total potential, slack members drop out of the active set) with
+// the controllers and kinematic constraints of a crane model added.
+#include "statics/solver.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace liftplan::statics_detail {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+Newton::Newton(const Problem& problem, const StaticsSettings& settings,
+               const StaticsResult& tolerances, JacobianCache& cache)
+    : problem_(problem),
+      settings_(settings),
+      tolerances_(tolerances),
+      cache_(cache),
+      row_scale_(problem.RowScale()),
+      col_scale_(problem.ColumnScale()) {
+  for (const Unknown& u : problem.unknowns()) {
+    signature_.insert(signature_.end(),
+                      {static_cast<int>(u.kind), u.body, u.axis, u.controller, u.lambda});
+  }
+}
+
+double Newton::Merit(const Evaluation& e) const {
+  return e.residual.cwiseProduct(row_scale_).squaredNorm();
+}
+
+bool Newton::Finite(const State& state, const Evaluation& eval, std::string& why) const {
+  const Configuration& c = state.config;
+  bool ok = eval.residual.allFinite() && state.lambda.allFinite() && std::isfinite(eval.energy);
+  for (size_t b = 0; ok && b < c.translation.size(); ++b) {
+    ok = c.translation[b].allFinite() && c.angles[b].allFinite() && c.ball[b].allFinite();
+  }
+  for (size_t a = 0; ok && a < c.actuator.size(); ++a) ok = std::isfinite(c.actuator[a]);
+  if (!ok)
+    why = "the force balance became non-finite (a coordinate, force or energy is NaN or infinite)";
+  return ok;
+}
+
+void Newton::Jacobian(const State& state, const Evaluation& eval, MatrixXd& J) const {
+  const int n = problem_.size();
+  J.resize(n, n);
+  Evaluation plus, minus;
+  VectorXd dx = VectorXd::Zero(n);
+  for (int j = 0; j < n; ++j) {
+    const Unknown& u = problem_.unknowns()[j];
+    const double h = u.kind == Unknown::Kind::kLambda || problem_.IsTension(j)
+                         ? problem_.weight() * 1e-6
+                     : problem_.IsRotation(j) ? 1e-7
+                                              : 1e-6;
+    State sp = state, sm = state;
+    dx[j] = h;
+    problem_.Step(sp, dx);
+    dx[j] = -h;
+    problem_.Step(sm, dx);
+    dx[j] = 0.0;
+    problem_.Evaluate(sp, plus, &eval);
+    problem_.Evaluate(sm, minus, &eval);
+    J.col(j) = (plus.residual - minus.residual) / (2.0 * h);
+  }
+}
+
+// No body turns more than max_rotation_step or moves more than max_translation_step at once,
+// no actuator more than its own limit (Newton far from the solution overshoots).
+VectorXd Newton::LimitStep(VectorXd dy) const {
+  double biggest = 0.0;
+  for (int j = 0; j < problem_.size(); ++j) {
+    const double limit = problem_.StepLimit(j);
+    if (limit > 0.0) biggest = std::max(biggest, std::abs(dy[j]) / limit);
+  }
+  if (biggest > 1.0) dy /= biggest;
+  return dy;
+}
+
+bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy) const {
+  const double phi = Merit(eval);
+  Evaluation trial;
+  for (double alpha = 1.0; alpha > 1e-4; alpha *= 0.5) {
+    State next = state;
+    problem_.Step(next, (alpha * dy).cwiseProduct(col_scale_));
+    problem_.Evaluate(next, trial);
+    if (!trial.residual.allFinite()) continue;
+    if (Merit(trial) <= (1.0 - 1e-4 * alpha) * phi) {
+      state = std::move(next);
+      eval = std::move(trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+// A step with the factorization of an earlier Jacobian, kept only while it contracts.
+bool Newton::ChordStep(State& state, Evaluation& eval) const {
+  const VectorXd Fs = eval.residual.cwiseProduct(row_scale_);
+  VectorXd dy = cache_.svd.solve(-Fs);
+  if (!dy.allFinite()) return false;
+  dy = LimitStep(dy);
+  State next = state;
+  problem_.Step(next, dy.cwiseProduct(col_scale_));
+  Evaluation trial;
+  problem_.Evaluate(next, trial);
+  const double q = settings_.reuse_contraction;
+  if (!trial.residual.allFinite() || !(Merit(trial) <= q * q * Merit(eval))) return false;
+  state = std::move(next);
+  eval = std::move(trial);
+  return true;
+}
+
+double Newton::LagrangianEnergy(const State& state, const Evaluation& eval) const {
+  double e = eval.energy;
+  const int nq = problem_.coordinate_count();
+  for (int i = 0; i < problem_.row_count(); ++i) e -= state.lambda[i] * eval.residual[nq + i];
+  return e;
+}
+
+// The SQP step at fixed actuators (see the header comment): min E s.t. c = 0 with the modified
+// Hessian, the controller equations left for Newton.
+bool Newton::EnergyStep(State& state, Evaluation& eval, const MatrixXd& J) const {
+  const int n = problem_.size();
+  const int nq = problem_.coordinate_count();
+  const int nr = problem_.row_count();
+  const int lambda0 = n - nr;
+  const double W = problem_.weight();
+  const double arm = settings_.length_scale;
+  // Coordinates in metres (rotations times the arm), forces in weights.
+  VectorXd D(nq);
+  for (int j = 0; j < nq; ++j) D[j] = problem_.IsRotation(j) ? 1.0 / arm : 1.0;
+  MatrixXd K = -(D.asDiagonal() * J.topLeftCorner(nq, nq) * D.asDiagonal()) / W;
+  K = 0.5 * (K + K.transpose()).eval();
+  const VectorXd f = D.cwiseProduct(eval.residual.head(nq)) / W;
+  Eigen::SelfAdjointEigenSolver<MatrixXd> es(K);
+  if (es.info() != Eigen::Success) return false;
+  const VectorXd g = es.eigenvectors().transpose() * f;
+  const double delta = settings_.max_translation_step;
+  const double gmax = g.cwiseAbs().maxCoeff();
+  if (!(gmax > 0.0)) return false;
+  VectorXd m(nq);
+  const double floor = 1e-12 * std::max(es.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
+  for (int i = 0; i < nq; ++i) {
+    m[i] = std::max({std::abs(es.eigenvalues()[i]), std::abs(g[i]) / delta, floor});
+  }
+  const MatrixXd H = es.eigenvectors() * m.asDiagonal() * es.eigenvectors().transpose();
+  // KKT of the step in the scaled unknowns (dq~, dlambda / W):
+  //   H dq~ - B~ dl = f,  A~ dq~ = -c.
+  MatrixXd M = MatrixXd::Zero(nq + nr, nq + nr);
+  VectorXd rhs(nq + nr);
+  M.topLeftCorner(nq, nq) = H;
+  rhs.head(nq) = f;
+  if (nr > 0) {
+    const MatrixXd B = D.asDiagonal() * J.block(0, lambda0, nq, nr);  // dF/dlambda, scaled
+    const MatrixXd A = J.block(nq, 0, nr, nq) * D.asDiagonal() / arm;
+    M.topRightCorner(nq, nr) = -B;
+    M.bottomLeftCorner(nr, nq) = A;
+    rhs.tail(nr) = -eval.residual.segment(nq, nr) / arm;
+  }
+  Eigen::BDCSVD<MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-10);
+  const VectorXd sol = svd.solve(rhs);
+  if (!sol.allFinite()) return false;
+  VectorXd dy = VectorXd::Zero(n);
+  dy.head(nq) = D.cwiseProduct(sol.head(nq));
+  dy.tail(nr) = sol.tail(nr);  // in weights: the column scale of lambda
+  dy = LimitStep(dy);
+  const VectorXd dx = dy.cwiseProduct(col_scale_);
+  // dPhi/dalpha of Phi = E - lambda . c.
+  const double slope =
+      -eval.residual.head(nq).dot(dx.head(nq)) - dx.tail(nr).dot(eval.residual.segment(nq, nr));
+  if (!(slope < 0.0)) return false;
+  const double phi = LagrangianEnergy(state, eval);
+  const double c0 = eval.residual.segment(nq, nr).cwiseAbs().maxCoeff();
+  Evaluation trial;
+  for (double alpha = 1.0; alpha > 1e-6; alpha *= 0.5) {
+    State next = state;
+    problem_.Step(next, alpha * dx);
+    problem_.Evaluate(next, trial);
+    if (!trial.residual.allFinite()) continue;
+    const double c1 = nr > 0 ? trial.residual.segment(nq, nr).cwiseAbs().maxCoeff() : 0.0;
+    if (nr > 0 && c1 > std::max(2.0 * c0, 1e-3)) continue;
+    if (LagrangianEnergy(next, trial) <= phi + 1e-4 * alpha * slope) {
+      state = std::move(next);
+      eval = std::move(trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Newton::LevenbergStep(State& state, Evaluation& eval, const MatrixXd& Js) const {
+  const VectorXd Fs = eval.residual.cwiseProduct(row_scale_);
+  const double phi = Fs.squaredNorm();
+  const MatrixXd A = Js.transpose() * Js;
+  const VectorXd g = Js.transpose() * Fs;
+  double mu = 1e-6 * std::max(A.diagonal().maxCoeff(), 1e-30);
+  Evaluation trial;
+  for (int attempt = 0; attempt < 12; ++attempt, mu *= 10.0) {
+    MatrixXd M = A;
+    M.diagonal().array() += mu;
+    const VectorXd step = M.ldlt().solve(-g);
+    if (!step.allFinite()) continue;
+    State next = state;
+    problem_.Step(next, step.cwiseProduct(col_scale_));
+    problem_.Evaluate(next, trial);
+    if (!trial.residual.allFinite()) continue;
+    if (Merit(trial) < phi) {
+      state = std::move(next);
+      eval = std::move(trial);
+      return true;
+    }
+  }
+  return false;
+}
+
+NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
+  NewtonOutcome out;
+  MatrixXd J;
+  const bool reuse = settings_.reuse_contraction > 0.0;
+  if (origin_.empty()) {
+    for (const Pose& X : eval.poses) origin_.push_back(X.p);
+  }
+  for (; out.iterations < max_iterations; ++out.iterations) {
+    if (!Finite(state, eval, out.failure)) {
+      out.nonfinite = true;
+      return out;
+    }
+    if (problem_.Converged(eval.residual, tolerances_)) {
+      out.converged = true;
+      return out;
+    }
+    for (size_t b = 0; b < eval.poses.size() && b < origin_.size(); ++b) {
+      if ((eval.poses[b].p - origin_[b]).norm() > settings_.runaway_distance) {
+        char text[120];
+        std::snprintf(text, sizeof text, "it moved more than %.0f m from where it started",
+                      settings_.runaway_distance);
+        out.runaway = true;
+        out.failure = text;
+        return out;
+      }
+    }
+    const bool chord = reuse && cache_.valid && cache_.signature == signature_;
+    bool accepted = chord && ChordStep(state, eval);
+    if (!accepted) {
+      Jacobian(state, eval, J);
+      if (!J.allFinite()) {
+        out.nonfinite = true;
+        out.failure = "the stiffness became non-finite (a coordinate or force is NaN or infinite)";
+        return out;
+      }
+      const MatrixXd Js = row_scale_.asDiagonal() * J * col_scale_.asDiagonal();
+      // Minimum-norm Newton step: directions the balances do not feel get no motion. Central
+      // differences are good to about 1e-10, well below the cut.
+      cache_.svd.compute(Js, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      cache_.svd.setThreshold(1e-8);
+      cache_.signature = signature_;
+      cache_.valid = true;
+      VectorXd dy = cache_.svd.solve(-eval.residual.cwiseProduct(row_scale_));
+      if (!dy.allFinite()) dy.setZero();
+      accepted = LineSearch(state, eval, LimitStep(dy));
+      if (!accepted) accepted = EnergyStep(state, eval, J);
+      if (!accepted) accepted = LevenbergStep(state, eval, Js);
+    }
+    if (!accepted) {
+      out.failure = "no step reduces the force balance or the energy any further";
+      return out;
+    }
+    for (size_t r = 0; r < eval.ropes.size(); ++r) state.touched[r] = eval.ropes[r].touched;
+  }
+  out.failure = "no equilibrium within " + std::to_string(max_iterations) + " iterations";
+  return out;
+}
+
+}  // namespace liftplan::statics_detail
