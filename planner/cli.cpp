@@ -407,15 +407,17 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
       ReportFailure(before.back(), err);
       return kExitNotConverged;
     }
-    for (double v : values) {
-      points.push_back(plan.SolveWith({controller, v}));
-      if (!points.back().statics.converged) break;
-    }
+    // A point that fails is marked and the sweep goes on from the last good point.
+    for (double v : values) points.push_back(plan.SolveWith({controller, v}));
   } catch (const std::invalid_argument& e) {
     err << "liftplan: error: sweep: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (!o.out.empty() && points.back().statics.converged) {
+  std::vector<size_t> failed;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].statics.converged) failed.push_back(i);
+  }
+  if (!o.out.empty() && failed.empty()) {
     const int code =
         WriteSweepReport(model, controller, model.plan[last].name, values, points, o.out, err, err);
     if (code != kExitOk) return code;
@@ -428,8 +430,15 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
           << StepText(model, last, points[i]) << "\n";
     }
   }
-  if (!points.back().statics.converged) {
-    ReportFailure(points.back(), err);
+  for (size_t i : failed) {
+    err << "liftplan: error: sweep point " << i + 1 << " of " << points.size() << " ("
+        << model.controllers[controller].name << " = " << values[i]
+        << " SI): no equilibrium: " << points[i].statics.failure << "\n";
+  }
+  if (!failed.empty()) {
+    err << "liftplan: error: sweep: " << failed.size() << " of " << points.size()
+        << " points found no equilibrium" << (o.out.empty() ? "" : "; no report was written")
+        << "\n";
     return kExitNotConverged;
   }
   return ReportFailedChecks(points, err) ? kExitCheckFailed : kExitOk;

@@ -135,10 +135,15 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   StepResult r;
   r.name = last_name_;
   r.targets = targets;
+  const Configuration last_good = config_;
   r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_,
                             support_height_);
-  constraint_forces_ = r.statics.constraint_forces;
-  if (r.statics.converged) r.checks = checker_.Check(r.statics);
+  if (r.statics.converged) {
+    constraint_forces_ = r.statics.constraint_forces;
+    r.checks = checker_.Check(r.statics);
+  } else {
+    config_ = last_good;  // the next point starts from the last equilibrium found
+  }
   return r;
 }
 

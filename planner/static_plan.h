@@ -42,7 +42,7 @@ class StaticPlan {
   const Configuration& configuration() const { return config_; }
 
   // After Run(): the equilibrium for one more reference value on top of the last step's
-  // (a sweep point), warm-started from the previous call.
+  // (a sweep point), warm-started from the last call that converged.
   StepResult SolveWith(const StaticsTarget& extra);
 
  private:

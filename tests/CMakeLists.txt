@@ -9,6 +9,7 @@ add_executable(liftplan_tests
   model_test.cpp
   planner_test.cpp
   statics_test.cpp
+  statics_energy_test.cpp
   physics_test.cpp
   scene_world_test.cpp
   scene_world_motion_test.cpp

@@ -102,6 +102,9 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
                   "sideways load",
                   body.name.c_str(), Direction(side_dir).c_str(), settings.support_friction, side);
     if (side_dir.norm() > 0.0) result.runaway_direction = side_dir.normalized();
+    // More sideways load than friction holds on the body's own weight: no equilibrium to find
+    // in smaller parts.
+    if (side > settings.support_friction) result.infeasible = true;
     what = text;
   } else if (!stands && !held) {
     std::snprintf(text, sizeof text, "%s falls toward %s: nothing holds it", body.name.c_str(),
