@@ -155,16 +155,44 @@ Problem::Problem(const SceneModel& model, const Kinematics& kin, const StaticsSe
   lumps_.resize(model.ropes.size());
 }
 
+bool Problem::UpdateSlip(const Evaluation& eval) {
+  const double mu = settings_.support_friction;
+  if (!std::isfinite(mu)) return false;
+  bool changed = false;
+  for (size_t b = 0; b < model_.bodies.size(); ++b) {
+    const Body::Supports& sup = model_.bodies[b].supports;
+    if (sup.vertices.empty() || !std::isfinite(support_height_[b])) continue;
+    for (size_t k = 0; k < sup.vertices.size(); ++k) {
+      if (eval.contact[b][k] != Contact::kStick) continue;
+      const Vector3d p = eval.poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
+      const Vector3d& at = support_anchor_[b][k];
+      const double kt = at.z() <= support_height_[b]
+                            ? sup.stiffness
+                            : settings_.landing_stick_ratio * sup.stiffness;
+      const double normal = sup.stiffness * (support_height_[b] - p.z());
+      const Eigen::Vector2d slide(p.x() - at.x(), p.y() - at.y());
+      const double s = slide.norm();
+      if (s > 0.0 && kt * s > mu * std::max(normal, 0.0) * (1.0 + 1e-9)) {
+        slip_[b][k] = slide / s;
+        changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
 void Problem::AnchorSupports(const Configuration& start) {
   Configuration c = start;
   kin_.ApplyActuators(c);
   std::vector<Pose> poses;
   kin_.Poses(c, poses);
   support_anchor_.assign(model_.bodies.size(), {});
+  slip_.assign(model_.bodies.size(), {});
   for (size_t b = 0; b < model_.bodies.size(); ++b) {
     for (int v : model_.bodies[b].supports.vertices) {
       support_anchor_[b].push_back(poses[b].Apply(model_.bodies[b].vertices[v].p_B));
     }
+    slip_[b].assign(support_anchor_[b].size(), Eigen::Vector2d::Zero());
   }
 }
 
@@ -304,6 +332,8 @@ void Problem::AddRopes(const State& state, const Configuration& config, const Ev
         if (taut) {
           T = rope.ea * stretch / rs.unstretched;
           out.energy += 0.5 * rope.ea * stretch * stretch / rs.unstretched;
+        } else if (frozen != nullptr) {
+          T = 1e-3 * rope.ea * (path.length - frozen->ropes[r].length) / rs.unstretched;
         }
         out.taut[r] = taut;
       }
@@ -346,7 +376,17 @@ void Problem::AddSupports(const Evaluation* frozen, Evaluation& out) const {
       const Vector3d p = poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
       const double depth = support_height_[b] - p.z();
       const bool closed = frozen != nullptr ? frozen->contact[b][k] != Contact::kOpen : depth > 0.0;
-      if (!closed) continue;
+      if (!closed) {
+        if (frozen != nullptr) {
+          const Vector3d p0 =
+              frozen->poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
+          if (p0.z() - support_height_[b] < 1.0) {
+            const Vector3d push(0, 0, 1e-3 * sup.stiffness * (p0.z() - p.z()));
+            out.forces.push_back({static_cast<int>(b), p, push, Vector3d::Zero(), kSupport});
+          }
+        }
+        continue;
+      }
       const Vector3d& at = support_anchor_[b][k];
       // A vertex that stood on the plane already sticks there. One that lands during this
       // solve is held softly below where it hung: firm enough to make its place definite,
@@ -356,19 +396,18 @@ void Problem::AddSupports(const Evaluation* frozen, Evaluation& out) const {
                             : settings_.landing_stick_ratio * sup.stiffness;
       const double normal = sup.stiffness * depth;
       const Eigen::Vector2d slide(p.x() - at.x(), p.y() - at.y());
-      const double s = slide.norm();
-      const double limit = mu * std::max(normal, 0.0);
-      bool slip = std::isfinite(mu) && kt * s > limit;
-      if (frozen != nullptr) slip = frozen->contact[b][k] == Contact::kSlip;
+      // Friction is an active set (see UpdateSlip): a vertex sticks on its spring, or slides
+      // with friction mu N against the direction it was found sliding in. That force is smooth
+      // in q; its energy term is exact for the tangential part only (friction dissipates).
+      const Eigen::Vector2d& dir = slip_[b][k];
+      const bool slip = dir.squaredNorm() > 0.0;
       Eigen::Vector2d tangential = -kt * slide;
       out.energy += 0.5 * sup.stiffness * depth * depth;
-      if (slip && s > 0.0) {
-        // Sliding: friction mu N against the slide (the one dissipative force; its energy
-        // term below is the stick spring's, continued with the slope it has at the limit).
-        tangential = -mu * normal * slide / s;
-        out.energy += mu * normal * s - 0.5 * limit * limit / kt;
+      if (slip) {
+        tangential = -mu * normal * dir;
+        out.energy += mu * normal * dir.dot(slide);
       } else {
-        out.energy += 0.5 * kt * s * s;
+        out.energy += 0.5 * kt * slide.squaredNorm();
       }
       out.contact[b][k] = slip ? Contact::kSlip : Contact::kStick;
       const Vector3d push(tangential.x(), tangential.y(), normal);

@@ -85,6 +85,11 @@ class Problem {
 
   // Where each support vertex sticks: where it stands at the warm start.
   void AnchorSupports(const Configuration& start);
+  // Friction as an active set: after a converged solve, a sticking vertex whose spring needs
+  // more than mu times its normal force slides from then on, with friction mu N against the
+  // direction it was found sliding in (a force smooth in q, so Newton sees no kink). Returns
+  // whether any vertex changed over; the caller solves again.
+  bool UpdateSlip(const Evaluation& eval);
 
   int size() const { return static_cast<int>(unknowns_.size()); }
   double weight() const { return weight_; }
@@ -119,8 +124,10 @@ class Problem {
 
   // The balances at `state`. With `frozen` (the evaluation the Jacobian is taken about) every
   // kink keeps the branch it is on there: a taut rope stays elastic, a slack one carries
-  // nothing, a support contact keeps its mode. That is the exact generalized Jacobian of the
-  // C1 energy, with no stiffness that the residual does not have.
+  // nothing, a support contact keeps its mode. A slack rope and an open contact less than 1 m
+  // above its plane also get a thousandth of their stiffness, relaxed at `frozen` (no force
+  // there, so the residual the line search judges is unchanged): the Newton direction then
+  // sees the slack it takes up or the contact it makes, instead of overshooting the kink.
   void Evaluate(const State& state, Evaluation& out, const Evaluation* frozen = nullptr) const;
 
   // Row scale: what a unit of each equation is worth. Column scale: a unit step of each unknown.
@@ -162,6 +169,7 @@ class Problem {
   std::vector<double> tugger_tension_;
   std::vector<double> support_height_;
   std::vector<std::vector<Eigen::Vector3d>> support_anchor_;  // per body and support vertex
+  std::vector<std::vector<Eigen::Vector2d>> slip_;  // per vertex: slide direction, 0 sticks
   std::vector<Unknown> unknowns_;
   int coordinate_count_ = 0;
   std::vector<ConstraintRow> rows_;

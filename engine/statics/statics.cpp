@@ -30,13 +30,15 @@ NewtonOutcome SolveWithLumps(Problem& problem, Newton& newton, const StaticsResu
                              State& state, Evaluation& eval, int max_iterations) {
   NewtonOutcome total;
   statics_detail::RopeLumps lumps = problem.LumpsFor(eval);
-  for (int pass = 0; pass < 8; ++pass) {
+  for (int pass = 0; pass < 16; ++pass) {
     NewtonOutcome out = newton.Run(state, eval, max_iterations - total.iterations);
     out.iterations += total.iterations;
     total = out;
     if (!out.converged) return total;
     const statics_detail::RopeLumps next = problem.LumpsFor(eval);
-    if (problem.LumpChange(next, lumps) <= 0.1 * tol.force_tolerance) return total;
+    const bool slipped = problem.UpdateSlip(eval);
+    const bool lumps_moved = problem.LumpChange(next, lumps) > 0.1 * tol.force_tolerance;
+    if (!slipped && !lumps_moved) return total;
     lumps = next;
     problem.SetLumps(lumps);
     problem.Evaluate(state, eval);
