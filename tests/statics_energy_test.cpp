@@ -160,5 +160,32 @@ TEST(StaticsCli, SpreaderModuleWithItsCogOffTheSlingLineRigs) {
   EXPECT_TRUE(run.code == 0 || run.code == 1) << run.err;
 }
 
+// Every step of every shipped plan reaches its equilibrium in a bounded number of Newton
+// iterations. Friction is an active set solved again after a converged pass (no capped spring
+// inside Newton), so the counts stay low: measured at most 70 (the sheer leg's set-down, the
+// tandem's slew); the bound 80 catches a return of the several-hundred-iteration crawls.
+class StaticsIterations : public testing::TestWithParam<std::string> {};
+
+TEST_P(StaticsIterations, EveryPlanStepConvergesInAtMost80Iterations) {
+  const SceneModel m = Load(kScenes + "/" + GetParam());
+  StaticPlan plan(m);
+  const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
+  ASSERT_EQ(steps.size(), m.plan.size());
+  for (const StepResult& s : steps) {
+    EXPECT_TRUE(s.statics.converged) << GetParam() << " " << s.name << ": " << s.statics.failure;
+    EXPECT_LE(s.statics.iterations, 80) << GetParam() << " " << s.name;
+    std::printf("[measured] %s %s: %d iterations\n", GetParam().c_str(), s.name.c_str(),
+                s.statics.iterations);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, StaticsIterations,
+                         testing::Values("e4_simple_crane.yaml", "fpso_crane.yaml",
+                                         "knuckle_boom.yaml", "sheer_leg_platform.yaml",
+                                         "spreader_yaw_tuggers.yaml", "tandem_heavy_lift.yaml"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
+
 }  // namespace
 }  // namespace liftplan
