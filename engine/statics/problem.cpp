@@ -181,6 +181,12 @@ bool Problem::UpdateSlip(const Evaluation& eval) {
   return changed;
 }
 
+void Problem::ClearSlip() {
+  for (std::vector<Eigen::Vector2d>& body : slip_) {
+    for (Eigen::Vector2d& d : body) d.setZero();
+  }
+}
+
 void Problem::AnchorSupports(const Configuration& start) {
   Configuration c = start;
   kin_.ApplyActuators(c);

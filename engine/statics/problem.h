@@ -90,6 +90,8 @@ class Problem {
   // direction it was found sliding in (a force smooth in q, so Newton sees no kink). Returns
   // whether any vertex changed over; the caller solves again.
   bool UpdateSlip(const Evaluation& eval);
+  // Every vertex sticks again (a solve that starts over from the warm start).
+  void ClearSlip();
 
   int size() const { return static_cast<int>(unknowns_.size()); }
   double weight() const { return weight_; }

@@ -231,6 +231,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
     for (int parts : settings_.continuation_parts) {
       State trial = start;
       Evaluation trial_eval;
+      problem.ClearSlip();
       problem.Evaluate(trial, trial_eval);
       NewtonOutcome o = Continue(problem, newton, result, trial, trial_eval, from, parts,
                                  settings_.max_iterations);
