@@ -200,7 +200,7 @@ bool Newton::EnergyStep(State& state, Evaluation& eval, const MatrixXd& J) const
       -eval.residual.head(nq).dot(dx.head(nq)) - dx.tail(nr).dot(eval.residual.segment(nq, nr));
   if (!(slope < 0.0)) return false;
   const double phi = LagrangianEnergy(state, eval);
-  const double c0 = eval.residual.segment(nq, nr).cwiseAbs().maxCoeff();
+  const double c0 = nr > 0 ? eval.residual.segment(nq, nr).cwiseAbs().maxCoeff() : 0.0;
   Evaluation trial;
   for (double alpha = 1.0; alpha > 1e-6; alpha *= 0.5) {
     State next = state;
