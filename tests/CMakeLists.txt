@@ -13,6 +13,7 @@ add_executable(liftplan_tests
   planner_test.cpp
   path_checks_test.cpp
   statics_test.cpp
+  statics_energy_test.cpp
   physics_test.cpp
   scene_world_test.cpp
   scene_world_failure_test.cpp
