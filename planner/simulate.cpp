@@ -247,7 +247,7 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
           ++moving[a];
         }
       }
-      if (done) break;
+      if (done || !world->Failure().empty()) break;
       if (n >= move_limit) {
         err << "liftplan: error: simulate: step '" << step.name << "': the actuators did not "
             << "reach their targets within " << FormatFixed(o.move_max_sec, 0)
@@ -275,10 +275,15 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     const int64_t hold_steps = std::max<int64_t>(1, whole_steps(o.settle_hold_sec));
     const int64_t settle_limit = whole_steps(o.settle_max_sec);
     int64_t quiet = 0, n = 0;
-    while (quiet < hold_steps && n < settle_limit) {
+    while (quiet < hold_steps && n < settle_limit && world->Failure().empty()) {
       runner.Advance();
       ++n;
       quiet = runner.AtRest(o.settle_speed) ? quiet + 1 : 0;
+    }
+    // A state that became non-finite stops the world (SceneWorld::Failure): say so, never a NaN.
+    if (!world->Failure().empty()) {
+      err << "liftplan: error: simulate: step '" << step.name << "': " << world->Failure() << "\n";
+      return kExitNotConverged;
     }
     step.settled = quiet >= hold_steps;
     step.settle_sec = static_cast<double>(n) * h;
