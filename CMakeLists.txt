@@ -24,8 +24,11 @@ endif()
 if(LIFTPLAN_SANITIZE)
   # -O1 as the sanitizers' own documentation advises: Eigen at -O0 is tens of times slower, and
   # the statics and time-domain suites would take most of CI's time.
+  # GCC 12 at -O1 with the sanitizers warns falsely that libstdc++'s own <regex> states "may be
+  # used uninitialized"; that one warning is off in this build only (Release keeps it).
   target_compile_options(liftplan_options INTERFACE
-    -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -Wno-maybe-uninitialized)
   target_link_options(liftplan_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
