@@ -1,32 +1,70 @@
-# engine: the scene compiler (document -> SceneModel) and, later, the physics. Bullet stays
-# PRIVATE to this target: nothing above it sees a bt* type.
-add_library(liftplan_engine STATIC
+# engine: one library per layer, each above the one before it: compile (document -> SceneModel)
+# <- model (kinematics, rope paths) <- statics <- physics (Bullet). A layer's include view
+# (liftplan_include_view) holds its own headers; it sees the layers below through what it links,
+# never the ones above. Bullet stays PRIVATE to physics, its headers in engine/physics/private:
+# nothing above physics sees a bt* type. io (text formats, JSON, SVG charts) stands apart, for
+# render/ and planner/ alike: no GL, no engine state.
+
+# base: facts defined once (pi), header only.
+add_library(liftplan_base INTERFACE)
+liftplan_include_view(liftplan_base INTERFACE engine/base)
+
+add_library(liftplan_io STATIC
+  io/format.cpp
+  io/json_writer.cpp
+  io/svg_chart.cpp
+)
+liftplan_include_view(liftplan_io PUBLIC engine/io)
+target_link_libraries(liftplan_io PUBLIC liftplan_base PRIVATE liftplan_options)
+
+add_library(liftplan_compile STATIC
   compile/compiler.cpp
   compile/diagnostics.cpp
   compile/document.cpp
   compile/scene_model.cpp
   compile/units.cpp
+)
+liftplan_include_view(liftplan_compile PUBLIC engine/compile)
+target_link_libraries(liftplan_compile
+  PUBLIC liftplan_base Eigen3::Eigen
+  PRIVATE yaml-cpp liftplan_options)
+
+add_library(liftplan_model STATIC
+  model/controllers.cpp
   model/kinematics.cpp
   model/rope_path.cpp
+)
+liftplan_include_view(liftplan_model PUBLIC engine/model)
+target_link_libraries(liftplan_model PUBLIC liftplan_compile PRIVATE liftplan_options)
+
+add_library(liftplan_statics STATIC
   statics/diagnosis.cpp
   statics/problem.cpp
   statics/solver.cpp
   statics/statics.cpp
+)
+liftplan_include_view(liftplan_statics PUBLIC engine/statics)
+target_link_libraries(liftplan_statics PUBLIC liftplan_model PRIVATE liftplan_options)
+
+add_library(liftplan_physics STATIC
   physics/rope_constraint.cpp
   physics/rope_world.cpp
   physics/support_rows.cpp
   physics/scene_world.cpp
   physics/clearance.cpp
 )
-target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liftplan_engine
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp liftplan_options)
+liftplan_include_view(liftplan_physics PUBLIC engine/physics)
+liftplan_include_view(liftplan_physics PRIVATE engine/physics/private)
+target_link_libraries(liftplan_physics PUBLIC liftplan_statics PRIVATE liftplan_options)
 
 # Debian's double-precision Bullet. Its pkg-config cflags carry -DBT_USE_DOUBLE_PRECISION, which
-# this PRIVATE link applies to every engine source (the only ones that include Bullet headers);
+# this PRIVATE link applies to every physics source (the only ones that include Bullet headers);
 # rope_constraint.cpp static_asserts it. Imported include dirs are -isystem: Bullet's warnings
 # stay out of -Werror.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-target_link_libraries(liftplan_engine PRIVATE PkgConfig::BULLET)
+target_link_libraries(liftplan_physics PRIVATE PkgConfig::BULLET)
+
+# The whole engine, for the planner, the tests and the benchmarks.
+add_library(liftplan_engine INTERFACE)
+target_link_libraries(liftplan_engine INTERFACE liftplan_physics)

@@ -11,6 +11,12 @@ add_library(liftplan_planner STATIC
   simulate.cpp
   static_plan.cpp
   summary.cpp
+  version.cpp
 )
-target_include_directories(liftplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine PRIVATE yaml-cpp liftplan_options)
+liftplan_include_view(liftplan_planner PUBLIC planner)
+target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine liftplan_io
+                      PRIVATE yaml-cpp liftplan_options)
+# The release, from project(... VERSION) at the top: `liftplan --version`, the report page and
+# the report marker print this one string.
+set_source_files_properties(version.cpp PROPERTIES
+                            COMPILE_DEFINITIONS LIFTPLAN_VERSION="${PROJECT_VERSION}")

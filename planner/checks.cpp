@@ -1,10 +1,10 @@
-#include "checks.h"
+#include "planner/checks.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "format.h"
-#include "model/rope_path.h"
+#include "engine/io/format.h"
+#include "engine/model/rope_path.h"
 
 namespace liftplan {
 namespace {

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "lifts.h"
-#include "model/kinematics.h"
-#include "physics/clearance.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/physics/clearance.h"
+#include "engine/statics/statics.h"
+#include "planner/lifts.h"
 
 namespace liftplan {
 

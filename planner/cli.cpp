@@ -1,21 +1,23 @@
-#include "cli.h"
+#include "planner/cli.h"
 
 #include <cmath>
 #include <map>
 #include <optional>
 #include <stdexcept>
 
-#include "compile/compiler.h"
-#include "compile/units.h"
-#include "expect.h"
-#include "json_writer.h"
-#include "mesh.h"
-#include "output_files.h"
-#include "report.h"
-#include "results.h"
-#include "simulate.h"
-#include "static_plan.h"
-#include "summary.h"
+#include "engine/compile/compiler.h"
+#include "engine/compile/units.h"
+#include "engine/io/json_writer.h"
+#include "engine/model/controllers.h"
+#include "planner/expect.h"
+#include "planner/output_files.h"
+#include "planner/report.h"
+#include "planner/results.h"
+#include "planner/simulate.h"
+#include "planner/static_plan.h"
+#include "planner/summary.h"
+#include "planner/version.h"
+#include "render/mesh.h"
 
 namespace liftplan {
 namespace {
@@ -149,15 +151,36 @@ struct Options {
   std::string out;  // report
 };
 
-bool IsPlanned(const std::string& c) { return c == "gui"; }
+// The commands this build runs, each with its help, in the order the help lists them.
+struct Command {
+  const char* name;
+  const char* usage;
+};
+constexpr Command kCommands[] = {{"check", kCheckUsage},
+                                 {"solve", kSolveUsage},
+                                 {"sweep", kSweepUsage},
+                                 {"simulate", kSimulateUsage},
+                                 {"report", kReportUsage}};
 
-const char* UsageOf(const std::string& command) {
-  if (command == "solve") return kSolveUsage;
-  if (command == "sweep") return kSweepUsage;
-  if (command == "simulate") return kSimulateUsage;
-  if (command == "report") return kReportUsage;
-  return kCheckUsage;
+const Command* FindCommand(const std::string& name) {
+  for (const Command& c : kCommands) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
 }
+
+// "check, solve, sweep, simulate, report" (last_separator ", ") or "... simulate or report".
+std::string CommandList(const char* last_separator) {
+  std::string list;
+  const size_t n = sizeof kCommands / sizeof kCommands[0];
+  for (size_t i = 0; i < n; ++i) {
+    if (i > 0) list += i + 1 == n ? last_separator : ", ";
+    list += kCommands[i].name;
+  }
+  return list;
+}
+
+bool IsPlanned(const std::string& c) { return c == "gui"; }
 
 int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& out,
               std::ostream& err) {
@@ -170,19 +193,17 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     return -1;
   }
   if (args[0] == "--version") {
-    out << "liftplan 0.1.0 (scene format " << kSceneFormatVersion << ")\n";
+    out << "liftplan " << kVersion << " (scene format " << kSceneFormatVersion << ")\n";
     return -1;
   }
   o.command = args[0];
-  if (o.command != "check" && o.command != "solve" && o.command != "sweep" &&
-      o.command != "simulate" && o.command != "report") {
+  if (FindCommand(o.command) == nullptr) {
     if (IsPlanned(o.command)) {
       err << "liftplan: error: '" << o.command
-          << "' is not available in this build yet; available: check, solve, sweep, simulate, "
-             "report\n";
+          << "' is not available in this build yet; available: " << CommandList(", ") << "\n";
     } else {
-      err << "liftplan: error: unknown command '" << o.command
-          << "'; expected check, solve, sweep, simulate or report (see 'liftplan --help')\n";
+      err << "liftplan: error: unknown command '" << o.command << "'; expected "
+          << CommandList(" or ") << " (see 'liftplan --help')\n";
     }
     return kExitBadInput;
   }
@@ -247,7 +268,7 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     }
   }
   if (o.help) {
-    out << UsageOf(o.command);
+    out << FindCommand(o.command)->usage;
     return -1;
   }
   if (o.scene.empty()) {
@@ -382,16 +403,7 @@ bool ParseVary(const SceneModel& model, const std::string& text, int& controller
     for (const Controller& c : model.controllers) known += (known.empty() ? "" : ", ") + c.name;
     return fail("unknown controller '" + name + "'; known: " + known);
   }
-  const Controller& c = model.controllers[controller];
-  Dimension d = Dimension::kLength;
-  if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kLuffAngle ||
-      c.kind == Controller::Kind::kSpreaderYaw) {
-    d = Dimension::kAngle;
-  } else if (c.kind == Controller::Kind::kActuator) {
-    const Actuator::Kind k = model.actuators[c.actuators[0]].kind;
-    if (k == Actuator::Kind::kSlewingGear || k == Actuator::Kind::kJointDrive)
-      d = Dimension::kAngle;
-  }
+  const Dimension d = IsAngleController(model, controller) ? Dimension::kAngle : Dimension::kLength;
   std::vector<std::string> parts;
   std::string rest = text.substr(eq + 1);
   for (size_t start = 0;;) {

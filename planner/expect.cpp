@@ -1,4 +1,4 @@
-#include "expect.h"
+#include "planner/expect.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,13 +7,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "format.h"
-#include "json_writer.h"
+#include "engine/base/numbers.h"
+#include "engine/io/format.h"
+#include "engine/io/json_writer.h"
 
 namespace liftplan {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool Tracked(BodyRole role) { return role == BodyRole::kHook || role == BodyRole::kLoad; }
 

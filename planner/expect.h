@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "static_plan.h"
+#include "engine/compile/scene_model.h"
+#include "planner/static_plan.h"
 
 namespace liftplan {
 

@@ -1,10 +1,10 @@
-#include "lifts.h"
+#include "planner/lifts.h"
 
 #include <algorithm>
 #include <numeric>
 
-#include "checks.h"
-#include "format.h"
+#include "engine/io/format.h"
+#include "planner/checks.h"
 
 namespace liftplan {
 namespace {

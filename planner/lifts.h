@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/statics/statics.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "output_files.h"
+#include "planner/output_files.h"
 
 #include <fcntl.h>      // open, renameat2 flags
 #include <signal.h>     // kill
@@ -15,13 +15,12 @@
 #include <streambuf>
 #include <vector>
 
+#include "planner/version.h"
+
 namespace liftplan {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Written into the report marker, as `liftplan --version` prints it.
-constexpr const char* kVersion = "0.1.0";
 
 std::string Quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 

@@ -1,11 +1,11 @@
-#include "path_checks.h"
+#include "planner/path_checks.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
 
-#include "format.h"
+#include "engine/io/format.h"
 
 namespace liftplan {
 namespace {

@@ -31,10 +31,10 @@
 #include <string>
 #include <vector>
 
-#include "checks.h"
-#include "compile/scene_model.h"
-#include "lifts.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/statics/statics.h"
+#include "planner/checks.h"
+#include "planner/lifts.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "report.h"
+#include "planner/report.h"
 
 #include <cerrno>
 #include <cmath>
@@ -9,14 +9,17 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli.h"
-#include "format.h"
-#include "json_writer.h"
-#include "output_files.h"
-#include "png.h"
-#include "renderer.h"
-#include "results.h"
-#include "svg_chart.h"
+#include "engine/base/numbers.h"
+#include "engine/io/format.h"
+#include "engine/io/json_writer.h"
+#include "engine/io/svg_chart.h"
+#include "engine/model/controllers.h"
+#include "planner/cli.h"
+#include "planner/output_files.h"
+#include "planner/results.h"
+#include "planner/version.h"
+#include "render/png.h"
+#include "render/renderer.h"
 
 namespace liftplan {
 namespace fs = std::filesystem;
@@ -25,20 +28,6 @@ namespace {
 
 constexpr int kImageWidth = 1280;
 constexpr int kImageHeight = 720;
-constexpr double kPi = 3.14159265358979323846;
-
-bool IsAngle(const SceneModel& m, int controller) {
-  const Controller& c = m.controllers[controller];
-  if (c.kind == Controller::Kind::kSlewAngle || c.kind == Controller::Kind::kLuffAngle ||
-      c.kind == Controller::Kind::kSpreaderYaw) {
-    return true;
-  }
-  if (c.kind == Controller::Kind::kActuator && !c.actuators.empty()) {
-    const Actuator::Kind k = m.actuators[c.actuators[0]].kind;
-    return k == Actuator::Kind::kSlewingGear || k == Actuator::Kind::kJointDrive;
-  }
-  return false;
-}
 
 std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
 
@@ -119,8 +108,8 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
   o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
   o << "<p class=\"meta\">Scene file: " << EscapeXml(m.file)
     << "<br>Vessel: " << EscapeXml(m.vessel.name) << ", heel " << FormatAngle(m.vessel.heel)
-    << ", trim " << FormatAngle(m.vessel.trim)
-    << "<br>Statics of every plan step (liftplan 0.1.0). Positions "
+    << ", trim " << FormatAngle(m.vessel.trim) << "<br>Statics of every plan step (liftplan "
+    << kVersion << "). Positions "
     << "in the vessel frame (x bow, y port, z up); base reactions are what the vessel exerts on "
     << "the crane, about the crane base point, in vessel axes.</p>\n";
 
@@ -384,7 +373,7 @@ std::string StepReactionCharts(const SceneModel& m, const std::vector<StepResult
 std::string SweepReactionCharts(const SceneModel& m, int controller,
                                 const std::vector<double>& values,
                                 const std::vector<StepResult>& points) {
-  const bool angle = controller >= 0 && IsAngle(m, controller);
+  const bool angle = controller >= 0 && IsAngleController(m, controller);
   const std::string name = controller >= 0 ? m.controllers[controller].name : "value";
   std::string out;
   for (bool moment : {false, true}) {
@@ -501,7 +490,7 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
   OutputFolder folder;
   if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
   const std::string name = model.controllers[controller].name;
-  const bool angle = IsAngle(model, controller);
+  const bool angle = IsAngleController(model, controller);
   const auto shown = [&](double v) { return angle ? FormatAngle(v) : FormatLength(v); };
 
   // Snapshots of the first, middle and last points.

@@ -1,11 +1,11 @@
-#include "results.h"
+#include "planner/results.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include "format.h"
+#include "engine/io/format.h"
 
 namespace liftplan {
 namespace {

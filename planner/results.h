@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "json_writer.h"
-#include "static_plan.h"
+#include "engine/compile/scene_model.h"
+#include "engine/io/json_writer.h"
+#include "planner/static_plan.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "simulate.h"
+#include "planner/simulate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli.h"
-#include "format.h"
-#include "json_writer.h"
-#include "output_files.h"
-#include "physics/scene_world.h"
+#include "engine/io/format.h"
+#include "engine/io/json_writer.h"
+#include "engine/physics/scene_world.h"
+#include "planner/cli.h"
+#include "planner/output_files.h"
 
 namespace liftplan {
 namespace {

@@ -41,10 +41,10 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
-#include "static_plan.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/statics/statics.h"
+#include "planner/static_plan.h"
 
 namespace liftplan {
 

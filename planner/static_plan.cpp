@@ -1,4 +1,4 @@
-#include "static_plan.h"
+#include "planner/static_plan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "checks.h"
-#include "compile/scene_model.h"
-#include "lifts.h"
-#include "path_checks.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/statics/statics.h"
+#include "planner/checks.h"
+#include "planner/lifts.h"
+#include "planner/path_checks.h"
 
 namespace liftplan {
 

@@ -1,9 +1,10 @@
-#include "summary.h"
+#include "planner/summary.h"
 
 #include <sstream>
 
-#include "format.h"
-#include "json_writer.h"
+#include "engine/io/format.h"
+#include "engine/io/json_writer.h"
+#include "engine/model/controllers.h"
 
 namespace liftplan {
 namespace {
@@ -83,21 +84,6 @@ std::string ControllerKindName(Controller::Kind kind) {
       return "actuator value";
   }
   return "controller";
-}
-
-bool IsAngle(const SceneModel& m, const Controller& c) {
-  switch (c.kind) {
-    case Controller::Kind::kSlewAngle:
-    case Controller::Kind::kLuffAngle:
-    case Controller::Kind::kSpreaderYaw:
-      return true;
-    case Controller::Kind::kActuator: {
-      const Actuator::Kind k = m.actuators[c.actuators[0]].kind;
-      return k == Actuator::Kind::kSlewingGear || k == Actuator::Kind::kJointDrive;
-    }
-    default:
-      return false;
-  }
 }
 
 // "1 hook", "2 hooks"
@@ -250,8 +236,9 @@ std::string CheckSummaryText(const SceneModel& m) {
     std::string what;
     for (const PlanStep::Setting& set : s.set) {
       const Controller& k = m.controllers[set.controller];
-      what += (what.empty() ? "" : ", ") + k.name + " = " +
-              (IsAngle(m, k) ? FormatAngle(set.value) : FormatLength(set.value));
+      what +=
+          (what.empty() ? "" : ", ") + k.name + " = " +
+          (IsAngleController(m, set.controller) ? FormatAngle(set.value) : FormatLength(set.value));
     }
     for (int r : s.attach)
       what += (what.empty() ? "" : ", ") + std::string("attach ") + m.ropes[r].name;

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "compile/scene_model.h"
+#include "engine/compile/scene_model.h"
 
 namespace liftplan {
 

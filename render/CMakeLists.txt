@@ -1,18 +1,22 @@
-# render: everything that presents state to people (text formatting, JSON, the OSMesa snapshots
-# and the charts of reports). It reads state and never changes it.
+# render: the OSMesa snapshots of a scene's state. It reads state and never changes it. Its
+# headers see the engine's model and statics and the io library (text formats), not physics.
 add_library(liftplan_render STATIC
-  format.cpp
-  json_writer.cpp
   camera.cpp
   mesh.cpp
   osmesa_context.cpp
   png.cpp
-  renderer.cpp
-  svg_chart.cpp
   text.cpp
+  # The renderer and its passes (render/private/renderer_impl.h).
+  renderer.cpp
+  render_state.cpp
+  scene_pass.cpp
+  draw_pass.cpp
+  label_pass.cpp
+  gl_objects.cpp
 )
-target_include_directories(liftplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liftplan_render PUBLIC liftplan_engine PRIVATE liftplan_options)
+liftplan_include_view(liftplan_render PUBLIC render)
+liftplan_include_view(liftplan_render PRIVATE render/private)
+target_link_libraries(liftplan_render PUBLIC liftplan_statics liftplan_io PRIVATE liftplan_options)
 
 # OpenGL 3.3 core functions through one glad loader, generated at build time by Debian's
 # python3-glad (2.x CLI) and fed by OSMesaGetProcAddress. glvnd libGL is never linked: OSMesa is

@@ -1,8 +1,10 @@
-#include "camera.h"
+#include "render/camera.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+
+#include "engine/base/numbers.h"
 
 namespace liftplan {
 
@@ -67,7 +69,7 @@ void PresetAxes(CameraPreset preset, const Eigen::Vector3d& hook_direction, Eige
       Eigen::Vector3d h(hook_direction.x(), hook_direction.y(), 0.0);
       if (h.norm() < 1e-9) h = Eigen::Vector3d::UnitX();
       h.normalize();
-      const double a = -50.0 * 3.14159265358979323846 / 180.0;
+      const double a = -50.0 * kPi / 180.0;
       const Eigen::Vector3d e(std::cos(a) * h.x() - std::sin(a) * h.y(),
                               std::sin(a) * h.x() + std::cos(a) * h.y(), 0.0);
       view = (-e - 0.47 * Eigen::Vector3d::UnitZ()).normalized();

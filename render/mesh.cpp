@@ -1,4 +1,4 @@
-#include "mesh.h"
+#include "render/mesh.h"
 
 #include <assimp/material.h>
 #include <assimp/mesh.h>
@@ -9,10 +9,12 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 
+#include "engine/base/numbers.h"
+
 namespace liftplan {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
+constexpr float kPiF = static_cast<float>(kPi);
 
 void AddVertex(TriangleMesh& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
   m.vertices.insert(m.vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
@@ -82,7 +84,7 @@ TriangleMesh CylinderMesh(float radius, float length, int segments) {
   const float h = 0.5f * length;
   // Side: smooth normals.
   for (int i = 0; i <= segments; ++i) {
-    const float a = 2.0f * kPi * static_cast<float>(i % segments) / segments;
+    const float a = 2.0f * kPiF * static_cast<float>(i % segments) / segments;
     const Eigen::Vector3f n(std::cos(a), std::sin(a), 0.0f);
     AddVertex(m, Eigen::Vector3f(radius * n.x(), radius * n.y(), -h), n);
     AddVertex(m, Eigen::Vector3f(radius * n.x(), radius * n.y(), h), n);
@@ -98,7 +100,7 @@ TriangleMesh CylinderMesh(float radius, float length, int segments) {
     const unsigned centre = static_cast<unsigned>(m.VertexCount());
     AddVertex(m, Eigen::Vector3f(0.0f, 0.0f, z), n);
     for (int i = 0; i < segments; ++i) {
-      const float a = 2.0f * kPi * static_cast<float>(i) / segments;
+      const float a = 2.0f * kPiF * static_cast<float>(i) / segments;
       AddVertex(m, Eigen::Vector3f(radius * std::cos(a), radius * std::sin(a), z), n);
     }
     for (int i = 0; i < segments; ++i) {
@@ -118,9 +120,9 @@ TriangleMesh SphereMesh(float radius, int segments) {
   TriangleMesh m;
   const int rings = segments / 2;
   for (int r = 0; r <= rings; ++r) {
-    const float theta = kPi * static_cast<float>(r) / rings;
+    const float theta = kPiF * static_cast<float>(r) / rings;
     for (int i = 0; i <= segments; ++i) {
-      const float phi = 2.0f * kPi * static_cast<float>(i) / segments;
+      const float phi = 2.0f * kPiF * static_cast<float>(i) / segments;
       const Eigen::Vector3f n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
                               std::cos(theta));
       AddVertex(m, radius * n, n);

@@ -1,4 +1,4 @@
-#include "osmesa_context.h"
+#include "render/osmesa_context.h"
 
 #include <GL/osmesa.h>
 

@@ -1,4 +1,4 @@
-#include "png.h"
+#include "render/png.h"
 
 #include <stb/stb_image_write.h>
 

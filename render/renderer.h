@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "camera.h"
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
-#include "model/rope_path.h"
-#include "png.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
+#include "engine/statics/statics.h"
+#include "render/camera.h"
+#include "render/png.h"
 
 namespace liftplan {
 
@@ -97,8 +97,11 @@ class Renderer {
   // World-frame bounds of the working area.
   void WorkingArea(const RenderState& state, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 
- private:
+  // The GPU side and the drawables; defined in render/private, where the passes that draw a
+  // frame take it. Opaque everywhere else.
   struct Impl;
+
+ private:
   const SceneModel& model_;
   std::unique_ptr<Impl> impl_;
 };

@@ -28,6 +28,7 @@ add_executable(liftplan_tests
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock
                       liftplan_options)
+liftplan_include_view(liftplan_tests PRIVATE tests)
 target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -53,6 +54,14 @@ foreach(scene ${shipped_scenes})
            COMMAND liftplan solve scenes/${name}.yaml --expect tests/golden/${name}.json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The layers' link interfaces, on linked programs (tests/link/).
+add_subdirectory(link)
+
+# Every quoted include names its file from the top of the tree ("engine/statics/statics.h").
+add_test(NAME style.rooted_includes
+         COMMAND ${LIFTPLAN_GLAD_PYTHON} tools/rooted_includes.py --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The mutation fuzzer (tests/fuzz/) and its short run.
 add_subdirectory(fuzz)

@@ -1,11 +1,11 @@
 // The command line: help, refusals, exit codes, JSON.
-#include "cli.h"
+#include "planner/cli.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "test_support.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/compiler.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

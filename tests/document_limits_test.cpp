@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/document.h"
-#include "test_support.h"
+#include "engine/compile/document.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -1,11 +1,11 @@
 // Includes, overrides and --set: the document layer and what the compiler makes of it.
-#include "compile/document.h"
+#include "engine/compile/document.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "compile/compiler.h"
+#include "engine/compile/compiler.h"
 
 namespace liftplan {
 namespace {

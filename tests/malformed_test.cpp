@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
+#include "planner/cli.h"
 
 namespace liftplan {
 namespace {

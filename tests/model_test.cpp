@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "model/rope_path.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
 
 namespace liftplan {
 namespace {

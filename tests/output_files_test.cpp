@@ -2,7 +2,7 @@
 // (report --out, sweep --report) are whole or untouched, never destroy what is not theirs, honour
 // the umask, follow links, stream to /dev/stdout and FIFOs, survive concurrent runs and kills.
 // The runs that must be separate processes (two at once, a kill) start the `liftplan` command.
-#include "output_files.h"
+#include "planner/output_files.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -19,9 +19,9 @@
 #include <set>
 #include <sstream>
 
-#include "cli.h"
-#include "report.h"
-#include "test_support.h"
+#include "planner/cli.h"
+#include "planner/report.h"
+#include "tests/test_support.h"
 
 extern char** environ;
 

@@ -1,7 +1,7 @@
 // Checks along every move of a plan step, and the design basis of each lift (GL Noble Denton
 // 0027/ND rev. 11.2): DAF per lift, weight contingency, skew load factor, load-chart basis,
 // rigging SWLs, the guideline's defaults.
-#include "path_checks.h"
+#include "planner/path_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <cmath>
 #include <string>
 
-#include "checks.h"
-#include "lifts.h"
-#include "results.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "planner/checks.h"
+#include "planner/lifts.h"
+#include "planner/results.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

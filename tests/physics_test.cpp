@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "physics/rope_world.h"
+#include "engine/physics/rope_world.h"
 
 namespace liftplan {
 namespace {

@@ -9,11 +9,11 @@
 #include <map>
 #include <sstream>
 
-#include "checks.h"
-#include "cli.h"
-#include "compile/compiler.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "planner/checks.h"
+#include "planner/cli.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "camera.h"
-#include "compile/compiler.h"
-#include "png.h"
-#include "renderer.h"
-#include "static_plan.h"
-#include "svg_chart.h"
+#include "engine/compile/compiler.h"
+#include "engine/io/svg_chart.h"
+#include "planner/static_plan.h"
+#include "render/camera.h"
+#include "render/png.h"
+#include "render/renderer.h"
 
 // LeakSanitizer: Mesa's OSMesa keeps the framebuffers of OSMesaMakeCurrent in a global list that
 // is never freed (~2 kB a process, all inside libOSMesa.so). Suppressed for that library only, as

@@ -1,6 +1,6 @@
 // Reports of every shipped scene: the folder's files, the page's references, the PNG sizes, the
 // JSON (the same as `liftplan solve --json`), the CSV; and the atomic write on errors.
-#include "report.h"
+#include "planner/report.h"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>  // mkdtemp
@@ -12,11 +12,11 @@
 #include <set>
 #include <sstream>
 
-#include "cli.h"
-#include "compile/compiler.h"
-#include "output_files.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "planner/cli.h"
+#include "planner/output_files.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

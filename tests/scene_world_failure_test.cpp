@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include "model/kinematics.h"
-#include "physics/scene_world.h"
-#include "test_support.h"
+#include "engine/model/kinematics.h"
+#include "engine/physics/scene_world.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

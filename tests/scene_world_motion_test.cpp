@@ -13,10 +13,10 @@
 #include <optional>
 #include <string>
 
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "physics/scene_world.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "engine/physics/scene_world.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

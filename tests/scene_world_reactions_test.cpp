@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "physics/scene_world.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "engine/physics/scene_world.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

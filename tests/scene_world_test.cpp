@@ -2,7 +2,7 @@
 // the pendulum, reeving, E4 and knuckle-boom cases (the implicit ropes and hard joint rows are
 // stable there and the swing period error of semi-implicit Euler is O((h w)^2) ~ 1e-5), 1 ms for
 // the heave cases, which resolve the rope's axial response.
-#include "physics/scene_world.h"
+#include "engine/physics/scene_world.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "model/rope_path.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "compile/compiler.h"
-#include "summary.h"
+#include "engine/compile/compiler.h"
+#include "planner/summary.h"
 
 namespace liftplan {
 namespace {

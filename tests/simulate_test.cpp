@@ -1,7 +1,7 @@
 // `liftplan simulate`: the plan run in time, against statics. Time step 10 ms throughout (the
 // implicit ropes and hard drive rows are stable there; the settled state does not depend on the
 // step, and move durations are whole steps), which keeps the suite quick under the sanitizers.
-#include "simulate.h"
+#include "planner/simulate.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -11,11 +11,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli.h"
-#include "compile/compiler.h"
-#include "physics/scene_world.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/physics/scene_world.h"
+#include "planner/cli.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "compile/compiler.h"
-#include "static_plan.h"
-#include "statics/statics.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/statics/statics.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

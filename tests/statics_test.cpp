@@ -8,11 +8,11 @@
 #include <complex>
 #include <sstream>
 
-#include "cli.h"
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "planner/cli.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

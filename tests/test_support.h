@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
-#include "compile/compiler.h"
+#include "engine/compile/compiler.h"
+#include "planner/cli.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "compile/units.h"
+#include "engine/compile/units.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "compile/compiler.h"
+#include "engine/compile/compiler.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -12,7 +12,8 @@
 #include <set>
 #include <sstream>
 
-#include "compile/units.h"
+#include "engine/base/numbers.h"
+#include "engine/compile/units.h"
 
 namespace liftplan {
 namespace {
@@ -535,7 +536,7 @@ class Compiler {
   void ReadAngleWithin(const DocNode* n, const std::string& what, double limit_deg, double& out) {
     double a = 0.0;
     if (!ReadQuantity(n, Dimension::kAngle, what, a)) return;
-    if (std::abs(a) > limit_deg * 3.14159265358979323846 / 180.0) {
+    if (std::abs(a) > limit_deg * kPi / 180.0) {
       Error(n->loc, what + ": expected an angle within +/-" + std::to_string(int(limit_deg)) +
                         " deg, got " + Quote(n->scalar));
       return;

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "compile/diagnostics.h"
-#include "compile/document.h"
-#include "compile/scene_model.h"
+#include "engine/compile/diagnostics.h"
+#include "engine/compile/document.h"
+#include "engine/compile/scene_model.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "compile/diagnostics.h"
+#include "engine/compile/diagnostics.h"
 
 namespace liftplan {
 

@@ -1,4 +1,4 @@
-#include "compile/document.h"
+#include "engine/compile/document.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

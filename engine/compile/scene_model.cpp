@@ -1,4 +1,4 @@
-#include "compile/scene_model.h"
+#include "engine/compile/scene_model.h"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "compile/diagnostics.h"
+#include "engine/compile/diagnostics.h"
 
 namespace liftplan {
 

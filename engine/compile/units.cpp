@@ -1,14 +1,14 @@
-#include "compile/units.h"
+#include "engine/compile/units.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
+#include "engine/base/numbers.h"
+
 namespace liftplan {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct UnitDef {
   std::string_view symbol;

@@ -1,4 +1,4 @@
-#include "model/kinematics.h"
+#include "engine/model/kinematics.h"
 
 #include <functional>
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "compile/scene_model.h"
+#include "engine/compile/scene_model.h"
 
 namespace liftplan {
 

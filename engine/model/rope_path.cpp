@@ -1,11 +1,11 @@
-#include "model/rope_path.h"
+#include "engine/model/rope_path.h"
 
 #include <cmath>
 
+#include "engine/base/numbers.h"
+
 namespace liftplan {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct SheaveGeometry {
   Eigen::Vector3d center;

@@ -1,4 +1,4 @@
-#include "physics/clearance.h"
+#include "engine/physics/clearance.h"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>

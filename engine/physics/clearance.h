@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
 
 namespace liftplan {
 

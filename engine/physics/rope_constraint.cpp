@@ -1,4 +1,4 @@
-#include "physics/rope_constraint.h"
+#include "engine/physics/private/rope_constraint.h"
 
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 

@@ -1,4 +1,4 @@
-#include "physics/rope_world.h"
+#include "engine/physics/rope_world.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "physics/rope_constraint.h"
+#include "engine/physics/private/rope_constraint.h"
 
 namespace liftplan {
 namespace {

@@ -1,4 +1,4 @@
-#include "physics/scene_world.h"
+#include "engine/physics/scene_world.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
@@ -19,9 +19,9 @@
 #include <type_traits>
 #include <utility>
 
-#include "model/rope_path.h"
-#include "physics/rope_constraint.h"
-#include "physics/support_rows.h"
+#include "engine/model/rope_path.h"
+#include "engine/physics/private/rope_constraint.h"
+#include "engine/physics/private/support_rows.h"
 
 static_assert(
     std::is_same<btScalar, double>::value,

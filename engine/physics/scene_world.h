@@ -110,9 +110,9 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
-#include "statics/statics.h"  // Wrench
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/statics/statics.h"  // Wrench
 
 namespace liftplan {
 

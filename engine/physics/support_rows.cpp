@@ -1,10 +1,10 @@
-#include "physics/support_rows.h"
+#include "engine/physics/private/support_rows.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 
 #include <cmath>
 
-#include "physics/rope_constraint.h"
+#include "engine/physics/private/rope_constraint.h"
 
 namespace liftplan {
 

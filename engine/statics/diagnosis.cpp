@@ -1,5 +1,5 @@
 // Why a statics solve found no equilibrium, in physical terms.
-#include "statics/diagnosis.h"
+#include "engine/statics/diagnosis.h"
 
 #include <algorithm>
 #include <cmath>

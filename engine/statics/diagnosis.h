@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "statics/problem.h"
+#include "engine/statics/problem.h"
 
 namespace liftplan::statics_detail {
 

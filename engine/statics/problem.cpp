@@ -1,11 +1,13 @@
 // The statics problem: unknowns, potential energy and balances (see problem.h).
-#include "statics/problem.h"
+#include "engine/statics/problem.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+
+#include "engine/base/numbers.h"
 
 namespace liftplan::statics_detail {
 namespace {
@@ -14,7 +16,6 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr AppliedForce::Source kRope = AppliedForce::Source::kRope;
 constexpr AppliedForce::Source kSupport = AppliedForce::Source::kSupport;
 constexpr AppliedForce::Source kConstraint = AppliedForce::Source::kConstraint;

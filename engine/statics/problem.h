@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
-#include "model/rope_path.h"
-#include "statics/statics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
+#include "engine/statics/statics.h"
 
 namespace liftplan::statics_detail {
 

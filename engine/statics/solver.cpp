@@ -28,7 +28,7 @@
 // This is the energy-minimisation view of tension-only cable nets (form finding: the
 // equilibrium minimises the total potential, slack members drop out of the active set) with
 // the controllers and kinematic constraints of a crane model added.
-#include "statics/solver.h"
+#include "engine/statics/solver.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

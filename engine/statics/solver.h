@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "statics/problem.h"
+#include "engine/statics/problem.h"
 
 namespace liftplan {
 

@@ -1,16 +1,16 @@
 // StaticsSolver: one solve as named stages over the problem of problem.h (set up the warm
 // start, solve directly with the rope-weight fixed point, continue the references in parts
 // when that stalls, diagnose a failure, then the loads at every coupling and crane base).
-#include "statics/statics.h"
+#include "engine/statics/statics.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
-#include "model/rope_path.h"
-#include "statics/diagnosis.h"
-#include "statics/problem.h"
-#include "statics/solver.h"
+#include "engine/model/rope_path.h"
+#include "engine/statics/diagnosis.h"
+#include "engine/statics/problem.h"
+#include "engine/statics/solver.h"
 
 namespace liftplan {
 namespace {

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/scene_model.h"
-#include "model/kinematics.h"
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
 
 namespace liftplan {
 

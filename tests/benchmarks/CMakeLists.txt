@@ -7,12 +7,14 @@ target_link_libraries(rope_benchmark PRIVATE liftplan_engine benchmark::benchmar
 add_executable(scene_world_benchmark scene_world_benchmark.cpp)
 target_link_libraries(scene_world_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
+liftplan_include_view(scene_world_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(scene_world_benchmark PRIVATE
                            LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(statics_benchmark statics_benchmark.cpp)
 target_link_libraries(statics_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
+liftplan_include_view(statics_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(statics_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Rendering and reports (render/, planner/report.cpp).

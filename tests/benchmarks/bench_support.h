@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "compile/compiler.h"
+#include "engine/compile/compiler.h"
 
 namespace liftplan {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "compile/compiler.h"
-#include "compile/document.h"
+#include "engine/compile/compiler.h"
+#include "engine/compile/document.h"
 
 namespace liftplan {
 namespace {

@@ -6,12 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli.h"
-#include "compile/compiler.h"
-#include "png.h"
-#include "renderer.h"
-#include "report.h"
-#include "static_plan.h"
+#include "engine/compile/compiler.h"
+#include "planner/cli.h"
+#include "planner/report.h"
+#include "planner/static_plan.h"
+#include "render/png.h"
+#include "render/renderer.h"
 
 namespace liftplan {
 namespace {

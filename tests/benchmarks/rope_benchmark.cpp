@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "physics/rope_world.h"
+#include "engine/physics/rope_world.h"
 
 namespace liftplan {
 namespace {

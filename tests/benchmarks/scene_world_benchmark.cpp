@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "bench_support.h"
-#include "compile/compiler.h"
-#include "model/kinematics.h"
-#include "physics/scene_world.h"
-#include "static_plan.h"
+#include "engine/compile/compiler.h"
+#include "engine/model/kinematics.h"
+#include "engine/physics/scene_world.h"
+#include "planner/static_plan.h"
+#include "tests/benchmarks/bench_support.h"
 
 namespace liftplan {
 namespace {

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "bench_support.h"
-#include "compile/compiler.h"
-#include "static_plan.h"
+#include "engine/compile/compiler.h"
+#include "planner/static_plan.h"
+#include "tests/benchmarks/bench_support.h"
 
 namespace liftplan {
 namespace {

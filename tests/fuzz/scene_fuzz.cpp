@@ -35,9 +35,9 @@
 #include <thread>
 #include <vector>
 
-#include "compile/compiler.h"
-#include "compile/document.h"
-#include "summary.h"
+#include "engine/compile/compiler.h"
+#include "engine/compile/document.h"
+#include "planner/summary.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/common_interface_defs.h>

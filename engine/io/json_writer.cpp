@@ -1,4 +1,4 @@
-#include "json_writer.h"
+#include "engine/io/json_writer.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,11 +1,12 @@
-#include "format.h"
+#include "engine/io/format.h"
 
 #include <cmath>
 #include <cstdio>
 
+#include "engine/base/numbers.h"
+
 namespace liftplan {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Three significant figures at least, never an exponent, never "-0".
 std::string Scaled(double value, double scale, const char* unit) {

@@ -1,0 +1,7 @@
+#include "planner/version.h"
+
+namespace liftplan {
+
+const char kVersion[] = LIFTPLAN_VERSION;
+
+}  // namespace liftplan

@@ -1,0 +1,184 @@
+// The drawing passes of a frame, in their order: the sun's shadow map, then into the
+// multisampled framebuffer the sky, the water and every item lit, the halo around highlighted
+// items, and the markers on top.
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "render/private/renderer_impl.h"
+
+namespace liftplan::render_detail {
+namespace {
+
+void SetModelUniforms(GLuint program, const Eigen::Affine3d& X) {
+  const Eigen::Matrix4f m = X.matrix().cast<float>();
+  glUniformMatrix4fv(glGetUniformLocation(program, "uModel"), 1, GL_FALSE, m.data());
+  const Eigen::Matrix3f n = X.linear().inverse().transpose().cast<float>();
+  const GLint loc = glGetUniformLocation(program, "uNormalMat");
+  if (loc >= 0) glUniformMatrix3fv(loc, 1, GL_FALSE, n.data());
+}
+
+// Every part of the mesh, with whatever colour the program has.
+void DrawParts(const GpuMesh& g) {
+  glBindVertexArray(g.vao);
+  for (const TriangleMesh::Part& part : g.parts) {
+    glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(sizeof(unsigned) * part.first));
+  }
+}
+
+// The lit program's uniforms of the frame: camera, sun, ambient light, fog, shadow map.
+void SetLitUniforms(const Renderer::Impl& I, const Frame& frame, const RenderOptions& options) {
+  const double framing_distance = (frame.camera.target - frame.camera.eye).norm();
+  const Eigen::Matrix4f vp_f = ToFloat(frame.view_proj);
+  const Eigen::Vector3f sun_f = frame.sun.cast<float>();
+  const Eigen::Vector3f eye_f = frame.camera.eye.cast<float>();
+  const Eigen::Vector3f sky_ambient(0.50f, 0.55f, 0.62f);
+  const Eigen::Vector3f ground_ambient(0.28f, 0.28f, 0.29f);
+  glUniformMatrix4fv(glGetUniformLocation(I.lit, "uViewProj"), 1, GL_FALSE, vp_f.data());
+  glUniformMatrix4fv(glGetUniformLocation(I.lit, "uLightViewProj"), 1, GL_FALSE,
+                     frame.light_view_proj.data());
+  glUniform3fv(glGetUniformLocation(I.lit, "uSunDir"), 1, sun_f.data());
+  glUniform3fv(glGetUniformLocation(I.lit, "uEye"), 1, eye_f.data());
+  glUniform3fv(glGetUniformLocation(I.lit, "uSkyAmbient"), 1, sky_ambient.data());
+  glUniform3fv(glGetUniformLocation(I.lit, "uGroundAmbient"), 1, ground_ambient.data());
+  glUniform3fv(glGetUniformLocation(I.lit, "uFogColour"), 1, kSkyHorizon.data());
+  glUniform1f(glGetUniformLocation(I.lit, "uFogDistance"),
+              static_cast<float>(std::max(200.0, 12.0 * framing_distance)));
+  glUniform1i(glGetUniformLocation(I.lit, "uShadows"), options.shadows ? 1 : 0);
+  glUniform1f(glGetUniformLocation(I.lit, "uShadowTexel"), 1.0f / I.shadow_size);
+  glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 40.0f);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, I.shadow_texture);
+  glUniform1i(glGetUniformLocation(I.lit, "uShadow"), 0);
+}
+
+}  // namespace
+
+void ShadowPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame) {
+  glBindFramebuffer(GL_FRAMEBUFFER, I.shadow_fbo);
+  glViewport(0, 0, I.shadow_size, I.shadow_size);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 3.0f);
+  glUseProgram(I.depth);
+  glUniformMatrix4fv(glGetUniformLocation(I.depth, "uLightViewProj"), 1, GL_FALSE,
+                     frame.light_view_proj.data());
+  for (const Item& it : items) {
+    if (!it.casts_shadow) continue;
+    SetModelUniforms(I.depth, it.X_WM);
+    DrawParts(I.gpu_meshes[it.mesh]);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
+              const RenderOptions& options) {
+  glBindFramebuffer(GL_FRAMEBUFFER, I.fb.msaa_fbo);
+  glViewport(0, 0, frame.width, frame.height);
+  glClearColor(kSkyHorizon.x(), kSkyHorizon.y(), kSkyHorizon.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+
+  // Sky: one triangle over the screen, the view ray's elevation blending horizon to zenith.
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(I.sky);
+  const Eigen::Matrix4f inv_vp = ToFloat(frame.view_proj.inverse());
+  glUniformMatrix4fv(glGetUniformLocation(I.sky, "uInvViewProj"), 1, GL_FALSE, inv_vp.data());
+  glUniform3fv(glGetUniformLocation(I.sky, "uZenith"), 1, kSkyZenith.data());
+  glUniform3fv(glGetUniformLocation(I.sky, "uHorizon"), 1, kSkyHorizon.data());
+  glBindVertexArray(I.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glUseProgram(I.lit);
+  SetLitUniforms(I, frame, options);
+  const GLint colour_loc = glGetUniformLocation(I.lit, "uColour");
+  const GLint spec_loc = glGetUniformLocation(I.lit, "uSpecular");
+
+  const auto draw_item = [&](const Item& it) {
+    SetModelUniforms(I.lit, it.X_WM);
+    glUniform1f(spec_loc, it.specular);
+    const GpuMesh& g = I.gpu_meshes[it.mesh];
+    glBindVertexArray(g.vao);
+    for (const TriangleMesh::Part& part : g.parts) {
+      const Eigen::Vector3f c = it.use_part_colours && part.has_colour ? part.colour : it.colour;
+      glUniform3fv(colour_loc, 1, c.data());
+      glDrawElements(GL_TRIANGLES, part.count, GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(sizeof(unsigned) * part.first));
+    }
+  };
+  // Water: a square of 60 km under the camera target.
+  {
+    const Eigen::Vector3d& target = frame.camera.target;
+    Item water{Eigen::Translation3d(target.x(), target.y(), frame.water_z - 0.025) *
+                   Eigen::Scaling(Eigen::Vector3d(60000.0, 60000.0, 0.05)),
+               kUnitBox,
+               kWaterColour,
+               false,
+               false,
+               0.35f,
+               false};
+    glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 120.0f);
+    draw_item(water);
+    glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 40.0f);
+  }
+  for (const Item& it : items) draw_item(it);
+}
+
+void HighlightPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame) {
+  bool any_highlight = false;
+  for (const Item& it : items) any_highlight = any_highlight || it.highlight;
+  if (!any_highlight) return;
+  // A mask of the highlighted items, then the pixels near it.
+  glBindFramebuffer(GL_FRAMEBUFFER, I.fb.mask_fbo);
+  glViewport(0, 0, frame.width, frame.height);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+  // The mask program is the depth program's vertex stage with the camera's matrix.
+  const Eigen::Matrix4f vp_f = ToFloat(frame.view_proj);
+  glUseProgram(I.mask);
+  glUniformMatrix4fv(glGetUniformLocation(I.mask, "uLightViewProj"), 1, GL_FALSE, vp_f.data());
+  for (const Item& it : items) {
+    if (!it.highlight) continue;
+    SetModelUniforms(I.mask, it.X_WM);
+    DrawParts(I.gpu_meshes[it.mesh]);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, I.fb.msaa_fbo);
+  glUseProgram(I.halo);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, I.fb.mask_texture);
+  glUniform1i(glGetUniformLocation(I.halo, "uMask"), 0);
+  glUniform3fv(glGetUniformLocation(I.halo, "uColour"), 1, kHighlight.data());
+  glBindVertexArray(I.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void MarkerPass(const Renderer::Impl& I, const std::vector<Eigen::Vector3d>& markers_V,
+                const Frame& frame) {
+  if (markers_V.empty()) return;
+  std::vector<float> points;
+  for (const Eigen::Vector3d& p : markers_V) {
+    const Eigen::Vector3d q = frame.X_WV * p;
+    points.insert(points.end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                 static_cast<float>(q.z())});
+  }
+  const Eigen::Matrix4f vp_f = ToFloat(frame.view_proj);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glUseProgram(I.marker);
+  glUniformMatrix4fv(glGetUniformLocation(I.marker, "uViewProj"), 1, GL_FALSE, vp_f.data());
+  glUniform3f(glGetUniformLocation(I.marker, "uColour"), kMarkerColour.r / 255.0f,
+              kMarkerColour.g / 255.0f, kMarkerColour.b / 255.0f);
+  glBindVertexArray(I.marker_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, I.marker_vbo);
+  glBufferData(GL_ARRAY_BUFFER, points.size() * sizeof(float), points.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(markers_V.size()));
+}
+
+}  // namespace liftplan::render_detail
