@@ -1,91 +1,109 @@
-// Rope world against analytic solutions: pendulum period, tension-only flight, static stretch,
-// parts of line, heave, energy, determinism. Point masses hang from anchors; z is up.
+// Elastic, tension-only ropes in SceneWorld against analytic solutions: a point mass on a sling
+// (pendulum period, slack flight and catch, static stretch, energy), the stretch of a four-part
+// tackle, the tension through a whole heave cycle, a statically indeterminate four-rope box,
+// determinism at every step, and the world's refusals. The scenes are small fixtures
+// (tests/data/physics/, and the engine_* fixtures that scene_world_test.cpp also runs); a test
+// changes a compiled model's numbers (mass, length, EA, damping, body frame) where it sweeps
+// them. Vessel frame, z up, 1 ms steps unless said otherwise.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "physics/rope_world.h"
+#include "compile/compiler.h"
+#include "model/kinematics.h"
+#include "physics/scene_world.h"
+#include "test_support.h"
 
 namespace liftplan {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.81;  // m/s^2
 constexpr double kH = 1e-3;  // s
+const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
+const std::string kPhysics = kData + "physics/";
 
 using Vec3 = Eigen::Vector3d;
 
-// A point mass (tiny inertia, rope at its COG) on one rope from an anchor at the origin or on a
-// path.
-struct Hanging {
-  std::unique_ptr<RopeWorld> world;
-  RopeWorld::BodyId load;
-  RopeWorld::AnchorId anchor;
-  RopeWorld::RopeId rope;
-};
+double Percent(double measured, double expected) { return 100.0 * (measured / expected - 1.0); }
 
+// hanging_load.yaml: a point mass on one sling from the vessel point `top`; the start position is
+// relative to that point.
 struct HangingSpec {
   double mass = 6000;  // kg
-  double ea = 5e8;     // N
   double l0 = 20;      // m
-  int parts = 1;
   double damping_ratio = 0;
-  Vec3 p_WB = Vec3::Zero();
-  Vec3 v_WB = Vec3::Zero();
-  RopeWorld::AnchorPath path;  // empty: fixed at the origin
+  Vec3 p_TB = Vec3::Zero();  // m, load COG from the suspension point
+  Vec3 v_WB = Vec3::Zero();  // m/s
 };
 
-Hanging MakeHanging(const HangingSpec& s) {
-  Hanging h;
-  h.world = std::make_unique<RopeWorld>(kH);
-  h.world->SetGravity({0, 0, -kG});
-  RopeWorld::BodySpec body;
-  body.mass = s.mass;
-  body.inertia_B = Eigen::Matrix3d::Identity();  // kg m^2: a point mass for 6 t
-  body.p_WB = s.p_WB;
-  body.v_WB = s.v_WB;
-  h.load = h.world->AddBody(body);
-  h.anchor = s.path ? h.world->AddMovingAnchor(s.path) : h.world->AddAnchor(Vec3::Zero());
-  RopeWorld::RopeSpec rope;
-  rope.end_a = RopeWorld::Attachment::OnAnchor(h.anchor);
-  rope.end_b = RopeWorld::Attachment::OnBody(h.load, Vec3::Zero());
-  rope.ea = s.ea;
-  rope.unstretched_length = s.l0;
-  rope.parts = s.parts;
-  rope.damping_ratio = s.damping_ratio;
-  h.rope = h.world->AddRope(rope);
+struct Hanging {
+  SceneModel model;
+  int load = -1, rope = -1;
+  double g = 0, ea = 0;
+  Vec3 top = Vec3::Zero();
+  std::unique_ptr<SceneWorld> world;
+  Vec3 Position() const { return world->BodyPose(load).p - top; }  // from the suspension point
+};
+
+std::unique_ptr<Hanging> MakeHanging(const HangingSpec& s) {
+  auto h = std::make_unique<Hanging>();
+  h->model = Compile(kPhysics + "hanging_load.yaml");
+  SceneModel& m = h->model;
+  h->load = m.FindBody("load");
+  h->rope = m.FindRope("sling");
+  m.bodies[h->load].mass = s.mass;
+  m.ropes[h->rope].length = s.l0;
+  m.ropes[h->rope].damping = s.damping_ratio;
+  h->g = m.gravity;
+  h->ea = m.ropes[h->rope].ea;
+  h->top = m.vessel.vertices.at(0).p_B;
+  const Kinematics kin(m);
+  Configuration c = kin.Initial();
+  c.translation[h->load] = h->top + s.p_TB;
+  h->world = std::make_unique<SceneWorld>(m, c, kH);
+  h->world->SetBodyVelocity(h->load, s.v_WB, Vec3::Zero());
   return h;
 }
 
-double Percent(double measured, double expected) { return 100.0 * (measured / expected - 1.0); }
-
-// 1. Period of a small swing = 2 pi sqrt(L/g), L the stretched length.
+// 1. Period of a small swing = 2 pi sqrt(L/g), L the stretched length, and with the amplitude
+// correction of the finite swing.
 TEST(RopePendulum, PeriodMatchesSmallAngleTheory) {
-  const double m = 6000, ea = 5e8, theta0 = 2.0 * kPi / 180.0;
+  const double theta0 = 2.0 * kPi / 180.0;
   for (double l0 : {42.65, 55.29, 67.0}) {
-    const double l_static = l0 * (1 + m * kG / ea);                    // stretched at the bottom
-    const double l_start = l0 * (1 + m * kG * std::cos(theta0) / ea);  // at the release angle
     HangingSpec spec;
+    const double g = Compile(kPhysics + "hanging_load.yaml").gravity;
+    const double ea = 5e8;
+    const double l_static = l0 * (1 + spec.mass * g / ea);                    // at the bottom
+    const double l_start = l0 * (1 + spec.mass * g * std::cos(theta0) / ea);  // at the release
     spec.l0 = l0;
-    spec.p_WB = {l_start * std::sin(theta0), 0, -l_start * std::cos(theta0)};
-    Hanging h = MakeHanging(spec);
+    spec.p_TB = {l_start * std::sin(theta0), 0, -l_start * std::cos(theta0)};
+    auto h = MakeHanging(spec);
+    ASSERT_EQ(h->ea, ea);
     // Zero crossings of x, both directions, linearly interpolated; 3 full periods.
     std::vector<double> crossings;
-    double x_prev = h.world->BodyPosition(h.load).x();
-    while (crossings.size() < 7) {
-      h.world->Step();
-      const double x = h.world->BodyPosition(h.load).x();
-      if ((x_prev > 0) != (x > 0)) crossings.push_back(h.world->time_sec() - kH * x / (x - x_prev));
+    double x_prev = h->Position().x();
+    while (crossings.size() < 7 && h->world->time_sec() < 100) {
+      h->world->Step();
+      const double x = h->Position().x();
+      if ((x_prev > 0) != (x > 0))
+        crossings.push_back(h->world->time_sec() - kH * x / (x - x_prev));
       x_prev = x;
     }
+    ASSERT_EQ(crossings.size(), 7u) << "L0 " << l0;
     const double period = (crossings.back() - crossings.front()) / 3.0;
-    const double theory = 2 * kPi * std::sqrt(l_static / kG);
+    const double theory = 2 * kPi * std::sqrt(l_static / g);
     const double theory_amplitude =
         theory * (1 + theta0 * theta0 / 16 + 11 * std::pow(theta0, 4) / 3072);
     std::printf(
@@ -102,12 +120,13 @@ TEST(RopePendulum, PeriodMatchesSmallAngleTheory) {
 // again when the distance reaches L0. Never a compressive force.
 TEST(RopeTensionOnly, SlackRopeGivesBallisticFlightAndCatches) {
   HangingSpec spec;
-  const double l_static = spec.l0 * (1 + spec.mass * kG / spec.ea);
-  spec.p_WB = {0, 0, -l_static};
+  const double g = Compile(kPhysics + "hanging_load.yaml").gravity;
+  const double l_static = spec.l0 * (1 + spec.mass * g / 5e8);
+  spec.p_TB = {0, 0, -l_static};
   spec.v_WB = {0.5, 0, 3.0};
-  Hanging h = MakeHanging(spec);
-  RopeWorld& w = *h.world;
-  const Vec3 g_W(0, 0, -kG);
+  auto h = MakeHanging(spec);
+  SceneWorld& w = *h->world;
+  const Vec3 g_W(0, 0, -g);
 
   bool flying = false, caught = false;
   double t_release = 0, t_catch = 0, length_at_catch = 0, peak_after_catch = 0;
@@ -115,14 +134,14 @@ TEST(RopeTensionOnly, SlackRopeGivesBallisticFlightAndCatches) {
   int slack_steps = 0;
   double max_err_continuous = 0, max_err_discrete = 0;
   while (w.time_sec() < 1.0) {
-    const double length_before = w.RopeLength(h.rope);
-    const Vec3 p_before = w.BodyPosition(h.load), v_before = w.BodyVelocity(h.load);
+    const double length_before = w.RopeLength(h->rope);
+    const Vec3 p_before = h->Position(), v_before = w.BodyVelocity(h->load);
     const double t_before = w.time_sec();
     w.Step();
-    const double tension = w.RopeLineTension(h.rope);
-    const double length_after = w.RopeLength(h.rope);
+    const double tension = w.RopeLineTension(h->rope);
+    const double length_after = w.RopeLength(h->rope);
     ASSERT_GE(tension, 0.0) << "compressive rope force at t=" << w.time_sec();
-    EXPECT_EQ(w.RopeSlack(h.rope), tension == 0.0);
+    EXPECT_EQ(w.RopeSlack(h->rope), tension == 0.0);
     if (!flying && !caught && tension == 0.0) {
       flying = true;
       t_release = t_before;
@@ -141,19 +160,18 @@ TEST(RopeTensionOnly, SlackRopeGivesBallisticFlightAndCatches) {
       if (length_before < spec.l0 && length_after < spec.l0) {
         ++slack_steps;
         EXPECT_EQ(tension, 0.0) << "t=" << w.time_sec();
-        EXPECT_EQ(w.RopeTotalTension(h.rope), 0.0);
-        EXPECT_TRUE(w.RopeSlack(h.rope));
+        EXPECT_TRUE(w.RopeSlack(h->rope));
       }
       // Semi-implicit Euler lands on x0 + v0 t + g h^2 n(n+1)/2, i.e. g h t / 2 off the parabola.
       const double tau = w.time_sec() - t_release;
       const double n = std::round(tau / kH);
-      const Vec3 p = w.BodyPosition(h.load);
+      const Vec3 p = h->Position();
       const Vec3 parabola = p_release + v_release * tau + 0.5 * g_W * tau * tau;
       const Vec3 discrete = p_release + v_release * tau + 0.5 * g_W * kH * kH * n * (n + 1);
       const double err = (p - parabola).norm();
       max_err_continuous = std::max(max_err_continuous, err);
       max_err_discrete = std::max(max_err_discrete, (p - discrete).norm());
-      EXPECT_LE(err, 0.5 * kG * kH * tau + 1e-9) << "t=" << w.time_sec();
+      EXPECT_LE(err, 0.5 * g * kH * tau + 1e-9) << "t=" << w.time_sec();
     }
   }
   ASSERT_TRUE(caught);
@@ -172,13 +190,13 @@ TEST(RopeTensionOnly, SlackRopeGivesBallisticFlightAndCatches) {
       "|p - discrete parabola| max %.1e m, length at catch - L0 = %.2e m, "
       "snap peak %.0f N\n",
       t_release, slack_steps, t_catch, t_catch_theory, max_err_continuous,
-      0.5 * kG * kH * (t_catch - t_release), max_err_discrete, length_at_catch - spec.l0,
+      0.5 * g * kH * (t_catch - t_release), max_err_discrete, length_at_catch - spec.l0,
       peak_after_catch);
   EXPECT_LT(max_err_discrete, 1e-9);
   EXPECT_GT(slack_steps, 550);
   EXPECT_NEAR(t_catch, t_catch_theory, 2 * kH);
   EXPECT_NEAR(length_at_catch, spec.l0, speed * kH);
-  EXPECT_GT(peak_after_catch, 10 * spec.mass * kG);  // the catch is a snap load
+  EXPECT_GT(peak_after_catch, 10 * spec.mass * g);  // the catch is a snap load
 }
 
 // 3. Static stretch m g L0 / EA after damped settling, for a light and a heavy load.
@@ -187,223 +205,185 @@ TEST(RopeStretch, SettlesAtStaticExtension) {
     HangingSpec spec;
     spec.mass = m;
     spec.damping_ratio = 0.5;
-    spec.p_WB = {0, 0, -spec.l0};  // released unstretched
-    Hanging h = MakeHanging(spec);
-    while (h.world->time_sec() < 3.0) h.world->Step();
-    const double extension = h.world->RopeLength(h.rope) - spec.l0;
-    const double theory = m * kG * spec.l0 / spec.ea;
-    const double tension = h.world->RopeLineTension(h.rope);
+    spec.p_TB = {0, 0, -spec.l0};  // released unstretched
+    auto h = MakeHanging(spec);
+    while (h->world->time_sec() < 3.0) h->world->Step();
+    const double extension = h->world->RopeLength(h->rope) - spec.l0;
+    const double theory = m * h->g * spec.l0 / h->ea;
+    const double tension = h->world->RopeLineTension(h->rope);
     std::printf(
         "[measured] stretch m=%.0f kg: extension %.6f mm vs %.6f mm (%+.2e %%), "
         "tension %.3f N vs mg (%+.2e %%)\n",
         m, 1e3 * extension, 1e3 * theory, Percent(extension, theory), tension,
-        Percent(tension, m * kG));
+        Percent(tension, m * h->g));
     EXPECT_LT(std::abs(Percent(extension, theory)), 0.1) << "m " << m;
-    EXPECT_LT(std::abs(Percent(tension, m * kG)), 0.1) << "m " << m;
+    EXPECT_LT(std::abs(Percent(tension, m * h->g)), 0.1) << "m " << m;
   }
 }
 
-// 4. Four parts of line: each carries W/4, the stretch is that of one part under W/4.
-TEST(RopePartsOfLine, FourPartsShareTheLoad) {
-  HangingSpec spec;
-  spec.mass = 40000;
-  spec.parts = 4;
-  spec.damping_ratio = 0.5;
-  spec.p_WB = {0, 0, -spec.l0};
-  Hanging h = MakeHanging(spec);
-  while (h.world->time_sec() < 2.0) h.world->Step();
-  const double weight = spec.mass * kG;
-  const double line = h.world->RopeLineTension(h.rope);
-  const double total = h.world->RopeTotalTension(h.rope);
-  const double extension = h.world->RopeLength(h.rope) - spec.l0;
-  const double theory = weight * spec.l0 / (spec.parts * spec.ea);
+// 4. Four parts of line: SceneWorldReeving shows that each part carries W/4. Here the hook starts
+// on an unstretched tackle (the payout taken from the geometry), drops and settles: the rope's
+// whole stretch is that of its unstretched length under the line tension W/4.
+TEST(RopePartsOfLine, FourPartsStretchUnderAQuarterOfTheLoad) {
+  const SceneModel m = Compile(kData + "engine_reeving.yaml");
+  const Kinematics kin(m);
+  const int hook = m.FindBody("gantry.hook");
+  const int rope = m.FindRope("gantry.tackle");
+  ASSERT_EQ(m.ropes[rope].parts, 4);
+  SceneWorld world(m, kin.Initial(), 0.01);
+  const double l_start = world.RopeLength(rope);
+  EXPECT_DOUBLE_EQ(world.RopeUnstretchedLength(rope), l_start);  // unstretched at the start
+  world.SetSettlingDamping(2.0);
+  for (int i = 0; i < 500; ++i) world.Step();
+  const double weight = m.bodies[hook].mass * m.gravity;
+  const double l0 = world.RopeUnstretchedLength(rope);
+  const double extension = world.RopeLength(rope) - l0;
+  const double theory = weight / 4 * l0 / m.ropes[rope].ea;
   std::printf(
-      "[measured] 4 parts: line tension %.3f N vs W/4 %.3f N (%+.2e %%), total %.3f N, "
-      "extension %.6f mm vs %.6f mm (%+.2e %%)\n",
-      line, weight / 4, Percent(line, weight / 4), total, 1e3 * extension, 1e3 * theory,
-      Percent(extension, theory));
-  EXPECT_LT(std::abs(Percent(line, weight / 4)), 0.1);
-  EXPECT_DOUBLE_EQ(total, 4 * line);
+      "[measured] 4 parts: rope %.4f m unstretched, extension %.6f mm vs (W/4) L0 / EA %.6f mm "
+      "(%+.2e %%)\n",
+      l0, 1e3 * extension, 1e3 * theory, Percent(extension, theory));
   EXPECT_LT(std::abs(Percent(extension, theory)), 0.1);
+  EXPECT_LT(world.BodyVelocity(hook).norm(), 1e-4);
 }
 
-// Heave of the suspension point z_A = A sin(w t); the load's periodic (forced) solution is
-// z = -L_s + A r sin(w t), r = 1 / (1 - (w/wn)^2), tension T = m (g - A w^2 r sin(w t)).
-struct Heave {
-  double mass = 6000, ea = 5e8, l0 = 20, amplitude = 1, omega = 0;
-  double Wn() const { return std::sqrt(ea / l0 / mass); }
-  double R() const { return 1 / (1 - (omega / Wn()) * (omega / Wn())); }
-  double LStatic() const { return l0 + mass * kG * l0 / ea; }
-  double Tension(double t) const {
-    return mass * (kG - amplitude * omega * omega * R() * std::sin(omega * t));
-  }
-  Hanging Make() const {
-    HangingSpec spec;
-    spec.mass = mass;
-    spec.ea = ea;
-    spec.l0 = l0;
-    spec.p_WB = {0, 0, -LStatic()};
-    spec.v_WB = {0, 0, amplitude * omega * R()};
-    const double a = amplitude, w = omega;
-    spec.path = [a, w](double t) { return Vec3(0, 0, a * std::sin(w * t)); };
-    return MakeHanging(spec);
-  }
-};
-
-// 5a. Peak tension m (g + A w^2) for a 10 s heave.
-TEST(RopeHeave, PeakTensionMatchesPeriodicSolution) {
-  Heave heave;
-  heave.omega = 2 * kPi / 10.0;
-  Hanging h = heave.Make();
+// 5. Heave of the suspension point z = A sin(w t) (engine_heave.yaml, 10 s): the load's periodic
+// solution is z = -L_s + A r sin(w t), r = 1 / (1 - (w/wn)^2), with the line tension
+// T = m (g - A w^2 r sin(w t)) through the whole cycle. SceneWorldVesselMotion checks the peak
+// and the slack interval of a faster heave; this checks the trough and every step.
+TEST(RopeHeave, TensionFollowsThePeriodicSolutionThroughTheCycle) {
+  const SceneModel m = Compile(kData + "engine_heave.yaml");
+  const Rope& r = m.ropes[0];
+  const double mass = m.bodies[0].mass, g = m.gravity, amplitude = 1.0;
+  const double omega = 2 * kPi / 10.0, k = r.ea / r.length;
+  const double ratio = 1 / (1 - omega * omega * mass / k);
+  const double l_static = r.length + mass * g / k;
+  const Kinematics kin(m);
+  Configuration c = kin.Initial();
+  c.translation[0] = Vec3(0, 0, 30.0 - l_static);  // static at t = 0 (the point is 30 m up)
+  SceneWorld world(m, c, kH);
+  // On the periodic solution: relative to the vessel, A w (r - 1) upward at t = 0.
+  world.SetBodyVelocity(0, Vec3(0, 0, amplitude * omega * (ratio - 1)), Vec3::Zero());
   double peak = 0, low = 1e30, max_err = 0;
-  while (h.world->time_sec() < 12.0) {
-    h.world->Step();
-    const double tension = h.world->RopeLineTension(h.rope);
+  while (world.time_sec() < 12.0) {
+    world.Step();
+    const double t = world.time_sec();
+    const double tension = world.RopeLineTension(0);
     peak = std::max(peak, tension);
     low = std::min(low, tension);
-    max_err = std::max(max_err, std::abs(tension - heave.Tension(h.world->time_sec())));
+    const double periodic = mass * (g - amplitude * omega * omega * ratio * std::sin(omega * t));
+    max_err = std::max(max_err, std::abs(tension - periodic));
   }
-  const double a_w2 = heave.amplitude * heave.omega * heave.omega;
-  const double theory = heave.mass * (kG + a_w2);
+  const double a_w2 = amplitude * omega * omega;
+  const double high_theory = mass * (g + a_w2), low_theory = mass * (g - a_w2);
   std::printf(
-      "[measured] heave T=10 s: peak %.2f N vs m(g+Aw^2) %.2f N (%+.4f %%), low %.2f N vs "
-      "m(g-Aw^2) %.2f N (%+.4f %%), max |T - T_periodic(t)| %.2f N\n",
-      peak, theory, Percent(peak, theory), low, heave.mass * (kG - a_w2),
-      Percent(low, heave.mass * (kG - a_w2)), max_err);
-  EXPECT_LT(std::abs(Percent(peak, theory)), 0.5);
-  EXPECT_LT(std::abs(Percent(low, heave.mass * (kG - a_w2))), 0.5);
-  EXPECT_LT(max_err, 1e-4 * theory);
-}
-
-// 5b. With A w^2 > g the rope goes slack where the periodic solution would need T < 0, and the
-// load flies ballistically until the distance to the (still heaving) anchor reaches L0 again.
-TEST(RopeHeave, SlackIntervalWhereTensionWouldBeNegative) {
-  Heave heave;
-  heave.omega = 2 * kPi / 1.5;  // A w^2 = 17.5 m/s^2 > g
-  ASSERT_GT(heave.amplitude * heave.omega * heave.omega, kG);
-  const double w = heave.omega, a = heave.amplitude, r = heave.R();
-
-  // Onset: T(t) = 0 on the way up, sin(w t_s) = g / (A w^2 r).
-  const double t_slack = std::asin(kG / (a * w * w * r)) / w;
-  // End: ballistic load from the periodic state at t_s, distance to the anchor back to L0.
-  const double z_s = -heave.LStatic() + a * r * std::sin(w * t_slack);
-  const double vz_s = a * w * r * std::cos(w * t_slack);
-  auto gap = [&](double t) {  // distance - L0
-    const double tau = t - t_slack;
-    return a * std::sin(w * t) - (z_s + vz_s * tau - 0.5 * kG * tau * tau) - heave.l0;
-  };
-  double lo = t_slack + 1e-3, hi = lo;
-  while (gap(hi) < 0) hi += 1e-4;  // first crossing back to taut
-  lo = hi - 1e-4;
-  for (int i = 0; i < 60; ++i) (gap(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
-  const double t_taut = hi;
-
-  // The per-step slack flag, collected into intervals [start of first slack step, end of last].
-  Hanging h = heave.Make();
-  struct Interval {
-    double begin, end;
-  };
-  std::vector<Interval> intervals;
-  bool slack_before = false;
-  while (h.world->time_sec() < t_taut + 0.3) {
-    const double t_before = h.world->time_sec();
-    h.world->Step();
-    ASSERT_GE(h.world->RopeLineTension(h.rope), 0.0);
-    const bool slack = h.world->RopeSlack(h.rope);
-    if (slack) {
-      EXPECT_EQ(h.world->RopeLineTension(h.rope), 0.0);
-    }
-    if (slack && !slack_before) intervals.push_back({t_before, h.world->time_sec()});
-    if (slack) intervals.back().end = h.world->time_sec();
-    slack_before = slack;
-  }
-  ASSERT_FALSE(intervals.empty());
-  std::printf(
-      "[measured] heave T=1.5 s: first slack interval %.4f .. %.4f s, theory %.4f .. %.4f "
-      "s (periodic T < 0 until %.4f s); %zu interval(s) in %.2f s\n",
-      intervals[0].begin, intervals[0].end, t_slack, t_taut,
-      (kPi - std::asin(kG / (a * w * w * r))) / w, intervals.size(), h.world->time_sec());
-  EXPECT_NEAR(intervals[0].begin, t_slack, 3 * kH);
-  EXPECT_NEAR(intervals[0].end, t_taut, 3 * kH);
+      "[measured] heave T=10 s: low %.2f N vs m(g-Aw^2) %.2f N (%+.4f %%), max |T - "
+      "T_periodic(t)| %.3f N (%.1e of the peak)\n",
+      low, low_theory, Percent(low, low_theory), max_err, max_err / high_theory);
+  EXPECT_LT(std::abs(Percent(low, low_theory)), 0.5);
+  EXPECT_LT(max_err, 1e-4 * high_theory);
 }
 
 // 6. Undamped swing: mechanical energy holds over 60 s. Semi-implicit Euler makes E(x_n, v_n)
 // oscillate by O(h) at the swing frequency without drift, so both the maximum deviation and the
 // drift of the per-period mean are checked, relative to the swing energy (E0 - E at rest), not
-// to E0 itself, which depends on the potential's datum.
+// to E0 itself, which depends on the potential's datum (the vessel origin).
 TEST(RopeEnergy, UndampedSwingConservesEnergy) {
   HangingSpec spec;
-  const double theta0 = 20 * kPi / 180, k = spec.ea / spec.l0;
-  const double l_start = spec.l0 + spec.mass * kG * std::cos(theta0) / k;
-  spec.p_WB = {l_start * std::sin(theta0), 0, -l_start * std::cos(theta0)};
-  Hanging h = MakeHanging(spec);
-  const double e_static = spec.mass * kG / k;
-  const double energy_rest = -spec.mass * kG * (spec.l0 + e_static) + 0.5 * k * e_static * e_static;
-  const double e0 = h.world->MechanicalEnergy();
+  const double g = Compile(kPhysics + "hanging_load.yaml").gravity;
+  const double theta0 = 20 * kPi / 180, k = 5e8 / spec.l0;
+  const double l_start = spec.l0 + spec.mass * g * std::cos(theta0) / k;
+  spec.p_TB = {l_start * std::sin(theta0), 0, -l_start * std::cos(theta0)};
+  auto h = MakeHanging(spec);
+  ASSERT_EQ(h->ea / spec.l0, k);
+  SceneWorld& w = *h->world;
+  const double e_static = spec.mass * g / k;
+  const double energy_rest =
+      spec.mass * g * (h->top.z() - spec.l0 - e_static) + 0.5 * k * e_static * e_static;
+  const double e0 = w.MechanicalEnergy();
   const double swing = e0 - energy_rest;
-  const double period = 2 * kPi * std::sqrt(spec.l0 / kG) *
+  const double swing_theory = spec.mass * g * l_start * (1 - std::cos(theta0));
+  const double period = 2 * kPi * std::sqrt(spec.l0 / g) *
                         (1 + theta0 * theta0 / 16 + 11 * std::pow(theta0, 4) / 3072);
   double max_dev = 0, sum_first = 0, sum_last = 0;
   int n_first = 0, n_last = 0;
-  while (h.world->time_sec() < 60.0 - 1e-9) {
-    h.world->Step();
-    const double t = h.world->time_sec();
-    const double dev = h.world->MechanicalEnergy() - e0;
+  while (w.time_sec() < 60.0 - 1e-9) {
+    w.Step();
+    const double t = w.time_sec();
+    const double dev = w.MechanicalEnergy() - e0;
     max_dev = std::max(max_dev, std::abs(dev));
     if (t <= period) sum_first += dev, ++n_first;
     if (t > 60.0 - period) sum_last += dev, ++n_last;
   }
   const double drift = sum_last / n_last - sum_first / n_first;
   std::printf(
-      "[measured] energy 60 s: swing energy %.1f J, max |E-E0| %.3f J = %.4f %% of swing "
-      "(%.2e %% of |E0|), per-period mean drift %+.4f J = %+.2e %%\n",
-      swing, max_dev, 100 * max_dev / swing, 100 * max_dev / std::abs(e0), drift,
+      "[measured] energy 60 s: swing energy %.1f J (m g l (1 - cos theta0) %.1f J), max |E-E0| "
+      "%.3f J = %.4f %% of swing (%.2e %% of |E0|), per-period mean drift %+.4f J = %+.2e %%\n",
+      swing, swing_theory, max_dev, 100 * max_dev / swing, 100 * max_dev / std::abs(e0), drift,
       100 * drift / swing);
+  // The swing energy itself is the datum check: the potential of the stretched start less that
+  // at rest (the elastic energies differ by O(e^2), 1e-4 of it).
+  EXPECT_NEAR(swing, swing_theory, 1e-3 * swing_theory);
   EXPECT_LT(max_dev / swing, 1e-3);
   EXPECT_LT(std::abs(drift) / swing, 1e-5);
 }
 
-// A 100 t box (10 x 4 x 2 m) on four vertical ropes of different EA: statically indeterminate.
-// The body frame B is turned against the principal axes P, so inertia_B is not diagonal and the
-// attachment points are given in B: the result must not care.
-struct FourRopeLoad {
-  static constexpr double kMass = 1e5, kL0 = 10;
-  RopeWorld world{kH};
-  RopeWorld::BodyId load;
-  std::vector<RopeWorld::RopeId> ropes;
-  const double ea[4] = {1e8, 2e8, 3e8, 4e8}, x[4] = {5, -5, -5, 5}, y[4] = {2, 2, -2, -2};
+// four_rope_box.yaml: a 100 t box on four vertical slings of different EA, statically
+// indeterminate. The test turns the body frame B against the principal axes P (R_BP): the
+// inertia in B is no longer diagonal and the sling eyes are given in B, and the box starts with
+// P level with the vessel axes. The result must not care.
+struct FourRopeBox {
+  static constexpr double kL0 = 10;
+  SceneModel model;
+  int box = -1;
+  std::array<int, 4> ropes{};
+  std::array<double, 4> ea{}, x{}, y{};
+  double mass = 0, g = 0;
+  std::unique_ptr<SceneWorld> world;
 
-  FourRopeLoad(const Eigen::Matrix3d& R_BP, const Vec3& offset, double damping_ratio,
-               const RopeWorld::AnchorPath& heave) {
-    world.SetGravity({0, 0, -kG});
-    const Vec3 inertia_P = kMass / 12 * Vec3(4 * 4 + 2 * 2, 10 * 10 + 2 * 2, 10 * 10 + 4 * 4);
-    RopeWorld::BodySpec body;
-    body.mass = kMass;
-    body.inertia_B = R_BP * inertia_P.asDiagonal() * R_BP.transpose();
-    body.R_WB = R_BP.transpose();  // P level with W
-    body.p_WB = offset;
-    load = world.AddBody(body);
+  FourRopeBox(const Eigen::Matrix3d& R_BP, const Vec3& offset, double damping_ratio,
+              const std::function<std::array<double, 6>(double)>& motion = nullptr)
+      : model(Compile(kPhysics + "four_rope_box.yaml")) {
+    box = model.FindBody("box");
+    Body& b = model.bodies[box];
+    mass = b.mass;
+    g = model.gravity;
+    b.inertia_B = R_BP * b.inertia_B * R_BP.transpose();
+    for (Vertex& v : b.vertices) v.p_B = R_BP * v.p_B;
     for (int i = 0; i < 4; ++i) {
-      const Vec3 p_WH(x[i], y[i], kL0);
-      const auto hook =
-          heave ? world.AddMovingAnchor([heave, p_WH](double t) -> Vec3 { return p_WH + heave(t); })
-                : world.AddAnchor(p_WH);
-      RopeWorld::RopeSpec rope;
-      rope.end_a = RopeWorld::Attachment::OnAnchor(hook);
-      rope.end_b = RopeWorld::Attachment::OnBody(load, R_BP * Vec3(x[i], y[i], 0));
-      rope.ea = ea[i];
-      rope.unstretched_length = kL0;
-      rope.damping_ratio = damping_ratio;
-      ropes.push_back(world.AddRope(rope));
+      ropes[i] = model.FindRope("s" + std::to_string(i));
+      Rope& r = model.ropes[ropes[i]];
+      r.damping = damping_ratio;
+      ea[i] = r.ea;
+      const Vec3 eye = R_BP.transpose() * b.vertices.at(r.path.back().index).p_B;
+      x[i] = eye.x();
+      y[i] = eye.y();
     }
+    if (motion) {
+      model.vessel.has_motion = true;
+      for (int n = 0; n <= 400; ++n) {
+        const double t = 0.01 * n;
+        model.vessel.motion.time.push_back(t);
+        model.vessel.motion.q.push_back(motion(t));
+      }
+    }
+    const Kinematics kin(model);
+    Configuration c = kin.Initial();
+    c.ball[box] = R_BP.transpose();  // R_VP = R_VB R_BP = I
+    c.translation[box] = offset;
+    world = std::make_unique<SceneWorld>(model, c, kH);
   }
 };
 
+// 7. The share of the four ropes matches linear theory of the small displacement to 1e-4.
 TEST(RopeFourRopeLoad, IndeterminateShareMatchesLinearTheory) {
   const Eigen::Matrix3d R_BP =
       Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  FourRopeLoad s(R_BP, Vec3::Zero(), 1.0, nullptr);
-  while (s.world.time_sec() < 6.0) s.world.Step();
+  // The slings' damping is 90 % of critical (a scene's highest), against the full critical
+  // damping this test first ran with; 6 s still settles the box far below 1e-4.
+  FourRopeBox s(R_BP, Vec3::Zero(), 0.9);
+  ASSERT_FALSE(s.model.bodies[s.box].inertia_B.isDiagonal(1e-3));
+  while (s.world->time_sec() < 6.0) s.world->Step();
   // Small displacements: rope i stretches by -(z + rx y_i - ry x_i); sum of forces and moments.
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   for (int i = 0; i < 4; ++i) {
@@ -411,78 +391,125 @@ TEST(RopeFourRopeLoad, IndeterminateShareMatchesLinearTheory) {
     const Vec3 row(1, s.y[i], s.x[i]), col(-k, -k * s.y[i], k * s.x[i]);
     a += row * col.transpose();
   }
-  const Vec3 q = a.lu().solve(Vec3(s.kMass * kG, 0, 0));
+  const Vec3 q = a.lu().solve(Vec3(s.mass * s.g, 0, 0));
   double max_rel = 0;
   for (int i = 0; i < 4; ++i) {
     const double theory = -s.ea[i] / s.kL0 * (q[0] + q[1] * s.y[i] - q[2] * s.x[i]);
-    max_rel = std::max(max_rel, std::abs(s.world.RopeLineTension(s.ropes[i]) / theory - 1));
+    max_rel = std::max(max_rel, std::abs(s.world->RopeLineTension(s.ropes[i]) / theory - 1));
   }
-  const Eigen::Matrix3d R_WP = s.world.BodyOrientation(s.load) * R_BP;
-  const double tilt = Eigen::AngleAxisd(R_WP).angle();
+  const Eigen::Matrix3d R_VP = s.world->BodyPose(s.box).R * R_BP;
+  const double tilt = Eigen::AngleAxisd(R_VP).angle();
   std::printf(
-      "[measured] four ropes: max tension error vs linear theory %.2e, R_WP angle %.2e rad "
+      "[measured] four ropes: max tension error vs linear theory %.2e, R_VP angle %.2e rad "
       "(theory %.2e)\n",
       max_rel, tilt, std::hypot(q[1], q[2]));
   EXPECT_LT(max_rel, 1e-4);
   EXPECT_NEAR(tilt, std::hypot(q[1], q[2]), 1e-6);
 }
 
-// 7. Same calls, same results, to the bit: positions, orientations and tensions at every step.
-TEST(RopeDeterminism, IdenticalRunsAreBitIdentical) {
+// 8. Same calls, same results, to the bit, at every step: the four-rope box started off its
+// rest, on a surging and heaving vessel, ropes going slack and taut (SceneWorldDeterminism
+// compares the end of a crane run).
+TEST(RopeDeterminism, IdenticalRunsAreBitIdenticalAtEveryStep) {
   const Eigen::Matrix3d R_BP =
       Eigen::AngleAxisd(0.3, Vec3(0, 1, 1).normalized()).toRotationMatrix();
-  auto heave = [](double t) { return Vec3(0.1 * std::sin(1.3 * t), 0, 0.5 * std::sin(2.1 * t)); };
-  FourRopeLoad a(R_BP, Vec3(0.3, -0.2, 0.05), 0.02, heave);
-  FourRopeLoad b(R_BP, Vec3(0.3, -0.2, 0.05), 0.02, heave);
+  const auto motion = [](double t) {
+    return std::array<double, 6>{0.1 * std::sin(1.3 * t), 0, 0.5 * std::sin(2.1 * t), 0, 0, 0};
+  };
+  FourRopeBox a(R_BP, Vec3(0.3, -0.2, 0.05), 0.02, motion);
+  FourRopeBox b(R_BP, Vec3(0.3, -0.2, 0.05), 0.02, motion);
   int slack_steps = 0;
   for (int n = 0; n < 3000; ++n) {
-    a.world.Step();
-    b.world.Step();
-    const Vec3 pa = a.world.BodyPosition(a.load), pb = b.world.BodyPosition(b.load);
-    const Eigen::Matrix3d ra = a.world.BodyOrientation(a.load),
-                          rb = b.world.BodyOrientation(b.load);
-    for (int j = 0; j < 3; ++j) ASSERT_EQ(pa[j], pb[j]) << "step " << n;
-    for (int j = 0; j < 9; ++j) ASSERT_EQ(ra.data()[j], rb.data()[j]) << "step " << n;
+    a.world->Step();
+    b.world->Step();
+    const Pose pa = a.world->BodyPose(a.box), pb = b.world->BodyPose(b.box);
+    for (int j = 0; j < 3; ++j) ASSERT_EQ(pa.p[j], pb.p[j]) << "step " << n;
+    for (int j = 0; j < 9; ++j) ASSERT_EQ(pa.R.data()[j], pb.R.data()[j]) << "step " << n;
+    const Vec3 va = a.world->BodyVelocity(a.box), vb = b.world->BodyVelocity(b.box);
+    for (int j = 0; j < 3; ++j) ASSERT_EQ(va[j], vb[j]) << "step " << n;
     for (int i = 0; i < 4; ++i) {
-      ASSERT_EQ(a.world.RopeLineTension(a.ropes[i]), b.world.RopeLineTension(b.ropes[i]));
-      slack_steps += a.world.RopeSlack(a.ropes[i]) ? 1 : 0;
+      ASSERT_EQ(a.world->RopeLineTension(a.ropes[i]), b.world->RopeLineTension(b.ropes[i]));
+      slack_steps += a.world->RopeSlack(a.ropes[i]) ? 1 : 0;
     }
-    ASSERT_EQ(a.world.MechanicalEnergy(), b.world.MechanicalEnergy());
+    ASSERT_EQ(a.world->MechanicalEnergy(), b.world->MechanicalEnergy());
   }
-  EXPECT_GT(a.world.BodyVelocity(a.load).norm(), 0.01);  // something did happen
+  EXPECT_GT(a.world->BodyVelocity(a.box).norm(), 0.01);  // something did happen
+  EXPECT_GT(slack_steps, 0);                             // and the ropes went slack
   std::printf("[measured] determinism: 3000 steps bit-identical, %d slack rope-steps\n",
               slack_steps);
 }
 
-TEST(RopeWorldApi, RejectsBadInput) {
-  EXPECT_THROW(RopeWorld(0.0), std::invalid_argument);
-  RopeWorld world;
-  RopeWorld::BodySpec body;
-  EXPECT_THROW(world.AddBody(body), std::invalid_argument);  // mass 0
-  body.mass = 1;
-  body.inertia_B = Eigen::Matrix3d::Zero();
-  EXPECT_THROW(world.AddBody(body), std::invalid_argument);
-  body.inertia_B = Eigen::Matrix3d::Identity();
-  body.R_WB = 2 * Eigen::Matrix3d::Identity();
-  EXPECT_THROW(world.AddBody(body), std::invalid_argument);
-  body.R_WB = Eigen::Matrix3d::Identity();
-  const auto load = world.AddBody(body);
-  const auto anchor = world.AddAnchor(Vec3(0, 0, 1));
-  RopeWorld::RopeSpec rope;
-  rope.end_a = RopeWorld::Attachment::OnAnchor(anchor);
-  rope.end_b = RopeWorld::Attachment::OnBody(load, Vec3::Zero());
-  EXPECT_THROW(world.AddRope(rope), std::invalid_argument);  // EA, L0 unset
-  rope.ea = 1e6;
-  rope.unstretched_length = 1;
-  rope.end_b = RopeWorld::Attachment::OnAnchor(anchor);
-  EXPECT_THROW(world.AddRope(rope), std::invalid_argument);  // anchor to anchor
-  rope.end_b = RopeWorld::Attachment::OnBody(RopeWorld::BodyId{7}, Vec3::Zero());
-  EXPECT_THROW(world.AddRope(rope), std::invalid_argument);  // unknown body
-  rope.end_b = RopeWorld::Attachment::OnBody(load, Vec3::Zero());
-  const auto id = world.AddRope(rope);
-  EXPECT_EQ(world.RopeLineTension(id), 0.0);  // before the first step
-  EXPECT_DOUBLE_EQ(world.RopeLength(id), 1.0);
-  EXPECT_THROW(world.RopeLength(RopeWorld::RopeId{3}), std::invalid_argument);
+// 9. Refusals that name what is wrong; the read-outs before the first step.
+void ExpectRefusal(const std::function<void()>& call, const std::string& message) {
+  try {
+    call();
+    ADD_FAILURE() << "expected the refusal '" << message << "'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+TEST(RopeWorldApi, RefusesBadInputAndReadsZeroBeforeTheFirstStep) {
+  const SceneModel m = Compile(kPhysics + "hanging_load.yaml");
+  const Kinematics kin(m);
+  const int load = m.FindBody("load"), rope = m.FindRope("sling");
+  Configuration c = kin.Initial();
+  c.translation[load] = m.vessel.vertices.at(0).p_B - Vec3(0, 0, 20);  // just taut
+  ExpectRefusal([&] { SceneWorld w(m, c, 0.0); }, "SceneWorld: time step must be > 0 s");
+  ExpectRefusal([&] { SceneWorld w(m, c, -1e-3); }, "SceneWorld: time step must be > 0 s");
+  ExpectRefusal([&] { SceneWorld w(m, Configuration{}, kH); },
+                "SceneWorld: the configuration does not match the model");
+  SceneModel no_ea = m;
+  no_ea.ropes[rope].ea = 0;
+  ExpectRefusal([&] { SceneWorld w(no_ea, c, kH); }, "SceneWorld: rope 'sling': EA must be > 0");
+  SceneModel on_vessel = m;
+  on_vessel.ropes[rope].path.back() = on_vessel.ropes[rope].path.front();
+  ExpectRefusal([&] { SceneWorld w(on_vessel, c, kH); },
+                "SceneWorld: rope 'sling': both ends and every sheave are on the vessel");
+
+  SceneWorld world(m, c, kH);
+  ExpectRefusal([&] { world.RopeLineTension(3); }, "SceneWorld: unknown rope");
+  ExpectRefusal([&] { world.RopeLength(-1); }, "SceneWorld: unknown rope");
+  ExpectRefusal([&] { world.BodyPose(7); }, "SceneWorld: unknown body");
+  ExpectRefusal(
+      [&] {
+        world.SetBodyVelocity(load, Vec3(0, std::numeric_limits<double>::quiet_NaN(), 0),
+                              Vec3::Zero());
+      },
+      "SceneWorld: velocities must be finite");
+  EXPECT_EQ(world.RopeLineTension(rope), 0.0);  // before the first step
+  EXPECT_TRUE(world.RopeSlack(rope));
+  EXPECT_DOUBLE_EQ(world.RopeLength(rope), 20.0);
+  EXPECT_DOUBLE_EQ(world.RopeUnstretchedLength(rope), 20.0);
+  EXPECT_EQ(world.step_count(), 0);
+  EXPECT_EQ(world.time_step_sec(), kH);
+}
+
+// A rope without stiffness or length does not reach the world: the scene compiler refuses it
+// where it was written.
+TEST(RopeWorldApi, ASlingWithoutLengthOrStiffnessIsRefusedWhereItIsWritten) {
+  std::ifstream in(kPhysics + "hanging_load.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const struct {
+    std::string from, to, error;
+  } cases[] = {
+      {"length: 20 m", "length: 0 m",
+       ":21:13: error: sling 'sling': length: expected a positive length such as '12 m', got "
+       "'0 m'"},
+      {"ea: 5e8 N", "ea: 0 N",
+       ":22:9: error: sling 'sling': ea: expected a positive force such as '500 kN', got '0 N'"},
+  };
+  for (const auto& c : cases) {
+    std::string changed = text;
+    const size_t at = changed.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    changed.replace(at, c.from.size(), c.to);
+    const std::string path = ::testing::TempDir() + "physics_bad_sling.yaml";
+    std::ofstream(path) << changed;
+    Diagnostics diag;
+    EXPECT_FALSE(CompileScene(path, {}, diag)) << c.to;
+    EXPECT_NE(diag.Format().find(path + c.error), std::string::npos) << diag.Format();
+  }
 }
 
 }  // namespace
