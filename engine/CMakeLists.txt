@@ -13,7 +13,6 @@ add_library(liftplan_engine STATIC
   statics/solver.cpp
   statics/statics.cpp
   physics/rope_constraint.cpp
-  physics/rope_world.cpp
   physics/support_rows.cpp
   physics/scene_world.cpp
   physics/clearance.cpp

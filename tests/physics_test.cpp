@@ -379,8 +379,8 @@ struct FourRopeBox {
 TEST(RopeFourRopeLoad, IndeterminateShareMatchesLinearTheory) {
   const Eigen::Matrix3d R_BP =
       Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  // The slings' damping is 90 % of critical (a scene's highest), against the full critical
-  // damping this test first ran with; 6 s still settles the box far below 1e-4.
+  // The slings are damped at 90 % of critical (a scene may give less than 100 %), as good as
+  // critical here: 6 s settle the box far below 1e-4.
   FourRopeBox s(R_BP, Vec3::Zero(), 0.9);
   ASSERT_FALSE(s.model.bodies[s.box].inertia_B.isDiagonal(1e-3));
   while (s.world->time_sec() < 6.0) s.world->Step();
@@ -449,7 +449,7 @@ void ExpectRefusal(const std::function<void()>& call, const std::string& message
   }
 }
 
-TEST(RopeWorldApi, RefusesBadInputAndReadsZeroBeforeTheFirstStep) {
+TEST(RopeApi, RefusesBadInputAndReadsZeroBeforeTheFirstStep) {
   const SceneModel m = Compile(kPhysics + "hanging_load.yaml");
   const Kinematics kin(m);
   const int load = m.FindBody("load"), rope = m.FindRope("sling");
@@ -487,7 +487,7 @@ TEST(RopeWorldApi, RefusesBadInputAndReadsZeroBeforeTheFirstStep) {
 
 // A rope without stiffness or length does not reach the world: the scene compiler refuses it
 // where it was written.
-TEST(RopeWorldApi, ASlingWithoutLengthOrStiffnessIsRefusedWhereItIsWritten) {
+TEST(RopeApi, ASlingWithoutLengthOrStiffnessIsRefusedWhereItIsWritten) {
   std::ifstream in(kPhysics + "hanging_load.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const struct {

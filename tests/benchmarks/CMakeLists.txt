@@ -1,8 +1,10 @@
 find_package(benchmark REQUIRED)
 
+# Elastic ropes in SceneWorld on the physics fixtures (tests/data/physics/).
 add_executable(rope_benchmark rope_benchmark.cpp)
 target_link_libraries(rope_benchmark PRIVATE liftplan_engine benchmark::benchmark
                       liftplan_options)
+target_compile_definitions(rope_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(scene_world_benchmark scene_world_benchmark.cpp)
 target_link_libraries(scene_world_benchmark PRIVATE liftplan_planner benchmark::benchmark

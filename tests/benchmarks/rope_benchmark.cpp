@@ -1,66 +1,69 @@
-// Steps per second of the rope world (items_per_second = simulated steps per wall second).
+// Steps per second of elastic ropes in SceneWorld on the physics fixtures
+// (tests/data/physics/), at a 1 ms step (items_per_second = simulated steps per
+// wall second): one point mass swinging on one sling, and a box rocking on four
+// slings.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
-#include "physics/rope_world.h"
+#include "compile/compiler.h"
+#include "model/kinematics.h"
+#include "physics/scene_world.h"
 
 namespace liftplan {
 namespace {
 
-constexpr double kG = 9.81;
 constexpr double kPi = 3.14159265358979323846;
 
-// 6 t point mass on a 20 m rope, EA 5e8 N, swinging 20 degrees.
-void BM_SinglePendulum(benchmark::State& state) {
-  RopeWorld world;
-  world.SetGravity({0, 0, -kG});
-  const double l0 = 20.0, theta = 20.0 * kPi / 180.0;
-  RopeWorld::BodySpec load;
-  load.mass = 6000;
-  load.inertia_B = Eigen::Matrix3d::Identity();
-  load.p_WB = {l0 * std::sin(theta), 0, -l0 * std::cos(theta)};
-  const auto body = world.AddBody(load);
-  const auto anchor = world.AddAnchor(Eigen::Vector3d::Zero());
-  RopeWorld::RopeSpec rope;
-  rope.end_a = RopeWorld::Attachment::OnAnchor(anchor);
-  rope.end_b = RopeWorld::Attachment::OnBody(body, Eigen::Vector3d::Zero());
-  rope.ea = 5e8;
-  rope.unstretched_length = l0;
-  world.AddRope(rope);
+SceneModel LoadFixture(const std::string& name) {
+  Diagnostics diag;
+  std::optional<SceneModel> m =
+      CompileScene(std::string(LIFTPLAN_SOURCE_DIR) + "/tests/data/physics/" + name, {}, diag);
+  if (!m) throw std::runtime_error(diag.Format());
+  return *m;
+}
+
+void Run(benchmark::State& state, SceneWorld& world, int body) {
   for (auto _ : state) world.Step();
-  benchmark::DoNotOptimize(world.BodyPosition(body));
+  const Eigen::Vector3d p = world.BodyPose(body).p;
+  benchmark::DoNotOptimize(p);
+  if (!world.Failure().empty() || !p.allFinite()) state.SkipWithError("the state is not finite");
   state.SetItemsProcessed(state.iterations());
+}
+
+// 6 t point mass on a 20 m sling, EA 5e8 N, swinging 20 degrees.
+void BM_SinglePendulum(benchmark::State& state) {
+  const SceneModel model = LoadFixture("hanging_load.yaml");
+  const Kinematics kin(model);
+  const int load = model.FindBody("load");
+  const double l0 = model.ropes[model.FindRope("sling")].length, theta = 20.0 * kPi / 180.0;
+  Configuration c = kin.Initial();
+  c.translation[load] =
+      model.vessel.vertices.at(0).p_B + l0 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
+  SceneWorld world(model, c, 1e-3);
+  Run(state, world, load);
 }
 BENCHMARK(BM_SinglePendulum);
 
-// 100 t box (10 x 4 x 2 m) on four ropes from four hooks, slightly off level so it rocks.
+// 100 t box (10 x 4 x 2 m) on four 10 m slings of EA 2e8 N (5 % damping) from
+// four points 10 m above its top corners, slightly off level so it rocks.
 void BM_FourRopeLoad(benchmark::State& state) {
-  RopeWorld world;
-  world.SetGravity({0, 0, -kG});
-  const double m = 1e5, a = 5, b = 2, c = 1, l0 = 10;
-  RopeWorld::BodySpec load;
-  load.mass = m;
-  load.inertia_B =
-      (m / 12.0 * Eigen::Vector3d(4 * (b * b + c * c), 4 * (a * a + c * c), 4 * (a * a + b * b)))
-          .asDiagonal();
-  load.p_WB = {0.2, 0, -l0 - c};
-  const auto body = world.AddBody(load);
-  const double x[4] = {a, -a, -a, a}, y[4] = {b, b, -b, -b};
-  for (int i = 0; i < 4; ++i) {
-    const auto hook = world.AddAnchor(Eigen::Vector3d(x[i], y[i], 0));
-    RopeWorld::RopeSpec rope;
-    rope.end_a = RopeWorld::Attachment::OnAnchor(hook);
-    rope.end_b = RopeWorld::Attachment::OnBody(body, Eigen::Vector3d(x[i], y[i], c));
-    rope.ea = 2e8;
-    rope.unstretched_length = l0;
-    rope.damping_ratio = 0.05;
-    world.AddRope(rope);
+  SceneModel model = LoadFixture("four_rope_box.yaml");
+  const int box = model.FindBody("box");
+  for (Vertex& v : model.bodies[box].vertices) v.p_B.z() = 1.0;  // the top corners
+  for (Rope& r : model.ropes) {
+    r.ea = 2e8;
+    r.damping = 0.05;
   }
-  for (auto _ : state) world.Step();
-  benchmark::DoNotOptimize(world.BodyPosition(body));
-  state.SetItemsProcessed(state.iterations());
+  const Kinematics kin(model);
+  Configuration c = kin.Initial();
+  c.translation[box] = Eigen::Vector3d(0.2, 0, -1.0);
+  SceneWorld world(model, c, 1e-3);
+  Run(state, world, box);
 }
 BENCHMARK(BM_FourRopeLoad);
 
