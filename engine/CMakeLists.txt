@@ -48,7 +48,6 @@ target_link_libraries(liftplan_statics PUBLIC liftplan_model PRIVATE liftplan_op
 
 add_library(liftplan_physics STATIC
   physics/rope_constraint.cpp
-  physics/rope_world.cpp
   physics/support_rows.cpp
   physics/scene_world.cpp
   physics/clearance.cpp
