@@ -488,22 +488,31 @@ Vector3d Problem::CoordinateAxis(const Unknown& u, const Configuration& config,
 }
 
 // Generalized forces on the coupling coordinates: minus the energy's gradient, plus the
-// constraint forces.
+// constraint forces. A coordinate of body b moves b and everything below it, so its force is
+// the wrench of that subtree about b's coupling point along the coordinate's axis: each body's
+// own wrench first, then the subtrees from the leaves up (linear in forces and bodies).
 void Problem::GeneralizedForces(const Configuration& config, Evaluation& out) const {
+  const size_t nb = model_.bodies.size();
+  std::vector<Vector3d> f(nb, Vector3d::Zero()), m(nb, Vector3d::Zero()), o(nb);
+  for (size_t b = 0; b < nb; ++b) o[b] = kin_.CouplingPoint(out.poses, config, static_cast<int>(b));
+  for (const AppliedForce& af : out.forces) {
+    if (af.body == kVessel) continue;
+    f[af.body] += af.force;
+    m[af.body] += (af.point - o[af.body]).cross(af.force) + af.moment;
+  }
+  const std::vector<int>& order = kin_.order();
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int b = *it;
+    const int p = model_.bodies[b].primary.parent;
+    if (p == kVessel) continue;
+    f[p] += f[b];
+    m[p] += m[b] + (o[b] - o[p]).cross(f[b]);
+  }
   for (int j = 0; j < coordinate_count_; ++j) {
     const Unknown& u = unknowns_[j];
     const Vector3d axis = CoordinateAxis(u, config, out.poses);
-    const Vector3d pivot = kin_.CouplingPoint(out.poses, config, u.body);
-    double q = 0.0;
-    for (const AppliedForce& f : out.forces) {
-      if (!kin_.IsAncestor(u.body, f.body)) continue;
-      if (u.kind == Unknown::Kind::kTranslation) {
-        q += f.force.dot(axis);
-      } else {
-        q += axis.dot((f.point - pivot).cross(f.force) + f.moment);
-      }
-    }
-    out.residual[j] = q;
+    out.residual[j] =
+        u.kind == Unknown::Kind::kTranslation ? f[u.body].dot(axis) : m[u.body].dot(axis);
   }
 }
 

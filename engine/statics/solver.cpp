@@ -105,19 +105,83 @@ VectorXd Newton::LimitStep(VectorXd dy) const {
   return dy;
 }
 
+namespace {
+
+// The branch an evaluation is on: per support vertex open or closed, per rope taut or not.
+std::vector<bool> Branch(const Evaluation& e) {
+  std::vector<bool> out(e.taut.begin(), e.taut.end());
+  for (const std::vector<Contact>& body : e.contact) {
+    for (Contact c : body) out.push_back(c != Contact::kOpen);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Backtracking on the residual norm, with a ratio test at the kinks: where the full step
+// crosses onto another branch (a vertex lands, a sling goes slack), the Jacobian of this
+// branch does not know the stiffness beyond, so halving the step only creeps up to the kink
+// (one more small step per iteration). The first crossing along the step is found by
+// bisection and the iterate put just past it, so the next Jacobian is that of the new branch
+// (the active-set method's ratio test, Nocedal & Wright ch. 16.5).
 bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy) const {
   const double phi = Merit(eval);
-  Evaluation trial;
-  for (double alpha = 1.0; alpha > 1e-4; alpha *= 0.5) {
-    State next = state;
+  const std::vector<bool> here = Branch(eval);
+  const auto trial_at = [&](double alpha, State& next, Evaluation& trial) {
+    next = state;
     problem_.Step(next, (alpha * dy).cwiseProduct(col_scale_));
     problem_.Evaluate(next, trial);
-    if (!trial.residual.allFinite()) continue;
-    if (Merit(trial) <= (1.0 - 1e-4 * alpha) * phi) {
-      state = std::move(next);
-      eval = std::move(trial);
-      return true;
+    return trial.residual.allFinite();
+  };
+  const auto armijo = [&](const Evaluation& trial, double alpha) {
+    return Merit(trial) <= (1.0 - 1e-4 * alpha) * phi;
+  };
+  State next;
+  Evaluation trial;
+  double crossed = -1.0;  // the smallest step tried that ended on another branch
+  for (double alpha = 1.0; alpha > 1e-4; alpha *= 0.5) {
+    if (!trial_at(alpha, next, trial)) continue;
+    const bool same = Branch(trial) == here;
+    if (!armijo(trial, alpha)) {
+      if (!same) crossed = alpha;
+      continue;
     }
+    if (same && crossed > 0.0) {
+      // The kink lies in (alpha, crossed): bisect to just past it.
+      double lo = alpha, hi = crossed;
+      State hi_state;
+      Evaluation hi_eval;
+      bool have_hi = false;
+      for (int k = 0; k < 60 && hi - lo > 1e-7 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        State s;
+        Evaluation e;
+        if (!trial_at(mid, s, e)) break;
+        if (Branch(e) == here) {
+          lo = mid;
+        } else {
+          hi = mid;
+          hi_state = std::move(s);
+          hi_eval = std::move(e);
+          have_hi = true;
+        }
+      }
+      if (have_hi && armijo(hi_eval, hi)) {
+        state = std::move(hi_state);
+        eval = std::move(hi_eval);
+        return true;
+      }
+      State lo_state;
+      Evaluation lo_eval;
+      if (lo > alpha && trial_at(lo, lo_state, lo_eval) && armijo(lo_eval, lo)) {
+        state = std::move(lo_state);
+        eval = std::move(lo_eval);
+        return true;
+      }
+    }
+    state = std::move(next);
+    eval = std::move(trial);
+    return true;
   }
   return false;
 }
