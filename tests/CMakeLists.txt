@@ -14,6 +14,7 @@ add_executable(liftplan_tests
   path_checks_test.cpp
   statics_test.cpp
   statics_energy_test.cpp
+  statics_envelope_test.cpp
   physics_test.cpp
   scene_world_test.cpp
   scene_world_failure_test.cpp
