@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "compile/compiler.h"
-#include "static_plan.h"
-#include "test_support.h"
+#include "engine/compile/compiler.h"
+#include "planner/static_plan.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {
