@@ -15,7 +15,12 @@ add_library(liftplan_engine STATIC
   physics/rope_constraint.cpp
   physics/rope_world.cpp
   physics/support_rows.cpp
+  physics/motion_spline.cpp
+  physics/path_row.cpp
   physics/scene_world.cpp
+  physics/scene_world_build.cpp
+  physics/scene_world_reactions.cpp
+  physics/scene_world_step.cpp
   physics/clearance.cpp
 )
 target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
