@@ -4,6 +4,7 @@ add_library(liftplan_engine STATIC
   compile/compiler.cpp
   compile/diagnostics.cpp
   compile/document.cpp
+  compile/yaml_text.cpp
   compile/scene_model.cpp
   compile/units.cpp
   model/kinematics.cpp
