@@ -54,5 +54,17 @@ foreach(scene ${shipped_scenes})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# Code size limits: no source file of the product over 800 lines, no function over 150
+# (tools/check_sizes.py), and the checker itself finds a function over a limit.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME sizes.product_code
+         COMMAND ${Python3_EXECUTABLE} tools/check_sizes.py engine planner render tools
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME sizes.checker_finds_a_long_function
+         COMMAND ${Python3_EXECUTABLE} tools/check_sizes.py --max-function 4 tests/data/sizes
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sizes.checker_finds_a_long_function PROPERTIES
+  PASS_REGULAR_EXPRESSION "tests/data/sizes/sample.cpp:8: function 'Long' is 7 lines \\(at most 4\\)")
+
 # The mutation fuzzer (tests/fuzz/) and its short run.
 add_subdirectory(fuzz)
