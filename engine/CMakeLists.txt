@@ -23,6 +23,10 @@ add_library(liftplan_engine STATIC
   physics/scene_world_reactions.cpp
   physics/scene_world_step.cpp
   physics/clearance.cpp
+  waves/rao.cpp
+  waves/sea_state.cpp
+  waves/spectrum.cpp
+  waves/vessel_motion.cpp
 )
 target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liftplan_engine

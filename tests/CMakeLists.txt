@@ -23,6 +23,7 @@ add_executable(liftplan_tests
   simulate_test.cpp
   scenes_test.cpp
   units_test.cpp
+  waves_test.cpp
   render_test.cpp
   report_test.cpp
 )
