@@ -26,6 +26,7 @@ add_library(liftplan_engine STATIC
   waves/rao.cpp
   waves/sea_state.cpp
   waves/spectrum.cpp
+  waves/statistics.cpp
   waves/vessel_motion.cpp
 )
 target_include_directories(liftplan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "waves/rao.h"
 #include "waves/sea_state.h"
 #include "waves/spectrum.h"
+#include "waves/statistics.h"
 #include "waves/vessel_motion.h"
 
 namespace liftplan {
@@ -319,6 +320,62 @@ TEST(RaoFiles, CsvRotationsAreDegreesPerMetre) {
   EXPECT_NEAR(std::arg(t.values[3][0]), -90 * kDeg, 1e-15);
   EXPECT_NEAR(std::arg(t.values[1][0]), 90 * kDeg, 1e-15);
   EXPECT_EQ(t.headings, std::vector<double>{90 * kDeg});
+}
+
+// A sine of amplitude A about a mean: sigma = A / sqrt(2), one up-crossing per period; the MPM
+// of its n cycles is mu + A sqrt(ln n).
+TEST(SeriesStatistics, OfASine) {
+  std::vector<double> x;
+  const double a = 2.0, mu = 10.0, period = 10.0, dt = 0.01;
+  for (int k = 0; k < 100000; ++k)
+    x.push_back(mu + a * std::sin(2 * kPi * (k * dt) / period + 0.3));
+  const SeriesStatistics s = Statistics(x);
+  EXPECT_NEAR(s.mean, mu, 1e-6);
+  EXPECT_NEAR(s.sigma, a / std::sqrt(2.0), 1e-6);
+  EXPECT_EQ(s.upcrossings, 100u);  // 1000 s of a 10 s period
+  EXPECT_NEAR(s.mpm, mu + a / std::sqrt(2.0) * std::sqrt(2 * std::log(100.0)), 1e-5);
+  EXPECT_NEAR(s.max, mu + a, 1e-5);  // sampled at 0.01 s: within a (w dt)^2 / 8 of the crest
+}
+
+// Over 3-hour Gaussian seas the sample maxima scatter about the Rayleigh MPM as the largest of
+// n maxima does (a Gumbel law): their mean is MPM (1 + 0.5772 / (2 ln n)), and over 20 records
+// it lies within 5 % of that (one record scatters by about 9 %).
+TEST(SeriesStatistics, MostProbableMaximumOfThreeHourSeas) {
+  const IrregularSea sea{{4.0, 9.0, 3.3}, 180 * kDeg, 0.0};
+  double ratio = 0.0, expected = 0.0;
+  const int records = 20;
+  for (int seed = 1; seed <= records; ++seed) {
+    const WaveRecord record = Irregular(sea, 3 * 3600.0, static_cast<uint64_t>(seed));
+    const std::vector<std::complex<double>> one(record.components.size(), 1.0);
+    const SeriesStatistics s = Statistics(SampleResponse(record, one, 0.1).values);
+    EXPECT_NEAR(s.sigma, 1.0, 0.02);  // Hs / 4
+    // MPM = sigma sqrt(2 ln n), n the up-crossings (Tz of this sea is about 7 s: ~1500 in 3 h)
+    EXPECT_NEAR(s.mpm, s.mean + s.sigma * std::sqrt(2 * std::log(double(s.upcrossings))), 1e-12);
+    EXPECT_GT(s.upcrossings, 1300u);
+    EXPECT_LT(s.upcrossings, 1700u);
+    ratio += s.max / s.mpm / records;
+    expected += (1 + 0.5772 / (2 * std::log(double(s.upcrossings)))) / records;
+  }
+  std::printf("[measured] 20 records of 3 h, Hs 4 m: mean max / MPM %.4f, Gumbel mean %.4f\n",
+              ratio, expected);
+  EXPECT_NEAR(ratio / expected, 1.0, 0.05);
+}
+
+TEST(SlackEvents, SpansAndSnapsOfATensionOnlyLine) {
+  const std::vector<double> t = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  const std::vector<double> f = {5, 0, 0, 9, 12, 7, 0, 3, 0, 0};
+  const std::vector<SlackEvent> e = SlackEvents(t, f);
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].start, 1);
+  EXPECT_EQ(e[0].end, 3);
+  EXPECT_TRUE(e[0].retensioned);
+  EXPECT_EQ(e[0].snap_tension, 12);
+  EXPECT_EQ(e[0].snap_time, 4);
+  EXPECT_EQ(e[1].start, 6);
+  EXPECT_EQ(e[1].snap_tension, 3);
+  EXPECT_EQ(e[2].start, 8);
+  EXPECT_FALSE(e[2].retensioned);
+  EXPECT_EQ(e[2].end, 9);
 }
 
 }  // namespace
