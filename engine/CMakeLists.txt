@@ -23,6 +23,7 @@ add_library(liftplan_engine STATIC
   physics/scene_world_reactions.cpp
   physics/scene_world_step.cpp
   physics/clearance.cpp
+  waves/box_barge.cpp
   waves/rao.cpp
   waves/sea_state.cpp
   waves/spectrum.cpp

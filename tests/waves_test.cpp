@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "waves/box_barge.h"
 #include "waves/rao.h"
 #include "waves/sea_state.h"
 #include "waves/spectrum.h"
@@ -376,6 +377,43 @@ TEST(SlackEvents, SpansAndSnapsOfATensionOnlyLine) {
   EXPECT_EQ(e[2].start, 8);
   EXPECT_FALSE(e[2].retensioned);
   EXPECT_EQ(e[2].end, 9);
+}
+
+// The simplified box-barge method (waves/box_barge.h): in long waves heave tends to 1 and
+// roll and pitch to the wave slope (KG = KB, so that GM is BM); at its natural period the heave
+// response is the excitation over 2 z there; short waves are filtered by the hull's length.
+TEST(BoxBarge, LongWavesResonanceAndShortWaves) {
+  BoxBarge b;
+  b.length = 100;
+  b.beam = 30;
+  b.draft = 5;
+  b.kg = 2.5;
+  const double g = 9.80665;
+  const Eigen::Vector3d tn = BoxBargeNaturalPeriods(b);
+  // Heave: mass 1025 * 100 * 30 * 5 plus rho pi B^2 L / 8, over rho g L B.
+  const double m33 = 1025 * 15000.0 + 1025 * kPi * 900 / 8 * 100;
+  EXPECT_NEAR(tn[0], 2 * kPi * std::sqrt(m33 / (1025 * g * 3000)), 1e-9);
+  std::printf(
+      "[measured] box 100 x 30 x 5 m: natural periods heave %.2f s, roll %.2f s, pitch %.2f s\n",
+      tn[0], tn[1], tn[2]);
+  const double period_long = 400.0, k = std::pow(2 * kPi / period_long, 2) / g;
+  const RaoTable t = BoxBargeRaos(b, {period_long, tn[0]}, {90 * kDeg, 180 * kDeg});
+  const auto at = [&](int dof, size_t h, size_t p) { return t.values[dof][h * 2 + p]; };
+  EXPECT_NEAR(std::abs(at(2, 1, 0)), 1.0, 1e-3);
+  EXPECT_NEAR(at(4, 1, 0).imag(), -k, 2e-3 * k);             // head sea: bow down = -d eta / dx
+  EXPECT_NEAR(std::abs(at(4, 1, 0).real()), 0.0, 1e-2 * k);  // the damping term 2 z w / wn
+  EXPECT_NEAR(at(3, 0, 0).imag(), -k, 2e-3 * k);             // beam sea: roll = d eta / dy
+  EXPECT_NEAR(std::abs(at(0, 1, 0)), 1.0, 1e-3);             // surge follows the particles
+  EXPECT_NEAR(std::abs(at(1, 1, 0)), 0.0, 1e-12);
+  // At resonance, beam sea (no length filter along x): |H3| = e^(-kT) sinc(k B / 2) / (2 z).
+  const double kn = std::pow(2 * kPi / tn[0], 2) / g;
+  const double excitation = std::exp(-kn * 5) * std::sin(kn * 15) / (kn * 15);
+  EXPECT_NEAR(std::abs(at(2, 0, 1)), excitation / (2 * 0.15), 1e-9);
+  EXPECT_NEAR(std::arg(at(2, 0, 1)), -kPi / 2, 1e-9);
+  // A wave as long as the hull in head seas excites no heave (sinc(pi) = 0).
+  const double period_l = std::sqrt(2 * kPi * 100 / g);
+  const RaoTable s = BoxBargeRaos(b, {period_l}, {180 * kDeg});
+  EXPECT_NEAR(std::abs(s.values[2][0]), 0.0, 1e-9);
 }
 
 }  // namespace
