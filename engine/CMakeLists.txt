@@ -22,6 +22,7 @@ add_library(liftplan_engine STATIC
   physics/scene_world_build.cpp
   physics/scene_world_reactions.cpp
   physics/scene_world_step.cpp
+  control/heave_compensator.cpp
   physics/clearance.cpp
   waves/box_barge.cpp
   waves/rao.cpp

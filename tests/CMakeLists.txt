@@ -22,6 +22,7 @@ add_executable(liftplan_tests
   scene_world_supports_test.cpp
   simulate_test.cpp
   scenes_test.cpp
+  heave_compensator_test.cpp
   units_test.cpp
   waves_test.cpp
   render_test.cpp
