@@ -21,6 +21,7 @@ add_library(liftplan_compile STATIC
   compile/compiler.cpp
   compile/diagnostics.cpp
   compile/document.cpp
+  compile/yaml_text.cpp
   compile/scene_model.cpp
   compile/units.cpp
 )
@@ -49,7 +50,12 @@ target_link_libraries(liftplan_statics PUBLIC liftplan_model PRIVATE liftplan_op
 add_library(liftplan_physics STATIC
   physics/rope_constraint.cpp
   physics/support_rows.cpp
+  physics/motion_spline.cpp
+  physics/path_row.cpp
   physics/scene_world.cpp
+  physics/scene_world_build.cpp
+  physics/scene_world_reactions.cpp
+  physics/scene_world_step.cpp
   physics/clearance.cpp
 )
 liftplan_include_view(liftplan_physics PUBLIC engine/physics)
@@ -64,6 +70,27 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(liftplan_physics PRIVATE PkgConfig::BULLET)
 
+# waves: sea states, the vessel's RAOs and its motion in them, statistics of a run in waves. It
+# reads RAO files with the compiler's diagnostics and turns the motion with the kinematics'
+# rotations; nothing of statics or physics.
+add_library(liftplan_waves STATIC
+  waves/box_barge.cpp
+  waves/rao.cpp
+  waves/sea_state.cpp
+  waves/spectrum.cpp
+  waves/statistics.cpp
+  waves/vessel_motion.cpp
+)
+liftplan_include_view(liftplan_waves PUBLIC engine/waves)
+target_link_libraries(liftplan_waves PUBLIC liftplan_model PRIVATE liftplan_options)
+
+# control: the time domain's feedback controllers (heave compensation), plain arithmetic.
+add_library(liftplan_control STATIC
+  control/heave_compensator.cpp
+)
+liftplan_include_view(liftplan_control PUBLIC engine/control)
+target_link_libraries(liftplan_control PUBLIC liftplan_base PRIVATE liftplan_options)
+
 # The whole engine, for the planner, the tests and the benchmarks.
 add_library(liftplan_engine INTERFACE)
-target_link_libraries(liftplan_engine INTERFACE liftplan_physics)
+target_link_libraries(liftplan_engine INTERFACE liftplan_physics liftplan_waves liftplan_control)

@@ -23,7 +23,9 @@ add_executable(liftplan_tests
   scene_world_supports_test.cpp
   simulate_test.cpp
   scenes_test.cpp
+  heave_compensator_test.cpp
   units_test.cpp
+  waves_test.cpp
   render_test.cpp
   report_test.cpp
 )
@@ -63,6 +65,18 @@ add_subdirectory(link)
 add_test(NAME style.rooted_includes
          COMMAND ${LIFTPLAN_GLAD_PYTHON} tools/rooted_includes.py --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Code size limits: no source file of the product over 800 lines, no function over 150
+# (tools/check_sizes.py), and the checker itself finds a function over a limit.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME sizes.product_code
+         COMMAND ${Python3_EXECUTABLE} tools/check_sizes.py engine planner render tools
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME sizes.checker_finds_a_long_function
+         COMMAND ${Python3_EXECUTABLE} tools/check_sizes.py --max-function 4 tests/data/sizes
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sizes.checker_finds_a_long_function PROPERTIES
+  PASS_REGULAR_EXPRESSION "tests/data/sizes/sample.cpp:8: function 'Long' is 7 lines \\(at most 4\\)")
 
 # The mutation fuzzer (tests/fuzz/) and its short run.
 add_subdirectory(fuzz)
