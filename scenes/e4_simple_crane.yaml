@@ -61,7 +61,7 @@ cranes:
       slew_gear: {type: slewing_gear, speed: 0.5 deg/s}
       # The jib's ry is negative with the tip up (right-hand rule about +y): luff 45 deg is ry -45 deg.
       luff_drive: {type: joint_drive, range: [-82 deg, 0 deg], speed: 0.3 deg/s}
-      hoist_winch: {type: winch, body: house, vertex: drum, diameter: 1.2 m, speed: 0.3 m/s}
+      hoist_winch: {type: winch, body: house, vertex: drum, speed: 0.3 m/s}
     ropes:
       hoist:
         path:

@@ -82,7 +82,7 @@ cranes:
         type: winch
         body: king
         vertex: drum
-        diameter: 0.8 m
+        # drum diameter 0.8 m: not modelled (no drum torque or rope layers)
         speed: {load: [0 kN, 150 kN, 450 kN], speed: [1.5 m/s, 1 m/s, 0.4 m/s]}
     ropes:
       hoist:

@@ -81,7 +81,7 @@ cranes:
         type: winch
         body: house
         vertex: drum
-        diameter: 1.4 m
+        # drum diameter 1.4 m: not modelled (no drum torque or rope layers)
         speed: {load: [0 kN, 250 kN], speed: [1 m/s, 0.5 m/s]}
     ropes:
       hoist:

@@ -89,7 +89,7 @@ cranes:
         type: winch
         body: vessel
         vertex: winch_main_ps
-        diameter: 1.6 m
+        # drum diameter 1.6 m: not modelled (no drum torque or rope layers)
         speed: {load: [0 kN, 400 kN, 900 kN], speed: [30 m/min, 20 m/min, 8 m/min]}
       main_winch_sb:
         <<: *main_winch
@@ -98,7 +98,7 @@ cranes:
         type: winch
         body: vessel
         vertex: winch_top_ps
-        diameter: 1.2 m
+        # drum diameter 1.2 m: not modelled (no drum torque or rope layers)
         speed: {load: [0 kN, 300 kN, 600 kN], speed: [40 m/min, 25 m/min, 10 m/min]}
       top_winch_sb:
         <<: *top_winch

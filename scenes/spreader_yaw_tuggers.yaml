@@ -64,7 +64,7 @@ cranes:
     actuators:
       slew_gear: {type: slewing_gear, speed: 0.5 deg/s}
       luff_drive: {type: joint_drive, range: [-80 deg, -20 deg], speed: 0.3 deg/s}
-      hoist_ps: &hoist_drum {type: winch, body: house, vertex: drum_ps, diameter: 1 m, speed: 20 m/min}
+      hoist_ps: &hoist_drum {type: winch, body: house, vertex: drum_ps, speed: 20 m/min}
       hoist_sb:
         <<: *hoist_drum
         vertex: drum_sb

@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test program; every test case is registered with CTest by gtest_discover_tests.
 add_executable(liftplan_tests
   cli_test.cpp
+  compile_engine_limits_test.cpp
   compile_refusals_test.cpp
   document_test.cpp
   document_limits_test.cpp

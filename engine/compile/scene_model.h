@@ -36,6 +36,7 @@ struct Coupling {
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // rad about x, y, z (applied z-y-x)
   std::array<DofMode, 6> dofs;
   SourceLoc loc;
+  SourceLoc joint_loc;  // where its `joint` was written; `loc` when it was not
   int SuppressedCount() const {
     int n = 0;
     for (const DofMode& d : dofs) n += d.Suppressed() ? 1 : 0;
@@ -116,8 +117,7 @@ struct Actuator {
   int vertex = -1;
   int to_body = kVessel;
   int to_vertex = -1;
-  double diameter = 0.0;  // winch drum, m (0: not given)
-  int rope = -1;          // tugger winch: the tugger rope whose tension it sets
+  int rope = -1;  // tugger winch: the tugger rope whose tension it sets
   // Stroke or range: cylinder length (m), joint drive or slewing gear angle (rad). min < max;
   // both 0 means "no limit given".
   double min = 0.0;
