@@ -1,7 +1,16 @@
 # engine: the scene compiler (document -> SceneModel) and, later, the physics. Bullet stays
 # PRIVATE to this target: nothing above it sees a bt* type.
 add_library(liftplan_engine STATIC
+  compile/actuators.cpp
+  compile/bodies.cpp
   compile/compiler.cpp
+  compile/controllers.cpp
+  compile/engine_limits.cpp
+  compile/load_charts.cpp
+  compile/plan.cpp
+  compile/ropes.cpp
+  compile/validation.cpp
+  compile/vessel.cpp
   compile/diagnostics.cpp
   compile/document.cpp
   compile/scene_model.cpp
