@@ -143,7 +143,6 @@ void Compiler::ReadBodyData(int index) {
   r.Finish();
 }
 
-// supports: {points: [VERTEX, ...], height: 6 m, stiffness: 1e9 N/m}
 void Compiler::ReadSupports(const DocNode* n, const std::string& what, Body& b) {
   MapReader r(*this, n, what);
   if (!r.valid()) return;
@@ -281,8 +280,6 @@ void Compiler::ReadShape(const DocNode* n, const std::string& what, Shape& s) {
   r.Finish();
 }
 
-// The inertia of a uniform solid of this shape and mass about its centre, moved to the COG by
-// the parallel-axis theorem.
 Matrix3d Compiler::ShapeInertia(const Shape& s, double m, const Vector3d& cog) {
   Matrix3d I = Matrix3d::Zero();
   switch (s.kind) {
@@ -362,8 +359,6 @@ void Compiler::ReadInertia(const DocNode* n, const std::string& what, Matrix3d& 
   out = I;
 }
 
-// The six DOF of a coupling: a preset name, or a mapping of x, y, z, rx, ry, rz to fixed, free
-// or an actuator name; keys left out take `default_kind`.
 bool Compiler::ReadJoint(const DocNode* n, int crane, int body, const std::string& what,
                          DofMode::Kind default_kind, std::array<DofMode, 6>& dofs) {
   for (DofMode& d : dofs) d.kind = default_kind;

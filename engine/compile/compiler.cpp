@@ -281,7 +281,6 @@ std::vector<std::string> Compiler::BodyCandidates(int crane) const {
   return out;
 }
 
-// A body named in crane `crane` (or globally when -1): short names first within the crane.
 bool Compiler::ResolveBody(const DocNode* n, int crane, const std::string& what, bool allow_vessel,
                            int& out) {
   std::string name;
@@ -382,7 +381,6 @@ bool Compiler::ResolveSheave(const DocNode* n, int body, const std::string& what
   return false;
 }
 
-// {body: NAME, vertex: NAME}
 bool Compiler::ReadBodyVertex(const DocNode* n, int crane, const std::string& what,
                               bool allow_vessel, int& body, int& vertex) {
   MapReader r(*this, n, what);

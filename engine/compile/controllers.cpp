@@ -106,9 +106,6 @@ void Compiler::ReadControllers(int crane) {
   }
 }
 
-// What fixes a body's turn about the vertical, for people, or "" when nothing does: a second
-// coupling (a bar pinned to two hooks: it turns only as far as the hooks swing apart), or a
-// chain of couplings that fix rz up to the vessel or a crane part.
 std::string Compiler::YawHeldBy(int body) const {
   for (int b = body;;) {
     const Body& x = model_.bodies[b];
@@ -132,9 +129,6 @@ std::string Compiler::YawHeldBy(int body) const {
   }
 }
 
-// `KEY: NAME` or `KEYs: [NAME, ...]`: the actuators (or, for KEY "tugger", the tuggers'
-// winches) that a controller drives. Several must be distinct and of one kind: they move
-// together by one unknown.
 bool Compiler::ReadControllerList(const DocNode* one, const DocNode* many, MapReader& r,
                                   const std::string& key, Controller& c) {
   const std::string keys = key + "s";
@@ -192,7 +186,6 @@ bool Compiler::ReadControllerList(const DocNode* one, const DocNode* many, MapRe
   return ok;
 }
 
-// The winch of a tugger line, made the first time a controller names the tugger.
 bool Compiler::ResolveTuggerWinch(const DocNode* n, const std::string& what, int& out) {
   int rope = -1;
   if (!ResolveRope(n, -1, what, rope)) return false;

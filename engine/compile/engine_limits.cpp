@@ -12,8 +12,6 @@
 namespace liftplan {
 namespace detail {
 
-// The context of a coupling in messages: "crane 'c', hook 'hook'" for the primary one,
-// "crane 'c', hook 'hook': couplings.tie" for an extra one.
 std::string Compiler::CouplingContext(int body, int index) const {
   const Body& b = model_.bodies[body];
   if (index == 0) return body_decls_[body].context;
@@ -36,10 +34,6 @@ bool Compiler::OnCraneOrVessel(int body, int crane) const {
          (model_.bodies[body].role == BodyRole::kCranePart && model_.bodies[body].crane == crane);
 }
 
-// A crane is driven when every DOF of its parts is fixed or moved by a joint drive or slewing
-// gear and nothing acts between its parts and the vessel alone (a rope or cylinder, a fixed
-// coupling of a hook, load or rigging body): the engine then moves its parts as prescribed
-// instead of simulating them as one multibody.
 bool Compiler::IsDrivenCrane(int crane) const {
   bool any = false;
   for (const Body& body : model_.bodies) {
@@ -79,8 +73,6 @@ bool Compiler::IsDrivenCrane(int crane) const {
   return true;
 }
 
-// Crane parts: no closed loops; and on a crane that is not driven (one multibody of one-DOF
-// joints), a parent on the same crane and at most one free or actuated DOF per part.
 void Compiler::CheckCranePartJoints(const std::vector<bool>& driven) {
   for (size_t i = 0; i < model_.bodies.size(); ++i) {
     const Body& b = model_.bodies[i];
@@ -117,7 +109,6 @@ void Compiler::CheckCranePartJoints(const std::vector<bool>& driven) {
   }
 }
 
-// Hooks, loads and rigging: couplings that are free, pinned or fixed, with no actuated DOF.
 void Compiler::CheckHangingCouplings() {
   for (const DofUse& u : dof_users_) {
     const Actuator& a = model_.actuators[u.actuator];
@@ -149,9 +140,6 @@ void Compiler::CheckHangingCouplings() {
   }
 }
 
-// The multibody the engine simulates each body in: one per crane that is not driven, one per
-// tree of hooks, loads and rigging joined by pinned or fixed couplings; -1 for the parts of a
-// driven crane, which move as prescribed.
 std::vector<int> Compiler::Multibodies(const std::vector<bool>& driven) const {
   const int n = static_cast<int>(model_.bodies.size());
   std::vector<int> root(static_cast<size_t>(n));
@@ -179,7 +167,6 @@ std::vector<int> Compiler::Multibodies(const std::vector<bool>& driven) const {
   return multi;
 }
 
-// A rope row pulls on one or two multibodies; a cylinder's length row on one or two.
 void Compiler::CheckRowBodies(const std::vector<int>& multi) {
   const auto movable = [&](const std::vector<int>& on) {
     std::vector<int> seen, first;  // multibodies, and the first body seen on each

@@ -128,7 +128,6 @@ void Compiler::ReadStepRopes(const DocNode* n, const std::string& what, std::vec
   }
 }
 
-// supports: {LOAD: 12 m | none}: the plane the load rests on from this step on.
 void Compiler::ReadStepSupports(const DocNode* n, const std::string& what, PlanStep& step) {
   if (!n->IsMap()) {
     Error(n->loc,
@@ -154,7 +153,6 @@ void Compiler::ReadStepSupports(const DocNode* n, const std::string& what, PlanS
   }
 }
 
-// The controller in force whose tugger winch sets this tugger's tension, or -1.
 int Compiler::TuggerDriverInForce(int rope) const {
   for (size_t k = 0; k < model_.controllers.size(); ++k) {
     if (!controller_in_force_[k]) continue;
@@ -202,9 +200,6 @@ void Compiler::ReadStepTuggers(const DocNode* n, const std::string& what, PlanSt
   }
 }
 
-// What statics needs of the controllers in force, step by step. A reference stays in force
-// once set, so two controllers that share an actuator can never both hold it; and a
-// spreader_yaw controller turns its bar by its tuggers, which must then be attached.
 void Compiler::CheckPlanInForce() {
   const auto step_name = [&](int i) {
     return "step " + std::to_string(i + 1) + " " + Quote(model_.plan[i].name);

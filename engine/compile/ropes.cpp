@@ -174,8 +174,6 @@ void Compiler::ReadRope(int index) {
   r.Finish();
 }
 
-// A sling's or grommet's `swl` (the whole item, a mass); a grommet with one also needs the
-// `pin_diameter` it bends over, for its reduced capacity.
 void Compiler::ReadRiggingSwl(MapReader& r, Rope& rope) {
   const DocNode* n = r.Get("swl");
   double swl_mass = 0.0;

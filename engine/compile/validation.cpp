@@ -53,10 +53,6 @@ void Compiler::CheckActuatorUse() {
   }
 }
 
-// Over-determination: at most six suppressed DOF per body over all its couplings.
-// Under-determination: every body must be held, through couplings that fix its translations,
-// ropes, slings or cylinders, by something that leads to the vessel. Rotations left free are
-// held by gravity (a hook aligns itself); tuggers only steady a load and hold nothing.
 void Compiler::CheckDeterminacy() {
   const int n = static_cast<int>(model_.bodies.size());
   for (int i = 0; i < n; ++i) {

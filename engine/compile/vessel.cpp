@@ -120,8 +120,6 @@ void Compiler::ReadMotion(const DocNode* n) {
   model_.vessel.has_motion = !m.time.empty();
 }
 
-// Header "t,surge,sway,heave,roll,pitch,yaw", each name optionally with a unit in brackets
-// ("roll[deg]"); without one the column is SI (s, m, rad).
 void Compiler::ReadMotionCsv(std::istream& in, const std::string& file) {
   static const char* kColumns[7] = {"t", "surge", "sway", "heave", "roll", "pitch", "yaw"};
   static const Dimension kDims[7] = {Dimension::kTime,   Dimension::kLength, Dimension::kLength,
