@@ -18,7 +18,16 @@ liftplan_include_view(liftplan_io PUBLIC engine/io)
 target_link_libraries(liftplan_io PUBLIC liftplan_base PRIVATE liftplan_options)
 
 add_library(liftplan_compile STATIC
+  compile/actuators.cpp
+  compile/bodies.cpp
   compile/compiler.cpp
+  compile/controllers.cpp
+  compile/engine_limits.cpp
+  compile/load_charts.cpp
+  compile/plan.cpp
+  compile/ropes.cpp
+  compile/validation.cpp
+  compile/vessel.cpp
   compile/diagnostics.cpp
   compile/document.cpp
   compile/yaml_text.cpp
