@@ -7,6 +7,9 @@ add_library(liftplan_planner STATIC
   output_files.cpp
   path_checks.cpp
   report.cpp
+  report_data.cpp
+  report_hash.cpp
+  report_sections.cpp
   results.cpp
   simulate.cpp
   static_plan.cpp
@@ -14,3 +17,6 @@ add_library(liftplan_planner STATIC
 )
 target_include_directories(liftplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine PRIVATE yaml-cpp liftplan_options)
+# The version on the report's cover sheet (report_sections.cpp).
+set_source_files_properties(report_sections.cpp PROPERTIES
+                            COMPILE_DEFINITIONS LIFTPLAN_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -107,7 +108,7 @@ constexpr const char* kSimulateUsage =
     "be found.\n";
 
 constexpr const char* kReportUsage =
-    "usage: liftplan report SCENE --out DIR [--set PATH=VALUE]... [--json]\n"
+    "usage: liftplan report SCENE --out DIR [--date YYYY-MM-DD] [--set PATH=VALUE]... [--json]\n"
     "\n"
     "Solves the plan in statics and writes a report folder DIR: index.html (self-contained, it\n"
     "opens offline), a 1280x720 PNG snapshot of every step (OSMesa, headless), SVG plots of\n"
@@ -118,7 +119,11 @@ constexpr const char* kReportUsage =
     "beside DIR and swapped into place in one step: on any error DIR is left as it was.\n"
     "--json also prints results.json on stdout once the folder is written. A progress line\n"
     "per step goes to stderr. Exit 1 when a check failed (the report is written and shows it),\n"
-    "2 on bad input, 3 when a step has no equilibrium.\n";
+    "2 on bad input, 3 when a step has no equilibrium.\n"
+    "The cover sheet names the scene file with its SHA-256, the --set overrides, the design\n"
+    "basis and one GO / NO-GO banner with the governing check. Its date is --date, else the\n"
+    "day of SOURCE_DATE_EPOCH (UTC), else 'not stated': never the clock, so the same scene\n"
+    "and build write the same bytes.\n";
 
 constexpr const char* kSweepUsage =
     "usage: liftplan sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
@@ -144,9 +149,11 @@ struct Options {
   std::string step;
   std::string expect;
   std::string write_expect;
-  std::string dt;   // simulate
-  std::string csv;  // simulate
-  std::string out;  // report
+  std::string dt;           // simulate
+  std::string csv;          // simulate
+  std::string out;          // report
+  std::string date_option;  // report --date
+  std::string date;         // report: --date or SOURCE_DATE_EPOCH, YYYY-MM-DD, or empty
 };
 
 bool IsPlanned(const std::string& c) { return c == "gui"; }
@@ -226,6 +233,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       if (!value_of(i, a, "--report", o.out)) return kExitBadInput;
     } else if (o.command == "report" && is_option(a, "--out")) {
       if (!value_of(i, a, "--out", o.out)) return kExitBadInput;
+    } else if (o.command == "report" && is_option(a, "--date")) {
+      if (!value_of(i, a, "--date", o.date_option)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--dt")) {
       if (!value_of(i, a, "--dt", o.dt)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--csv")) {
@@ -262,6 +271,13 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   if (o.command == "report" && o.out.empty()) {
     err << "liftplan: error: report: expected --out DIR\n";
     return kExitBadInput;
+  }
+  if (o.command == "report") {
+    std::string error;
+    if (!ResolveReportDate(o.date_option, std::getenv("SOURCE_DATE_EPOCH"), o.date, error)) {
+      err << "liftplan: error: report: " << error << "\n";
+      return kExitBadInput;
+    }
   }
   if (o.command == "sweep" && o.vary.empty()) {
     err << "liftplan: error: sweep: expected --vary CONTROLLER=START:STOP:STEP\n";
@@ -517,7 +533,8 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   if (o.command == "simulate") return Simulate(*model, o, out, err);
   if (o.command == "report") {
     std::string results_json;
-    const int code = WriteReport(*model, o.out, err, err, o.json ? &results_json : nullptr);
+    const int code = WriteReport(*model, o.out, err, err, o.json ? &results_json : nullptr,
+                                 ReportOptions{o.overrides, o.date});
     out << results_json;
     return code;
   }

@@ -15,6 +15,9 @@
 #include "output_files.h"
 #include "png.h"
 #include "renderer.h"
+#include "report_data.h"
+#include "report_hash.h"
+#include "report_sections.h"
 #include "results.h"
 #include "svg_chart.h"
 
@@ -25,6 +28,9 @@ namespace {
 
 constexpr int kImageWidth = 1280;
 constexpr int kImageHeight = 720;
+// Side elevation and plan view.
+constexpr int kViewWidth = 960;
+constexpr int kViewHeight = 540;
 constexpr double kPi = 3.14159265358979323846;
 
 bool IsAngle(const SceneModel& m, int controller) {
@@ -41,6 +47,11 @@ bool IsAngle(const SceneModel& m, int controller) {
 }
 
 std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
+
+// A step's name on a chart axis: "3 hoist".
+std::string StepLabel(const std::vector<StepResult>& steps, size_t i) {
+  return std::to_string(i + 1) + " " + steps[i].name;
+}
 
 std::string ImageName(size_t index, const std::string& step) {
   char prefix[32];
@@ -100,6 +111,22 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 .meta { color: #555; font-size: 13px; }
 img.snapshot { width: 100%; max-width: 1280px; height: auto; border: 1px solid #bbb; }
 .charts svg { margin: 0 16px 16px 0; border: 1px solid #ddd; vertical-align: top; }
+table.cover th { width: 260px; }
+td.sign { height: 48px; }
+.banner { font-size: 17px; padding: 12px 16px; margin: 16px 0; border-radius: 4px; color: #fff; }
+.banner.go { background: #0a6b2d; }
+.banner.nogo { background: #b3120e; }
+.banner .verdict { font-size: 26px; font-weight: bold; margin-right: 12px; }
+tr.total td { background: #f4f6f8; }
+.views { display: flex; flex-wrap: wrap; gap: 8px; }
+.view { position: relative; width: 100%; max-width: 1280px; line-height: 0; }
+.view.small { max-width: 636px; }
+.view img { width: 100%; height: auto; border: 1px solid #bbb; }
+.view svg.overlay { position: absolute; left: 0; top: 0; width: 100%; height: 100%;
+                    pointer-events: none; font-size: 18px; font-weight: bold; }
+.view svg.overlay text { paint-order: stroke; stroke: #fff; stroke-width: 4px; }
+.view .caption { position: absolute; left: 6px; bottom: 6px; line-height: 1.2; font-size: 12px;
+                 background: rgba(255,255,255,0.8); padding: 1px 4px; }
 )";
 
 std::string Td(const std::string& s, bool num = false) {
@@ -108,21 +135,29 @@ std::string Td(const std::string& s, bool num = false) {
 
 std::string Th(const std::string& s) { return "<th>" + s + "</th>"; }
 
+// One picture of a step: its file, size and the dimension overlay drawn over it.
+struct View {
+  std::string file;
+  std::string name;  // "isometric", "side elevation", "plan"
+  int width = 0;
+  int height = 0;
+  std::string overlay;
+};
+
 std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
                        const std::vector<RenderState>& states,
-                       const std::vector<std::string>& images) {
+                       const std::vector<std::vector<View>>& views, const ReportOptions& options,
+                       const std::string& scene_sha256) {
   std::ostringstream o;
   const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
     << "</style>\n</head>\n<body>\n";
-  o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
-  o << "<p class=\"meta\">Scene file: " << EscapeXml(m.file)
-    << "<br>Vessel: " << EscapeXml(m.vessel.name) << ", heel " << FormatAngle(m.vessel.heel)
-    << ", trim " << FormatAngle(m.vessel.trim)
-    << "<br>Statics of every plan step (liftplan 0.1.0). Positions "
-    << "in the vessel frame (x bow, y port, z up); base reactions are what the vessel exerts on "
-    << "the crane, about the crane base point, in vessel axes.</p>\n";
+  o << "<h1>Lift plan: " << EscapeXml(title) << "</h1>\n";
+  o << CoverSheetHtml(m, steps, options, scene_sha256);
+  o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
+    << "are what the vessel exerts on the crane, about the crane base point, in vessel "
+    << "axes.</p>\n";
 
   // Summary.
   o << "<h2>Summary</h2>\n<table>\n<tr>" << Th("Step") << Th("Name") << Th("Equilibrium")
@@ -190,6 +225,8 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
     << "tension against MBL over the safety factor, slack ropes, clearance, load tilt and "
     << "actuator ranges; each step lists them below.</p>\n";
 
+  o << WeightsHtml(m, steps) << RiggingHtml(m, steps) << TimesAndLoadsHtml(m, steps);
+
   // Plots.
   o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
     << StepUtilisationChart(steps) << StepTensionChart(m, steps) << StepReactionCharts(m, steps)
@@ -201,9 +238,15 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
     const StaticsResult& s = steps[i].statics;
     o << "<h3 id=\"step-" << i + 1 << "\">Step " << i + 1 << ": " << EscapeXml(steps[i].name)
       << "</h3>\n";
-    o << "<img class=\"snapshot\" src=\"" << images[i] << "\" width=\"" << kImageWidth
-      << "\" height=\"" << kImageHeight << "\" alt=\"step " << i + 1 << ": "
-      << EscapeXml(steps[i].name) << "\">\n";
+    o << "<div class=\"views\">\n";
+    for (size_t v = 0; v < views[i].size(); ++v) {
+      const View& view = views[i][v];
+      o << "<div class=\"view" << (v > 0 ? " small" : "") << "\"><img class=\"snapshot\" src=\""
+        << view.file << "\" width=\"" << view.width << "\" height=\"" << view.height
+        << "\" alt=\"step " << i + 1 << ": " << EscapeXml(steps[i].name) << ", " << view.name
+        << "\">" << view.overlay << "<span class=\"caption\">" << view.name << "</span></div>\n";
+    }
+    o << "</div>\n";
     o << "<table>\n<tr>" << Th("Hook / load") << Th("x [m]") << Th("y [m]") << Th("z [m]")
       << "</tr>\n";
     for (size_t b = 0; b < m.bodies.size(); ++b) {
@@ -315,7 +358,7 @@ std::string StepTensionChart(const SceneModel& m, const std::vector<StepResult>&
   c.title = "Rope tensions over the steps (one part of line)";
   c.x_label = "plan step";
   c.y_label = "line tension [kN]";
-  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
   for (size_t r = 0; r < m.ropes.size(); ++r) {
     ChartSeries s;
     s.name = m.ropes[r].name;
@@ -339,7 +382,7 @@ std::string StepUtilisationChart(const std::vector<StepResult>& steps) {
   c.title = "Highest utilisation of each kind of limit check over the steps";
   c.x_label = "plan step";
   c.y_label = "utilisation [%] (100 % = at the limit)";
-  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
   const char* kinds[] = {"load_chart", "rope_mbl", "load_tilt"};
   for (const char* kind : kinds) {
     ChartSeries s;
@@ -374,7 +417,7 @@ std::string StepReactionCharts(const SceneModel& m, const std::vector<StepResult
         moment ? "Base reaction moments over the steps" : "Base reaction forces over the steps";
     c.x_label = "plan step";
     c.y_label = moment ? "moment [kN*m]" : "force [kN]";
-    for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(std::to_string(i + 1));
+    for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
     ReactionSeries(m, steps, moment, c.series);
     out += SvgLineChart(c);
   }
@@ -406,13 +449,15 @@ std::string SweepReactionCharts(const SceneModel& m, int controller,
 }
 
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
-                std::ostream& err, std::string* results_json) {
+                std::ostream& err, std::string* results_json, const ReportOptions& report_options) {
   const auto fail = [&](const std::string& why, int code) {
     err << "liftplan: error: report: " << why << "; nothing was written\n";
     return code;
   };
   if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
   std::string error;
+  std::string scene_sha256;
+  if (!Sha256File(model.file, scene_sha256, error)) return fail(error, kExitBadInput);
   OutputFolder folder;
   if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
 
@@ -434,38 +479,70 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
     return fail(why, kExitNotConverged);
   }
 
-  // Snapshots.
+  // Snapshots: per step the isometric view with its labels, a side elevation and a plan view,
+  // each with the step's dimensions drawn over it. Only these frames are rendered.
   Renderer renderer(model);
+  const Pose X_WV = renderer.WorldFromVessel();
   std::vector<RenderState> states;
-  std::vector<std::string> images;
+  std::vector<std::vector<View>> views(steps.size());
   const std::string scene_title =
       model.name.empty() ? fs::path(model.file).stem().string() : model.name;
   for (size_t i = 0; i < steps.size(); ++i) {
     const std::string title = scene_title + "  |  step " + std::to_string(i + 1) + "/" +
                               std::to_string(steps.size()) + ": " + steps[i].name;
     states.push_back(MakeRenderState(model, steps[i].statics, title));
-    // What fails a check is drawn highlighted.
+    // What fails a check is drawn highlighted; a failed clearance marks both bodies.
     for (const CheckResult& c : steps[i].checks) {
       if (c.ok) continue;
       const int b = model.FindBody(c.subject);
       if (b >= 0) states.back().body_highlight[b] = true;
       const int r = model.FindRope(c.subject);
       if (r >= 0) states.back().rope_highlight[r] = true;
+      const int other = c.kind == "clearance" ? model.FindBody(c.other) : -1;
+      if (other >= 0) states.back().body_highlight[other] = true;
     }
-    RenderOptions options;
-    options.width = kImageWidth;
-    options.height = kImageHeight;
-    Image image;
-    if (!renderer.Render(states.back(), options, image, error)) {
-      return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
-    }
-    images.push_back(ImageName(i, steps[i].name));
-    if (!WritePng((folder.path() / images.back()).string(), image, error)) {
-      return fail(error, kExitBadInput);
+    const std::vector<ViewDimension> dims = StepDimensions(model, steps[i]);
+    const std::string base = ImageName(i, steps[i].name);
+    struct Shot {
+      CameraPreset preset;
+      const char* suffix;
+      const char* name;
+      int width, height;
+      bool labels;
+    };
+    const Shot shots[] = {
+        {CameraPreset::kIsometric, "", "isometric", kImageWidth, kImageHeight, true},
+        {CameraPreset::kSide, "_side", "side elevation", kViewWidth, kViewHeight, false},
+        {CameraPreset::kPlan, "_plan", "plan", kViewWidth, kViewHeight, false},
+    };
+    for (const Shot& shot : shots) {
+      RenderOptions options;
+      options.width = shot.width;
+      options.height = shot.height;
+      options.preset = shot.preset;
+      options.labels = shot.labels;
+      // The camera the renderer frames the view with, given to it as fixed so that the overlay
+      // projects with the very matrices the image was drawn with.
+      options.camera = renderer.AutoCamera(states.back(), options);
+      options.fixed_camera = true;
+      Image image;
+      if (!renderer.Render(states.back(), options, image, error)) {
+        return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
+      }
+      View view;
+      view.file = base.substr(0, base.size() - 4) + shot.suffix + ".png";
+      view.name = shot.name;
+      view.width = shot.width;
+      view.height = shot.height;
+      view.overlay = OverlaySvg(dims, options.camera, X_WV, shot.width, shot.height);
+      if (!WritePng((folder.path() / view.file).string(), image, error)) {
+        return fail(error, kExitBadInput);
+      }
+      views[i].push_back(view);
     }
     progress << "report: step " << i + 1 << "/" << steps.size() << " '" << steps[i].name
              << "': equilibrium in " << steps[i].statics.iterations << " iterations, "
-             << images.back() << "\n";
+             << views[i].front().file << "\n";
   }
 
   // Results and the page.
@@ -475,7 +552,8 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   w.EndArray().EndObject();
   if (!WriteText(folder.path() / "results.json", w.str() + "\n", error) ||
       !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
-      !WriteText(folder.path() / "index.html", ReportHtml(model, steps, states, images), error)) {
+      !WriteText(folder.path() / "index.html",
+                 ReportHtml(model, steps, states, views, report_options, scene_sha256), error)) {
     return fail(error, kExitBadInput);
   }
   if (!folder.Commit(error)) return fail(error, kExitBadInput);

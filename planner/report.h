@@ -1,6 +1,10 @@
-// The lift report: a folder with a self-contained index.html (summary table, a PNG snapshot per
-// step, inline SVG plots), results.json (as `liftplan solve --json`), results.csv and the
-// `.liftplan-report` marker that lets a later report replace it.
+// The lift report: a folder with a self-contained index.html (cover sheet with the scene's
+// SHA-256, the design basis and a GO / NO-GO banner; weight and COG, hook load, rigging,
+// duration, actuator and support tables; per step an isometric view, a side elevation and a
+// plan view as PNGs with radius, hook height, boom angle and the smallest clearance drawn over
+// them in SVG; inline SVG plots), results.json (as `liftplan solve --json`), results.csv and the
+// `.liftplan-report` marker that lets a later report replace it. Same scene, options and build:
+// the same bytes.
 #pragma once
 
 #include <ostream>
@@ -8,11 +12,12 @@
 #include <vector>
 
 #include "compile/scene_model.h"
+#include "report_data.h"
 #include "static_plan.h"
 
 namespace liftplan {
 
-// Runs the scene's plan in statics, renders a 1280x720 PNG of every step and writes the report
+// Runs the scene's plan in statics, renders the three views of every step and writes the report
 // folder `out_dir` (OutputFolder, output_files.h): it must be a new name, an empty folder or an
 // earlier report (it holds the `.liftplan-report` marker); anything else is refused and nothing
 // is written. The files go into a staging folder beside it that is swapped into place whole at
@@ -21,8 +26,11 @@ namespace liftplan {
 // results.json. Returns kExitOk, kExitCheckFailed (written; a check failed), kExitBadInput (no
 // plan, a plan statics cannot run, a folder that is not ours or cannot be written, a rendering
 // failure) or kExitNotConverged (a step without equilibrium: nothing is written).
+// The cover sheet names the scene file by its SHA-256 (an unreadable scene file is bad input),
+// lists `options.overrides` and shows `options.date`.
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
-                std::ostream& err, std::string* results_json = nullptr);
+                std::ostream& err, std::string* results_json = nullptr,
+                const ReportOptions& options = {});
 
 // One row per step: step, name, converged, iterations, hook positions (m), rope tensions (N,
 // one part), crane base reactions (N, N*m). The first line names the columns with their units.

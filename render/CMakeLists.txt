@@ -55,5 +55,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(assimp REQUIRED)
+# PNG encoding (png.cpp): zlib's deflate and CRC (Debian zlib1g-dev).
+find_package(ZLIB REQUIRED)
 target_link_libraries(liftplan_render PRIVATE liftplan_glad PkgConfig::OSMESA PkgConfig::STB
-                      assimp::assimp)
+                      assimp::assimp ZLIB::ZLIB)

@@ -1,5 +1,6 @@
-// An RGB image in memory, rows top-down, and PNG output through Debian's libstb (which holds the
-// stb_image_write implementation; this project never defines STB_IMAGE_WRITE_IMPLEMENTATION).
+// An RGB image in memory, rows top-down, and its PNG encoding through zlib (Debian's zlib1g):
+// 8-bit RGB, every row with the Sub filter, deflated at a fast level. The same image gives the
+// same bytes.
 #pragma once
 
 #include <string>
@@ -20,7 +21,12 @@ struct Image {
 // Writes `image` as a PNG file. On failure returns false and says why.
 bool WritePng(const std::string& path, const Image& image, std::string& error);
 
-// The PNG bytes of `image` (for comparisons in memory).
+// The PNG bytes of `image`; empty for an image without pixels or whose buffer does not hold
+// width x height x 3 bytes.
 std::vector<unsigned char> EncodePng(const Image& image);
+
+// The pixels of a PNG that EncodePng wrote (8-bit RGB, not interlaced, any filter); false for
+// anything else. For tests and comparisons.
+bool DecodePng(const std::vector<unsigned char>& png, Image& image);
 
 }  // namespace liftplan

@@ -25,3 +25,9 @@ target_compile_definitions(render_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJE
 add_executable(document_benchmark document_benchmark.cpp)
 target_link_libraries(document_benchmark PRIVATE liftplan_engine benchmark::benchmark
                       liftplan_options)
+
+# The lift report of the sheer-leg scene and its parts (planner/report*.cpp, render/png.cpp).
+add_executable(report_benchmark report_benchmark.cpp)
+target_link_libraries(report_benchmark PRIVATE liftplan_planner benchmark::benchmark
+                      liftplan_options)
+target_compile_definitions(report_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
