@@ -125,7 +125,7 @@ tr.total td { background: #f4f6f8; }
 .view svg.overlay { position: absolute; left: 0; top: 0; width: 100%; height: 100%;
                     pointer-events: none; font-size: 18px; font-weight: bold; }
 .view svg.overlay text { paint-order: stroke; stroke: #fff; stroke-width: 4px; }
-.view .caption { position: absolute; left: 6px; bottom: 6px; line-height: 1.2; font-size: 12px;
+.view .caption { position: absolute; right: 6px; top: 6px; line-height: 1.2; font-size: 12px;
                  background: rgba(255,255,255,0.8); padding: 1px 4px; }
 )";
 
@@ -521,10 +521,9 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       options.height = shot.height;
       options.preset = shot.preset;
       options.labels = shot.labels;
-      // The camera the renderer frames the view with, given to it as fixed so that the overlay
-      // projects with the very matrices the image was drawn with.
-      options.camera = renderer.AutoCamera(states.back(), options);
-      options.fixed_camera = true;
+      // The camera the renderer frames the view with (Renderer::AutoCamera), for the overlay;
+      // tests/report_test.cpp checks that it projects onto the rendered pixels.
+      const Camera camera = renderer.AutoCamera(states.back(), options);
       Image image;
       if (!renderer.Render(states.back(), options, image, error)) {
         return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
@@ -534,7 +533,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       view.name = shot.name;
       view.width = shot.width;
       view.height = shot.height;
-      view.overlay = OverlaySvg(dims, options.camera, X_WV, shot.width, shot.height);
+      view.overlay = OverlaySvg(dims, camera, X_WV, shot.width, shot.height);
       if (!WritePng((folder.path() / view.file).string(), image, error)) {
         return fail(error, kExitBadInput);
       }

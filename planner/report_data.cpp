@@ -461,14 +461,17 @@ std::vector<ViewDimension> StepDimensions(const SceneModel& m, const StepResult&
   const StaticsResult& s = step.statics;
   if (!s.converged) return out;
   // Radius and hook height.
+  // One hook per crane: its first hook with a load chart, else its first hook.
   std::vector<int> hooks;
-  for (const LoadChart& c : m.load_charts) {
-    if (std::find(hooks.begin(), hooks.end(), c.hook) == hooks.end()) hooks.push_back(c.hook);
-  }
-  if (hooks.empty()) {
-    for (const Crane& c : m.cranes) {
-      if (!c.hooks.empty()) hooks.push_back(c.hooks.front());
+  for (const Crane& crane : m.cranes) {
+    int pick = crane.hooks.empty() ? -1 : crane.hooks.front();
+    for (const LoadChart& c : m.load_charts) {
+      if (std::find(crane.hooks.begin(), crane.hooks.end(), c.hook) != crane.hooks.end()) {
+        pick = c.hook;
+        break;
+      }
     }
+    if (pick >= 0) hooks.push_back(pick);
   }
   for (int h : hooks) {
     const Body& hook = m.bodies[h];

@@ -134,9 +134,9 @@ struct ViewDimension {
   std::string label;
   bool failed = false;
 };
-// Radius and hook height of every hook with a load chart (or every hook of a crane when it has
-// none), boom angle of each luff_angle controller's body, and the smallest clearance of the
-// step with the line between the two nearest points of the shapes (the check's own pair).
+// Radius and hook height of one hook per crane (its first with a load chart, else its first), boom
+// angle of each luff_angle controller's body, and the smallest clearance of the step with the line
+// between the two nearest points of the shapes (the check's own pair).
 std::vector<ViewDimension> StepDimensions(const SceneModel& model, const StepResult& step);
 
 // The nearest points of two bodies' shapes (kVessel: the hull box) at these poses, by

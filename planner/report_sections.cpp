@@ -273,6 +273,8 @@ std::string OverlaySvg(const std::vector<ViewDimension>& dims, const Camera& cam
         !camera.Project(X_WV.Apply(d.b), width, height, b)) {
       continue;
     }
+    // Seen end on (a hook height in the plan view): nothing to dimension.
+    if ((a - b).norm() < 8.0 && !d.failed) continue;
     const char* colour = d.failed ? "#d0021b" : d.kind == "clearance" ? "#0a6b2d" : "#1d4ed8";
     o << "<g class=\"dim " << d.kind << (d.failed ? " failed" : "") << "\" data-a=\""
       << Fixed(a.x(), 1) << "," << Fixed(a.y(), 1) << "\" data-b=\"" << Fixed(b.x(), 1) << ","
@@ -286,9 +288,12 @@ std::string OverlaySvg(const std::vector<ViewDimension>& dims, const Camera& cam
         << (d.failed ? 7 : 3.5) << "\" fill=\"" << (d.failed ? "none" : colour) << "\" stroke=\""
         << colour << "\" stroke-width=\"2\"/>";
     }
+    // The label at the middle of the line, towards the image's centre so that it stays inside.
     const Eigen::Vector2d mid = 0.5 * (a + b);
-    o << "<text x=\"" << Fixed(mid.x() + 6.0, 1) << "\" y=\"" << Fixed(mid.y() - 6.0, 1)
-      << "\" fill=\"" << colour << "\">" << EscapeXml(d.label) << "</text></g>\n";
+    const bool right = mid.x() > 0.5 * width;
+    o << "<text x=\"" << Fixed(mid.x() + (right ? -6.0 : 6.0), 1) << "\" y=\""
+      << Fixed(mid.y() - 6.0, 1) << "\" fill=\"" << colour << "\""
+      << (right ? " text-anchor=\"end\"" : "") << ">" << EscapeXml(d.label) << "</text></g>\n";
   }
   o << "</svg>";
   return o.str();

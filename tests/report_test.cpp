@@ -647,8 +647,8 @@ TEST(ReportViews, ClearanceLineJoinsTheNearestPoints) {
   }
 }
 
-// The overlay projects with the camera the image was drawn with: a marker drawn at a
-// dimension's end in the isometric, side and plan views lands on the overlay's point.
+// The overlay projects with the camera the renderer frames each preset with: a marker drawn at
+// a dimension's end in the isometric, side and plan views lands on the overlay's point.
 TEST(ReportViews, OverlayPointsLandOnTheRenderedPoints) {
   const SceneModel model = Load(kScenes + "/e4_simple_crane.yaml");
   StaticPlan plan(model);
@@ -666,13 +666,12 @@ TEST(ReportViews, OverlayPointsLandOnTheRenderedPoints) {
     o.preset = preset;
     o.labels = false;
     o.shadows = false;
-    o.camera = renderer.AutoCamera(state, o);
-    o.fixed_camera = true;
-    o.markers = {radius.b};
+    o.markers = {radius.b};  // drawn with the preset's own framing (fixed_camera false)
+    const Camera camera = renderer.AutoCamera(state, o);
     Image image;
     std::string error;
     ASSERT_TRUE(renderer.Render(state, o, image, error)) << error;
-    const std::string svg = OverlaySvg({radius}, o.camera, renderer.WorldFromVessel(), 480, 270);
+    const std::string svg = OverlaySvg({radius}, camera, renderer.WorldFromVessel(), 480, 270);
     ASSERT_NE(svg.find("data-b=\""), std::string::npos) << svg;
     const size_t at = svg.find("data-b=\"") + 8;
     const double x = std::stod(svg.substr(at));
