@@ -153,7 +153,7 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
     << "</style>\n</head>\n<body>\n";
-  o << "<h1>Lift plan: " << EscapeXml(title) << "</h1>\n";
+  o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
   o << CoverSheetHtml(m, steps, options, scene_sha256);
   o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
     << "are what the vessel exerts on the crane, about the crane base point, in vessel "

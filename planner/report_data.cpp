@@ -522,7 +522,10 @@ std::vector<ViewDimension> StepDimensions(const SceneModel& m, const StepResult&
       d.kind = "clearance";
       d.a = pa;
       d.b = pb;
-      d.label = "clearance " + FormatLength(nearest->value) + " to " + nearest->other;
+      d.label =
+          nearest->value < 0.0
+              ? "clash with " + nearest->other + ", " + FormatLength(-nearest->value) + " deep"
+              : "clearance " + FormatLength(nearest->value) + " to " + nearest->other;
       d.failed = !nearest->ok;
       out.push_back(d);
     }

@@ -534,7 +534,8 @@ TEST(OutputFolder, AKillAtAnyPointLeavesTheOldReportOrTheNewOneWhole) {
     // The next run replaces the report and removes the leftover.
     EXPECT_EQ(RunLiftplan({"report", scene, "--out", out.string()}), kExitOk);
     EXPECT_EQ(Names(tmp.path()), (std::set<std::string>{"report"}));
-    EXPECT_EQ(Names(out).size(), 4 + model.plan.size());  // page, JSON, CSV, marker, PNGs
+    // Page, JSON, CSV, marker and three views per step.
+    EXPECT_EQ(Names(out).size(), 4 + 3 * model.plan.size());
   }
 }
 
