@@ -7,6 +7,9 @@ add_library(liftplan_planner STATIC
   output_files.cpp
   path_checks.cpp
   report.cpp
+  report_data.cpp
+  report_hash.cpp
+  report_sections.cpp
   results.cpp
   simulate.cpp
   static_plan.cpp
