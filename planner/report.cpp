@@ -9,9 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/base/numbers.h"
 #include "engine/io/format.h"
 #include "engine/io/json_writer.h"
 #include "engine/io/svg_chart.h"
+#include "engine/model/controllers.h"
 #include "planner/cli.h"
 #include "planner/output_files.h"
 #include "planner/report_data.h"
