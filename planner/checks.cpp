@@ -64,9 +64,47 @@ double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside) 
   return Lerp(chart.hs, at_radius, hs);
 }
 
+std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts) {
+  for (LiftBasis& lift : lifts) {
+    lift.daf = 1.0;
+    lift.daf_basis = kTimeDomainDafBasis;
+  }
+  return lifts;
+}
+
+std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& m) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const LoadChart& chart : m.load_charts)
+    out.push_back({"load_chart", m.bodies[chart.hook].name});
+  for (const Rope& rope : m.ropes) {
+    const bool sling = rope.kind == Rope::Kind::kSling || rope.kind == Rope::Kind::kGrommet;
+    if (rope.mbl > 0.0) out.push_back({"rope_mbl", rope.name});
+    if (sling && rope.swl > 0.0) out.push_back({"rigging_swl", rope.name});
+    if (rope.kind != Rope::Kind::kTugger) out.push_back({"slack_rope", rope.name});
+  }
+  for (const Body& body : m.bodies) {
+    if (body.swl > 0.0) out.push_back({"rigging_swl", body.name});
+  }
+  const ClearanceQuery clearance(m);
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (IsHanging(m.bodies[b].role) && clearance.HasShape(static_cast<int>(b))) {
+      out.push_back({"clearance", m.bodies[b].name});
+    }
+  }
+  for (const Body& body : m.bodies) {
+    if (body.role == BodyRole::kLoad) out.push_back({"load_tilt", body.name});
+  }
+  for (const Actuator& act : m.actuators) {
+    if (act.max > act.min && act.kind != Actuator::Kind::kWinch) {
+      out.push_back({"actuator_range", act.name});
+    }
+  }
+  return out;
+}
+
 StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), clearance_(model) {}
 
-std::vector<CheckResult> StepChecker::Check(const StaticsResult& s,
+std::vector<CheckResult> StepChecker::Check(const SceneState& s,
                                             const std::vector<LiftBasis>& lifts) const {
   std::vector<CheckResult> out;
   const CheckSettings& settings = model_.checks;
@@ -122,7 +160,10 @@ std::vector<CheckResult> StepChecker::Check(const StaticsResult& s,
     c.text = std::string(in_air ? "dynamic hook load " : "hook load ") + FormatMass(c.value) +
              " (" + FormatMass(shl) + Factors(contingency, daf, 1.0) +
              (block > 0.0 ? " + hook block " + FormatMass(block) : std::string()) +
-             (in_air ? (lift != nullptr ? ", DAF of the " + lift->name : std::string())
+             (in_air ? (lift != nullptr ? (lift->daf_basis == kTimeDomainDafBasis
+                                               ? ", no DAF: the time domain computes the dynamics"
+                                               : ", DAF of the " + lift->name)
+                                        : std::string())
                      : std::string(", sea-state chart at Hs ") + FormatLength(settings.hs) +
                            ": no DAF") +
              ") at radius " + FormatLength(radius) +

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compile/scene_model.h"
 #include "lifts.h"
 #include "model/kinematics.h"
 #include "physics/clearance.h"
+#include "statics/scene_state.h"
 #include "statics/statics.h"
 
 namespace liftplan {
@@ -59,11 +61,27 @@ double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside);
 // Bending reduction of a grommet's capacity over a pin, 0027/ND 7: 1 - 0.5 / sqrt(D / d).
 double BendingEfficiency(double pin_diameter, double rope_diameter);
 
+// The design basis of a time-domain run (simulate.h): the dynamics that the DAF stands for (the
+// load's and the crane's motion, snatch on the ropes, the vessel's motion when the scene gives
+// it) are computed, so the DAF is 1 and the basis says so. The weight contingency and the skew
+// load factor stay: the run knows neither the weight's uncertainty nor the slings' length
+// tolerance.
+inline constexpr const char* kTimeDomainDafBasis = "time domain";
+std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts);
+
+// Every (kind, subject) StepChecker::Check can give for the scene, in the order it gives them:
+// what a check may be listed under before any state is known (simulate's CSV columns). A check
+// of an inactive rope is not given at that instant; a hanging body whose every standing body is
+// linked to it has no clearance check.
+std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& model);
+
 class StepChecker {
  public:
   explicit StepChecker(const SceneModel& model);
-  // Every check at one equilibrium, with the lifts' design basis.
-  std::vector<CheckResult> Check(const StaticsResult& statics,
+  // Every check at one instant, with the lifts' design basis: a statics equilibrium
+  // (StateOf(result)) or a sample of the time domain (simulate.h, which passes its lifts with a
+  // DAF of 1: the time domain computes the dynamics the DAF stands for).
+  std::vector<CheckResult> Check(const SceneState& state,
                                  const std::vector<LiftBasis>& lifts) const;
 
  private:

@@ -122,7 +122,8 @@ int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
     }
     return out;
   };
-  std::map<std::string, double> previous_clearance = clearances(checker_.Check(*in.start, lifts));
+  std::map<std::string, double> previous_clearance =
+      clearances(checker_.Check(StateOf(*in.start), lifts));
   std::vector<Pose> previous_poses = in.start->poses;
   Configuration config = in.start_config;
   std::vector<double> forces = in.start_constraint_forces;
@@ -176,7 +177,7 @@ int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
       part *= 0.5;
       continue;
     }
-    const std::vector<CheckResult> here = next == 1.0 ? checks : checker_.Check(at, lifts);
+    const std::vector<CheckResult> here = next == 1.0 ? checks : checker_.Check(StateOf(at), lifts);
     const std::map<std::string, double> clearance = clearances(here);
     bool close = false;
     for (const auto& [subject, d1] : clearance) {

@@ -3,14 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "cli.h"
 #include "format.h"
 #include "json_writer.h"
 #include "output_files.h"
+#include "path_checks.h"
 #include "physics/scene_world.h"
 
 namespace liftplan {
@@ -34,10 +37,14 @@ void CsvHeader(const SceneModel& m, std::ostream& csv) {
     for (const char* f : {"fx", "fy", "fz"}) csv << "," << c.name << ".base." << f << "[N]";
     for (const char* f : {"mx", "my", "mz"}) csv << "," << c.name << ".base." << f << "[N*m]";
   }
+  for (const auto& [kind, subject] : CheckKeys(m)) csv << "," << subject << "." << kind << "[ok]";
   csv << "\n";
 }
 
+using CheckKey = std::pair<std::string, std::string>;  // kind, subject
+
 void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& step,
+            const std::vector<CheckKey>& keys, const std::vector<CheckResult>& checks,
             std::ostream& csv) {
   csv << FormatFixed(world.time_sec(), 6) << "," << step;
   for (size_t b = 0; b < m.bodies.size(); ++b) {
@@ -58,18 +65,40 @@ void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& ste
     for (int i = 0; i < 3; ++i) csv << "," << FormatFixed(w.force[i], 3);
     for (int i = 0; i < 3; ++i) csv << "," << FormatFixed(w.moment[i], 3);
   }
+  for (const CheckKey& key : keys) {
+    csv << ",";
+    for (const CheckResult& c : checks) {
+      if (c.kind == key.first && c.subject == key.second) {
+        csv << (c.ok ? "1" : "0");
+        break;
+      }
+    }
+  }
   csv << "\n";
 }
 
-// Steps the world and records what the step reports and the CSV wants.
+// Steps the world and records what the step reports, its checks and what the CSV wants.
 class Runner {
  public:
   Runner(const SceneModel& m, SceneWorld& world, int sample_every, std::ostream* csv)
-      : m_(m), world_(world), sample_every_(sample_every), csv_(csv) {}
+      : m_(m),
+        world_(world),
+        sample_every_(sample_every),
+        csv_(csv),
+        checker_(m),
+        keys_(CheckKeys(m)) {}
 
   void Begin(SimulatedStep& step) {
     step_ = &step;
     step.max_rope_tension.assign(m_.ropes.size(), 0.0);
+    step.checks.clear();
+    step.checked_instants = 0;
+    lifts_ = TimeDomainBasis(step.statics.lifts);
+    rope_active_.clear();
+    for (const RopeState& r : step.statics.statics.ropes) rope_active_.push_back(r.active);
+    worst_.clear();
+    severity_.clear();
+    last_.clear();
   }
 
   void Advance() {
@@ -78,7 +107,23 @@ class Runner {
       double& mx = step_->max_rope_tension[r];
       mx = std::max(mx, world_.RopeLineTension(static_cast<int>(r)));
     }
-    if (csv_ && world_.step_count() % sample_every_ == 0) CsvRow(m_, world_, step_->name, *csv_);
+    if (!world_.Failure().empty()) return;  // a non-finite state is no result to check
+    // Every check at this instant; the worst instant of each so far is kept.
+    last_ = checker_.Check(SampleWorld(m_, world_, rope_active_), lifts_);
+    ++step_->checked_instants;
+    const double t = world_.time_sec() - step_->start_sec;
+    for (const CheckResult& c : last_) {
+      const CheckKey key{c.kind, c.subject};
+      const double sev = Severity(c);
+      const auto it = severity_.find(key);
+      if (it != severity_.end() && !(sev > it->second)) continue;
+      severity_[key] = sev;
+      worst_[key] = c;
+      worst_[key].worst = {t, 0.0, c.value, c.limit, c.utilisation, c.ok, c.other, c.text};
+    }
+    if (csv_ && world_.step_count() % sample_every_ == 0) {
+      CsvRow(m_, world_, step_->name, keys_, last_, *csv_);
+    }
   }
 
   // True when every floating body moves slower than `speed` (m/s, rad/s).
@@ -115,6 +160,28 @@ class Runner {
     for (size_t b = 0; b < m_.bodies.size(); ++b) {
       s.support_reaction.push_back(world_.SupportReaction(static_cast<int>(b)));
     }
+    // The checks at the end of the step, each with its worst instant; then those that only
+    // some instants had, in the order of the first instant that had them.
+    const double duration = s.end_sec - s.start_sec;
+    const auto finish = [&](CheckResult c) {
+      const CheckResult& w = worst_.at({c.kind, c.subject});
+      c.along_move = true;
+      c.worst = w.worst;
+      c.worst.fraction = duration > 0.0 ? c.worst.time / duration : 0.0;
+      c.ok = c.ok && c.worst.ok;
+      s.checks.push_back(std::move(c));
+    };
+    for (const CheckResult& c : last_) finish(c);
+    for (const CheckKey& key : keys_) {
+      const auto it = worst_.find(key);
+      if (it == worst_.end()) continue;
+      const bool at_end = std::any_of(last_.begin(), last_.end(), [&](const CheckResult& c) {
+        return c.kind == key.first && c.subject == key.second;
+      });
+      if (at_end) continue;
+      CheckResult c = it->second;  // not checked at the end: its worst instant stands for it
+      finish(c);
+    }
   }
 
  private:
@@ -122,7 +189,14 @@ class Runner {
   SceneWorld& world_;
   int64_t sample_every_;
   std::ostream* csv_;
+  StepChecker checker_;
+  std::vector<CheckKey> keys_;
   SimulatedStep* step_ = nullptr;
+  std::vector<LiftBasis> lifts_;  // the step's, with the time domain's DAF of 1
+  std::vector<bool> rope_active_;
+  std::map<CheckKey, CheckResult> worst_;  // the worst instant of each check in the step
+  std::map<CheckKey, double> severity_;
+  std::vector<CheckResult> last_;  // the checks of the last instant
 };
 
 bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) {
@@ -143,6 +217,42 @@ void ReportStaticsFailure(const StepResult& step, std::ostream& err) {
 }
 
 }  // namespace
+
+SceneState SampleWorld(const SceneModel& m, const SceneWorld& world,
+                       const std::vector<bool>& rope_active) {
+  SceneState s;
+  s.time_sec = world.time_sec();
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const int bi = static_cast<int>(b);
+    s.poses.push_back(world.BodyPose(bi));
+    s.couplings.push_back(world.CouplingReaction(bi));
+    s.support_reaction.push_back(world.SupportReaction(bi));
+  }
+  size_t extra = 0;
+  for (const Body& b : m.bodies) extra += b.extra.size();
+  for (size_t e = 0; e < extra; ++e) {
+    s.extra_couplings.push_back(world.ExtraCouplingReaction(static_cast<int>(e)));
+  }
+  for (size_t r = 0; r < m.ropes.size(); ++r) {
+    const int ri = static_cast<int>(r);
+    RopeState rs;
+    rs.active = r < rope_active.size() ? rope_active[r] : m.ropes[r].initially_active;
+    rs.line_tension = world.RopeLineTension(ri);
+    rs.length = world.RopeLength(ri);
+    rs.unstretched = world.RopeUnstretchedLength(ri);
+    rs.slack = world.RopeSlack(ri);
+    rs.touched = world.RopeTouched(ri);
+    s.ropes.push_back(std::move(rs));
+  }
+  for (size_t c = 0; c < m.cranes.size(); ++c) {
+    s.bases.push_back(world.BaseReaction(static_cast<int>(c)));
+  }
+  for (size_t a = 0; a < m.actuators.size(); ++a) {
+    s.actuator_value.push_back(world.ActuatorValue(static_cast<int>(a)));
+    s.actuator_load.push_back(world.ActuatorLoad(static_cast<int>(a)));
+  }
+  return s;
+}
 
 int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
                  std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
@@ -291,7 +401,18 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     runner.Finish();
     steps.push_back(std::move(s));
   }
-  return kExitOk;
+  // Every failing check, with the step and the instant where it is worst.
+  int code = kExitOk;
+  for (const SimulatedStep& s : steps) {
+    for (const CheckResult& c : s.checks) {
+      if (c.ok) continue;
+      err << "liftplan: check failed: simulate: step '" << s.name << "': " << c.kind << " "
+          << c.subject << " at t = " << FormatFixed(s.start_sec + c.worst.time, 3)
+          << " s: " << c.worst.text << "\n";
+      code = kExitCheckFailed;
+    }
+  }
+  return code;
 }
 
 std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedStep& s) {
@@ -332,8 +453,26 @@ std::string SimulateText(const SceneModel& model, const SimulateOptions& options
       << "with damping " << FormatFixed(options.settle_damping_per_sec, 3) << " 1/s until every "
       << "hook, load and rigging body is slower than " << options.settle_speed << " m/s and "
       << options.settle_speed << " rad/s for " << FormatFixed(options.settle_hold_sec, 3) << " s\n";
+  int failed = 0, failed_steps = 0;
   for (size_t i = 0; i < steps.size(); ++i) {
-    out << SimulatedStepText(model, static_cast<int>(i), steps[i]) << "\n";
+    const SimulatedStep& s = steps[i];
+    out << SimulatedStepText(model, static_cast<int>(i), s) << "\n";
+    int here = 0;
+    for (const CheckResult& c : s.checks) {
+      here += c.ok ? 0 : 1;
+      out << (c.ok ? "  ok   " : "  FAIL ") << c.kind << " " << c.subject
+          << ": worst at t = " << FormatFixed(s.start_sec + c.worst.time, 3) << " s ("
+          << FormatFixed(c.worst.time, 3) << " s into the step): " << c.worst.text << "\n";
+    }
+    failed += here;
+    failed_steps += here > 0 ? 1 : 0;
+  }
+  if (!steps.empty()) {
+    out << (failed == 0
+                ? std::string("checks: all passed at every time step")
+                : "checks: " + std::to_string(failed) + " failed in " +
+                      std::to_string(failed_steps) + (failed_steps == 1 ? " step" : " steps"))
+        << "\n";
   }
   return out.str();
 }
@@ -424,6 +563,29 @@ void SimulatedStepJson(const SceneModel& m, const SimulatedStep& s, JsonWriter& 
     w.EndObject();
   }
   w.EndObject();
+
+  w.Key("checks").BeginArray();
+  for (const CheckResult& c : s.checks) {
+    w.BeginObject();
+    w.Key("kind").String(c.kind);
+    w.Key("subject").String(c.subject);
+    w.Key("ok").Bool(c.ok);
+    w.Key("value").Number(c.value);
+    w.Key("limit").Number(c.limit);
+    w.Key("utilisation").Number(c.utilisation);
+    w.Key("worst").BeginObject();
+    w.Key("time").Number(s.start_sec + c.worst.time);
+    w.Key("time_in_step").Number(c.worst.time);
+    w.Key("value").Number(c.worst.value);
+    w.Key("limit").Number(c.worst.limit);
+    w.Key("utilisation").Number(c.worst.utilisation);
+    w.Key("ok").Bool(c.worst.ok);
+    w.Key("other").String(c.worst.other);
+    w.Key("text").String(c.worst.text);
+    w.EndObject();
+    w.EndObject();
+  }
+  w.EndArray();
   w.EndObject();
 }
 
@@ -439,6 +601,11 @@ std::string SimulateJson(const SceneModel& model, const SimulateOptions& options
   w.Key("speed").Number(options.settle_speed);
   w.Key("hold").Number(options.settle_hold_sec);
   w.EndObject();
+  bool checks_ok = true;
+  for (const SimulatedStep& s : steps) {
+    for (const CheckResult& c : s.checks) checks_ok = checks_ok && c.ok;
+  }
+  w.Key("checks_ok").Bool(checks_ok);
   w.Key("steps").BeginArray();
   for (const SimulatedStep& s : steps) SimulatedStepJson(model, s, w);
   w.EndArray();
@@ -460,12 +627,15 @@ int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::os
       SimulatePlan(model, options, steps, options.csv_path.empty() ? nullptr : &csv.stream(), err);
   if (code == kExitBadInput && steps.empty()) return code;  // `csv` discards the file
   out << (options.json ? SimulateJson(model, options, steps) : SimulateText(model, options, steps));
-  if (code != kExitOk) return code;
+  // A check that fails is a result of a complete run: its CSV is written. Any other code, or a
+  // run that stopped early, leaves nothing.
+  const bool complete = steps.size() == model.plan.size();
+  if (code != kExitOk && !(code == kExitCheckFailed && complete)) return code;
   if (!options.csv_path.empty() && !csv.Commit(error)) {
     err << "liftplan: error: simulate: --csv " << options.csv_path << ": " << error << "\n";
     return kExitBadInput;
   }
-  return kExitOk;
+  return code;
 }
 
 }  // namespace liftplan

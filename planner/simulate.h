@@ -22,6 +22,21 @@
 // - Results per step: start and end time, move duration and governing actuator, the final state
 //   (body poses, rope tensions, base reactions, support reactions), and the largest tension of
 //   every rope over the step.
+// - Checks over the whole time series: after every time step (move, wait and settle alike) the
+//   world's state (SampleWorld) goes through the same StepChecker as a statics equilibrium: load
+//   charts against the hook's radius, rope MBL, rigging SWL, slack slings and crane ropes (a
+//   sling may be slack while its load rests on its supports), clearance, load tilt, actuator
+//   range. Per step and check the worst instant (path_checks.h Severity: failing above passing,
+//   then the smaller clearance, the larger utilisation, the least tension of a slack check) is
+//   kept with its time and, for clearance, the body it comes nearest; the check also holds its
+//   value at the step's end. Design basis (checks.h TimeDomainBasis): the step's lifts with a
+//   DAF of 1. The DAF of 0027/ND stands for the dynamics a static analysis does not compute; the
+//   time domain computes them (the load's pendulum and rocking, rope elasticity and snatch, the
+//   winches' starts and stops at full speed, the vessel's motion when the scene prescribes it)
+//   and the crane is rigid here, which leaves no dynamic amplification of a flexible boom out on
+//   the unsafe side. The weight contingency and the skew load factor stay (the run knows neither
+//   the weight's uncertainty nor the slings' length tolerance); sea-state load charts take no DAF
+//   in statics either. A check that fails at any instant fails the step, and the run exits 1.
 //
 // Output.
 // - Text on `out` (SimulateText): one line per step: name, times, governing actuator, final
@@ -33,20 +48,28 @@
 //   frame), NAME.tension[N] per rope (line tension, one part; 0 while inactive), NAME.support[N]
 //   per load with supports (what its support plane carries, vertical; 0 when clear), and per crane
 //   CRANE.base.fx[N] .. fz[N], mx[N*m] .. mz[N*m] (what the vessel exerts on the crane, vessel
-//   axes, about the base point). Written through OutputFile (see RunSimulate).
+//   axes, about the base point), then one column per check of CheckKeys (checks.h),
+//   SUBJECT.KIND[ok]: 1 when the check passes at that instant, 0 when it fails, empty when it is
+//   not checked then (a detached sling). Written through OutputFile (see RunSimulate): also when
+//   a check fails (the run is complete; exit 1), never after an error.
 // Deterministic: the same scene and options give byte-identical text, JSON and CSV.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "compile/scene_model.h"
 #include "model/kinematics.h"
 #include "static_plan.h"
+#include "statics/scene_state.h"
 #include "statics/statics.h"
 
 namespace liftplan {
+
+class SceneWorld;
 
 struct SimulateOptions {
   double dt_sec = 1e-3;                 // fixed time step, s
@@ -77,11 +100,23 @@ struct SimulatedStep {
   std::vector<Wrench> bases;             // per crane
   std::vector<double> actuator_value;    // per actuator
   std::vector<double> support_reaction;  // per body, N, what its support plane carries (0: none)
+  // Every check over the step's time series: value, limit and ok at end_sec, along_move set and
+  // `worst` the worst instant (worst.time: s into the step, from start_sec; worst.fraction: of
+  // the step's duration end_sec - start_sec). ok is false when any instant failed.
+  std::vector<CheckResult> checks;
+  int64_t checked_instants = 0;  // time steps whose state was checked
 };
 
+// The world's state now as a SceneState (scene_state.h): poses, ropes (active as given, per
+// rope; tension, lengths, slack and touched points from the world), coupling and base
+// reactions, actuator values and loads, support reactions, time.
+SceneState SampleWorld(const SceneModel& model, const SceneWorld& world,
+                       const std::vector<bool>& rope_active);
+
 // Runs the plan in time. Steps done so far go to `steps`, CSV rows to `csv` (may be null).
-// Returns an exit code of cli.h: 0; 1 when a step needs an actuator value outside the
-// actuator's range or stroke (the world would clamp it and run a different lift); 2 for bad
+// Returns an exit code of cli.h: 0; 1 when a check fails at some instant (every step is run;
+// the checks say where) or a step needs an actuator value outside the actuator's range or
+// stroke (the world would clamp it and run a different lift; the run stops there); 2 for bad
 // input (a model SceneWorld does not support yet, bad options); 3 when a step's statics does not
 // converge or a move does not end within move_max_sec. Errors go to err.
 int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
@@ -95,7 +130,10 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
 int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
                 std::ostream& err);
 
-// What RunSimulate prints: the scene, the time step and settling criteria, one line per step.
+// What RunSimulate prints: the scene, the time step and settling criteria, one line per step,
+// then per step one line per check: "  ok   KIND SUBJECT: worst at t = T s (dT s into the step):
+// TEXT" ("  FAIL" when it fails), and at the end "checks: N failed in M steps" or "checks: all
+// passed".
 std::string SimulateText(const SceneModel& model, const SimulateOptions& options,
                          const std::vector<SimulatedStep>& steps);
 
@@ -105,7 +143,10 @@ std::string SimulateText(const SceneModel& model, const SimulateOptions& options
 // quaternion w x y z), "supports" ({"reaction" N, "landed"}), "ropes" ({"active", "tension" N,
 // "max_tension" N over the step}), "reactions" (CRANE.base {"force" N, "moment" N*m, "point"
 // m}), "actuators" ({"value"}); and the times in s: "start", "end", "duration" of the move with
-// its "governing_actuator" (null when nothing moved), "wait", "settle" and "settled".
+// its "governing_actuator" (null when nothing moved), "wait", "settle" and "settled"; "checks":
+// [{"kind", "subject", "ok", "value", "limit", "utilisation" (at the end), "worst": {"time" (s,
+// simulated), "time_in_step" (s), "value", "limit", "utilisation", "ok", "other", "text"}}].
+// At the top, "checks_ok": every check of every step passed.
 std::string SimulateJson(const SceneModel& model, const SimulateOptions& options,
                          const std::vector<SimulatedStep>& steps);
 

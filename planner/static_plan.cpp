@@ -24,7 +24,7 @@ void StaticPlan::Finish(StepResult& r, const std::vector<double>& values_before,
                         const std::vector<double>& loads_before, double wait) {
   r.lifts = lifts_;
   ApplySkewLoadFactors(model_, r.statics, Inputs(), r.lifts);
-  r.checks = checker_.Check(r.statics, r.lifts);
+  r.checks = checker_.Check(StateOf(r.statics), r.lifts);
   double longest = 0.0;
   for (size_t a = 0; a < model_.actuators.size(); ++a) {
     if (values_before.empty() || r.statics.actuator_value.size() != values_before.size()) break;
@@ -177,7 +177,7 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
     const SolveInputs in{
         &config_, &targets, &rope_active_, &tugger_tension_, &constraint_forces_, &support_height_};
     ApplySkewLoadFactors(model_, r.statics, in, r.lifts);
-    r.checks = checker_.Check(r.statics, r.lifts);
+    r.checks = checker_.Check(StateOf(r.statics), r.lifts);
   } else {
     config_ = last_good;  // the next point starts from the last equilibrium found
   }

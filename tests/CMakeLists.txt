@@ -21,6 +21,7 @@ add_executable(liftplan_tests
   scene_world_reactions_test.cpp
   scene_world_supports_test.cpp
   simulate_test.cpp
+  simulate_checks_test.cpp
   scenes_test.cpp
   units_test.cpp
   render_test.cpp

@@ -1,0 +1,221 @@
+// The checks of `liftplan simulate`: every check over the whole time series, on the same
+// SceneState as statics. Time step 10 ms, as in simulate_test.cpp.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "checks.h"
+#include "cli.h"
+#include "simulate.h"
+#include "static_plan.h"
+#include "test_support.h"
+
+namespace liftplan {
+namespace {
+
+const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/";
+const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
+
+SimulateOptions Fast() {
+  SimulateOptions o;
+  o.dt_sec = 0.01;
+  return o;
+}
+
+const CheckResult* Find(const std::vector<CheckResult>& checks, const std::string& kind,
+                        const std::string& subject) {
+  for (const CheckResult& c : checks) {
+    if (c.kind == kind && c.subject == subject) return &c;
+  }
+  return nullptr;
+}
+
+// A statics equilibrium goes through the conversion unchanged: every field the checks read.
+TEST(SceneState, FromStaticsCopiesEveryField) {
+  const SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
+  StaticPlan plan(m);
+  const StepResult r = plan.RunStep(0);
+  ASSERT_TRUE(r.statics.converged);
+  const SceneState s = StateOf(r.statics);
+  EXPECT_EQ(s.time_sec, 0.0);
+  ASSERT_EQ(s.poses.size(), r.statics.poses.size());
+  for (size_t b = 0; b < s.poses.size(); ++b) {
+    EXPECT_EQ(s.poses[b].p, r.statics.poses[b].p);
+    EXPECT_EQ(s.poses[b].R, r.statics.poses[b].R);
+    EXPECT_EQ(s.couplings[b].force, r.statics.couplings[b].force);
+    EXPECT_EQ(s.couplings[b].moment, r.statics.couplings[b].moment);
+  }
+  ASSERT_EQ(s.ropes.size(), r.statics.ropes.size());
+  for (size_t k = 0; k < s.ropes.size(); ++k) {
+    EXPECT_EQ(s.ropes[k].line_tension, r.statics.ropes[k].line_tension);
+    EXPECT_EQ(s.ropes[k].active, r.statics.ropes[k].active);
+    EXPECT_EQ(s.ropes[k].touched, r.statics.ropes[k].touched);
+  }
+  EXPECT_EQ(s.extra_couplings.size(), r.statics.extra_couplings.size());
+  EXPECT_EQ(s.actuator_value, r.statics.actuator_value);
+  EXPECT_EQ(s.actuator_load, r.statics.actuator_load);
+  EXPECT_EQ(s.support_reaction, r.statics.support_reaction);
+  // The step's checks are those of its state.
+  const std::vector<CheckResult> again = StepChecker(m).Check(s, r.lifts);
+  ASSERT_EQ(again.size(), r.checks.size());
+  for (size_t i = 0; i < again.size(); ++i) {
+    EXPECT_EQ(again[i].kind, r.checks[i].kind);
+    EXPECT_EQ(again[i].value, r.checks[i].value) << again[i].kind << " " << again[i].subject;
+    EXPECT_EQ(again[i].text, r.checks[i].text);
+  }
+}
+
+// A sample of the settled world is checked like the statics equilibrium it settled to (with the
+// same design basis): rope and rigging loads within 0.5 %, clearances within 5 mm, the tilt
+// within 0.01 deg; the same checks in the same order.
+TEST(SimulateChecks, SettledSampleChecksLikeStatics) {
+  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  std::vector<SimulatedStep> steps;
+  std::ostringstream err;
+  ASSERT_EQ(SimulatePlan(m, Fast(), steps, nullptr, err), kExitOk) << err.str();
+  const StepChecker checker(m);
+  for (const SimulatedStep& s : steps) {
+    const std::vector<CheckResult> st =
+        checker.Check(StateOf(s.statics.statics), TimeDomainBasis(s.statics.lifts));
+    ASSERT_EQ(st.size(), s.checks.size()) << s.name;
+    EXPECT_EQ(s.checked_instants, std::llround((s.end_sec - s.start_sec) / 0.01)) << s.name;
+    for (size_t i = 0; i < st.size(); ++i) {
+      const CheckResult& a = s.checks[i];
+      const CheckResult& b = st[i];
+      ASSERT_EQ(a.kind, b.kind);
+      ASSERT_EQ(a.subject, b.subject);
+      std::printf("[measured] %s: %s %s at the end %.6g vs statics %.6g\n", s.name.c_str(),
+                  a.kind.c_str(), a.subject.c_str(), a.value, b.value);
+      if (a.kind == "clearance") {
+        EXPECT_NEAR(a.value, b.value, 5e-3) << a.subject;
+      } else if (a.kind == "load_tilt") {
+        EXPECT_NEAR(a.value, b.value, 1e-2 * 3.14159265358979323846 / 180.0) << a.subject;
+      } else if (a.kind == "actuator_range") {
+        EXPECT_NEAR(a.value, b.value, 1e-9) << a.subject;
+      } else {
+        EXPECT_NEAR(a.value, b.value, 5e-3 * std::abs(b.value)) << a.kind << " " << a.subject;
+      }
+      EXPECT_TRUE(a.along_move);
+      EXPECT_TRUE(a.ok) << a.text;
+    }
+  }
+}
+
+// A rope MBL that only a transient exceeds: the E4 hoist with an MBL whose working limit
+// (MBL / 4) lies between the settled tension (x 1.05 contingency) and the peak when the winch
+// stops paying out. Every step's end passes; the time domain fails in 'lower', at the instant
+// of the largest tension, and the run exits 1 naming the step, the check and the instant, with
+// the CSV (a 0 in the check's column at the peak, 1 at the end) and the JSON saying the same.
+TEST(SimulateChecks, ATransientOverTheMblFailsTheStepAtItsInstant) {
+  SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const int hoist = m.FindRope("crane.hoist");
+  ASSERT_GE(hoist, 0);
+  m.ropes[hoist].mbl = 7.6e6;  // working limit 1.9 MN
+  SimulateOptions o = Fast();
+  o.csv_path = ::testing::TempDir() + "simulate_transient_mbl.csv";
+  std::ostringstream out, err;
+  ASSERT_EQ(RunSimulate(m, o, out, err), kExitCheckFailed) << err.str();
+  std::printf("[measured] %s%s", err.str().c_str(), out.str().c_str());
+
+  std::vector<SimulatedStep> steps;
+  std::ostringstream err2;
+  ASSERT_EQ(SimulatePlan(m, Fast(), steps, nullptr, err2), kExitCheckFailed);
+  ASSERT_EQ(steps.size(), 2u);
+  const double contingency = steps[1].statics.lifts.at(0).contingency_ratio;
+  EXPECT_GT(contingency, 1.0);
+  const CheckResult* lift = Find(steps[0].checks, "rope_mbl", "crane.hoist");
+  const CheckResult* lower = Find(steps[1].checks, "rope_mbl", "crane.hoist");
+  ASSERT_TRUE(lift && lower);
+  EXPECT_TRUE(lift->ok) << lift->worst.text;
+  // The end of 'lower' passes, settled at the statics tension (no DAF in the time domain).
+  EXPECT_LT(lower->value, lower->limit);
+  EXPECT_NEAR(lower->value, steps[1].statics.statics.ropes[hoist].line_tension * contingency,
+              5e-3 * lower->value);
+  // The worst instant fails: the largest tension of the step, times the contingency, exactly.
+  EXPECT_FALSE(lower->ok);
+  EXPECT_FALSE(lower->worst.ok);
+  EXPECT_EQ(lower->worst.value, steps[1].max_rope_tension[hoist] * contingency);
+  EXPECT_GT(lower->worst.value, lower->limit);
+  EXPECT_EQ(lower->worst.limit, 1.9e6);
+  // After the winch starts or stops: within the move or just after it.
+  EXPECT_GT(lower->worst.time, 0.0);
+  EXPECT_LT(lower->worst.time, steps[1].move_sec + 2.0);
+  std::printf("[measured] worst %.3f MN at %.3f s into 'lower' (move %.3f s), settled %.3f MN\n",
+              lower->worst.value / 1e6, lower->worst.time, steps[1].move_sec, lower->value / 1e6);
+  // Only that check fails.
+  int failing = 0;
+  for (const SimulatedStep& s : steps) {
+    for (const CheckResult& c : s.checks) failing += c.ok ? 0 : 1;
+  }
+  EXPECT_EQ(failing, 1);
+
+  // stderr names the step, check and instant; the text marks it.
+  char at[64];
+  std::snprintf(at, sizeof at, "%.3f", steps[1].start_sec + lower->worst.time);
+  EXPECT_NE(err.str().find("liftplan: check failed: simulate: step 'lower': rope_mbl crane.hoist "
+                           "at t = " +
+                           std::string(at) + " s: dynamic tension "),
+            std::string::npos)
+      << err.str();
+  EXPECT_NE(out.str().find("  FAIL rope_mbl crane.hoist: worst at t = " + std::string(at)),
+            std::string::npos);
+  EXPECT_NE(out.str().find("checks: 1 failed in 1 step\n"), std::string::npos);
+
+  // The CSV is written (the run is complete): the check's column fails at some sample of
+  // 'lower' and passes at the last one.
+  std::ifstream in(o.csv_path);
+  ASSERT_TRUE(in.good());
+  std::string header, line, last;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  {
+    std::stringstream h(header);
+    for (std::string cell; std::getline(h, cell, ',');) names.push_back(cell);
+  }
+  size_t column = 0;
+  while (column < names.size() && names[column] != "crane.hoist.rope_mbl[ok]") ++column;
+  ASSERT_LT(column, names.size()) << header;
+  int zeros = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_GT(cells.size(), column);
+    if (cells[column] == "0") {
+      ++zeros;
+      EXPECT_EQ(cells[1], "lower");
+    } else {
+      EXPECT_EQ(cells[column], "1");
+    }
+    last = cells[column];
+  }
+  EXPECT_GT(zeros, 0);
+  EXPECT_EQ(last, "1");
+  std::remove(o.csv_path.c_str());
+
+  // The JSON.
+  SimulateOptions j = Fast();
+  j.json = true;
+  std::ostringstream jout, jerr;
+  ASSERT_EQ(RunSimulate(m, j, jout, jerr), kExitCheckFailed);
+  const YAML::Node json = YAML::Load(jout.str());
+  EXPECT_FALSE(json["checks_ok"].as<bool>());
+  bool found = false;
+  for (const YAML::Node& c : json["steps"][1]["checks"]) {
+    if (c["kind"].as<std::string>() != "rope_mbl") continue;
+    found = true;
+    EXPECT_FALSE(c["ok"].as<bool>());
+    EXPECT_FALSE(c["worst"]["ok"].as<bool>());
+    EXPECT_EQ(c["worst"]["value"].as<double>(), lower->worst.value);
+    EXPECT_EQ(c["worst"]["time_in_step"].as<double>(), lower->worst.time);
+    EXPECT_EQ(c["worst"]["time"].as<double>(), steps[1].start_sec + lower->worst.time);
+  }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace liftplan
