@@ -340,21 +340,48 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
       }
     }
     const size_t na = model.actuators.size();
+    std::vector<double> from(na), to(na);
     for (size_t a = 0; a < na; ++a) {
-      world->SetActuatorTarget(static_cast<int>(a), step.statics.statics.actuator_value[a]);
+      from[a] = world->ActuatorValue(static_cast<int>(a));
+      to[a] = step.statics.statics.actuator_value[a];
+      if (!o.synchronised_moves) world->SetActuatorTarget(static_cast<int>(a), to[a]);
     }
 
-    // 1. Move, undamped: count the steps each actuator is still on its way.
+    // 1. Move, undamped: count the steps each actuator is still on its way (synchronised: the
+    // steps in which it is the one that sets the pace).
     world->SetSettlingDamping(0.0);
     std::vector<int64_t> moving(na, 0);
     const int64_t move_limit = whole_steps(o.move_max_sec);
+    // Synchronised: the fraction of the move commanded so far (all of it when nothing moves).
+    double ramp = from == to ? 1.0 : 0.0;
+    int64_t advanced = 0;
     for (int64_t n = 0;; ++n) {
       bool done = true;
+      if (o.synchronised_moves && ramp < 1.0) {
+        // The next step's share of the move: as far as the slowest actuator, at its speed for
+        // its load now, goes in one step.
+        double share = 1.0 - ramp;
+        int pace = -1;
+        for (size_t a = 0; a < na; ++a) {
+          const double distance = std::abs(to[a] - from[a]);
+          if (distance == 0.0) continue;
+          const int ai = static_cast<int>(a);
+          const double rate = model.actuators[a].speed.At(world->ActuatorLoad(ai)) * h / distance;
+          if (rate < share || pace < 0) pace = static_cast<int>(a);
+          share = std::min(share, rate);
+        }
+        ramp = 1.0 - ramp - share < 1e-12 ? 1.0 : ramp + share;
+        for (size_t a = 0; a < na; ++a) {
+          world->SetActuatorTarget(static_cast<int>(a),
+                                   ramp == 1.0 ? to[a] : from[a] + ramp * (to[a] - from[a]));
+        }
+        if (pace >= 0) ++moving[pace];
+      }
       for (size_t a = 0; a < na; ++a) {
         const int ai = static_cast<int>(a);
         if (world->ActuatorValue(ai) != world->ActuatorTarget(ai)) {
           done = false;
-          ++moving[a];
+          if (!o.synchronised_moves) ++moving[a];
         }
       }
       if (done || !world->Failure().empty()) break;
@@ -365,6 +392,7 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
         return kExitNotConverged;
       }
       runner.Advance();
+      ++advanced;
     }
     int64_t longest = 0;
     for (size_t a = 0; a < na; ++a) {
@@ -373,7 +401,7 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
         step.governing = static_cast<int>(a);
       }
     }
-    step.move_sec = static_cast<double>(longest) * h;
+    step.move_sec = static_cast<double>(o.synchronised_moves ? advanced : longest) * h;
 
     // 2. Wait, undamped.
     const int64_t wait_steps = whole_steps(plan_step.wait);

@@ -9,11 +9,21 @@
 //   tugger tensions go to the world, so do its support planes (`supports: {load: h}` or `none`,
 //   SceneWorld::SetSupportHeight / RemoveSupportPlane, as StaticPlan applies them), and every
 //   actuator gets its statics value as its target.
-//   1. Move: the world runs, each actuator ramping at its speed limit (load-dependent where the
-//      scene gives a table), until every actuator holds its target. Actuators ramp one by one
-//      and independently, so a reference such as a hook height is met at the end of the move,
-//      not on the way. The move's duration is set by its slowest actuator, the governing one:
-//      ceil(distance / (speed x dt)) steps for a constant speed limit.
+//   1. Move: the world runs until every actuator holds its target. Synchronised (the default,
+//      SimulateOptions::synchronised_moves): every actuator's target moves from where it stood
+//      to its statics value along one ramp parameter s, all together, as statics' own path
+//      checks assume (path_checks.h) and as the hoists of a multi-hook lift are run; each time
+//      step s advances as far as the slowest actuator goes at its speed limit for its load at
+//      that instant (load-dependent where the scene gives a table), and the others keep to
+//      their share of the move. The move's duration is then the whole move; the governing
+//      actuator is the one that set the pace most often: ceil(distance / (speed x dt)) steps
+//      for one actuator at a constant speed limit. Independent (synchronised_moves false):
+//      each actuator ramps on its own at its speed limit, and a reference such as a hook height
+//      is met only at the end of the move. Winches whose speed falls with their load then run
+//      apart while they lower a load shared by several hooks: the lighter winch pays out
+//      faster, its hook goes lower and sheds still more load (while hoisting the lighter one
+//      gains: stable). The sheer leg's set-down so loses a sling pair and overloads the others
+//      (simulate_checks_test.cpp).
 //   2. Wait: the step's `wait`, rounded to whole time steps.
 //   3. Settle: SceneWorld::SetSettlingDamping(settle_damping_per_sec) on the floating bodies
 //      (hooks, loads, rigging), until every one of them moves slower than settle_speed (m/s, and
@@ -81,6 +91,7 @@ struct SimulateOptions {
   double settle_hold_sec = 1.0;         // s below settle_speed to count as settled
   double settle_max_sec = 300.0;        // s, at most, per step
   double move_max_sec = 24 * 3600.0;    // s: a move not done by then is an error (exit 3)
+  bool synchronised_moves = true;       // the actuators' targets move together (see above)
 };
 
 struct SimulatedStep {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -215,6 +216,126 @@ TEST(SimulateChecks, ATransientOverTheMblFailsTheStepAtItsInstant) {
     EXPECT_EQ(c["worst"]["time"].as<double>(), steps[1].start_sec + lower->worst.time);
   }
   EXPECT_TRUE(found);
+}
+
+// The sheer leg's set-down (tuggers let go, four hooks lowering a 900 t topside on two spreader
+// bars and four slings) run in the time domain three ways, each from the same statics.
+struct SheerLegRun {
+  int code = -1;
+  std::vector<SimulatedStep> steps;
+  std::string err;
+};
+
+SheerLegRun RunSheerLeg(bool synchronised, bool speed_rises_with_load) {
+  SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
+  if (speed_rises_with_load) {
+    for (Actuator& a : m.actuators) {
+      if (a.speed.speed.size() > 1) std::reverse(a.speed.speed.begin(), a.speed.speed.end());
+    }
+  }
+  SimulateOptions o = Fast();
+  o.synchronised_moves = synchronised;
+  SheerLegRun run;
+  std::ostringstream err;
+  run.code = SimulatePlan(m, o, run.steps, nullptr, err);
+  run.err = err.str();
+  return run;
+}
+
+// Largest tension over a step of two slings that mirror each other, and how far apart.
+struct Pair {
+  double ps = 0.0, sb = 0.0;
+  double Asymmetry() const { return std::abs(ps - sb) / std::max(ps, sb); }
+};
+Pair MaxTensions(const SceneModel& m, const SimulatedStep& s, const std::string& ps,
+                 const std::string& sb) {
+  return {s.max_rope_tension[m.FindRope(ps)], s.max_rope_tension[m.FindRope(sb)]};
+}
+
+const SimulatedStep& StepNamed(const std::vector<SimulatedStep>& steps, const std::string& name) {
+  for (const SimulatedStep& s : steps) {
+    if (s.name == name) return s;
+  }
+  ADD_FAILURE() << "no step " << name;
+  return steps.front();
+}
+
+// Why the topside rocked on the way down. With the winches run independently, each at the speed
+// its load allows (30, 20, 8 m/min at 0, 400, 900 kN), lowering is unstable: the winch of the
+// lighter hook pays out faster, its hook goes lower, its sling sheds load, and it runs faster
+// still. A difference of a few newtons grows until a sling pair goes slack and the others carry
+// the load: the port/starboard symmetry of the lift breaks in 'set-down-on-the-barge', before
+// the topside lands, and the checks fail there (the original plan as the time domain ran it).
+// Hoisting is stable (the lighter winch hauls faster and takes load back), so 'hoist-to-clearance'
+// stays symmetric. The same scene with every speed table reversed (speed rising with the load)
+// turns it round: the hoist breaks the symmetry and the lowering keeps it. Same solver, same
+// constraint order, same time step: the asymmetry comes from the winches' speed law, not from
+// the numerics. Synchronised moves (the default, simulate.h) hold every hook to its share of the
+// move and keep the lift symmetric through the set-down.
+TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
+  const SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
+  const SheerLegRun independent = RunSheerLeg(false, false);
+  ASSERT_EQ(independent.code, kExitCheckFailed) << independent.err;
+  ASSERT_EQ(independent.steps.size(), 5u);
+  std::printf("[measured] independent winches:\n%s", independent.err.c_str());
+  const SimulatedStep& down = StepNamed(independent.steps, "set-down-on-the-barge");
+  const SimulatedStep& up = StepNamed(independent.steps, "hoist-to-clearance");
+  const Pair down_main = MaxTensions(m, down, "sling_main_ps", "sling_main_sb");
+  const Pair up_main = MaxTensions(m, up, "sling_main_ps", "sling_main_sb");
+  std::printf("[measured] independent: main slings up %.4f / %.4f MN, down %.4f / %.4f MN\n",
+              up_main.ps / 1e6, up_main.sb / 1e6, down_main.ps / 1e6, down_main.sb / 1e6);
+  EXPECT_LT(up_main.Asymmetry(), 1e-3);
+  EXPECT_GT(down_main.Asymmetry(), 0.2);
+  // The failures in the set-down: a top sling slack while the topside hangs (not yet landed:
+  // the slack check allows a landed load's slings) and the topside tilted far past its limit.
+  const CheckResult* tilt = Find(down.checks, "load_tilt", "topside");
+  ASSERT_TRUE(tilt);
+  EXPECT_FALSE(tilt->ok);
+  EXPECT_GT(tilt->worst.value, 5.0 * tilt->limit);
+  const CheckResult* slack_ps = Find(down.checks, "slack_rope", "sling_top_ps");
+  const CheckResult* slack_sb = Find(down.checks, "slack_rope", "sling_top_sb");
+  ASSERT_TRUE(slack_ps && slack_sb);
+  EXPECT_FALSE(slack_ps->ok && slack_sb->ok);
+  for (const CheckResult* c : {slack_ps, slack_sb}) {
+    if (c->ok) continue;
+    EXPECT_EQ(c->worst.text, "slack: the rope carries nothing");
+    EXPECT_LT(c->worst.time, down.move_sec);
+  }
+  EXPECT_NE(independent.err.find("step 'set-down-on-the-barge': slack_rope sling_top_"),
+            std::string::npos);
+
+  // Speed rising with the load: the hoist breaks the symmetry, the lowering keeps it.
+  const SheerLegRun rising = RunSheerLeg(false, true);
+  ASSERT_EQ(rising.steps.size(), 5u);
+  const Pair r_down = MaxTensions(m, StepNamed(rising.steps, "set-down-on-the-barge"),
+                                  "sling_main_ps", "sling_main_sb");
+  const Pair r_up = MaxTensions(m, StepNamed(rising.steps, "hoist-to-clearance"), "sling_main_ps",
+                                "sling_main_sb");
+  std::printf("[measured] rising speed: main slings up %.4f / %.4f MN, down %.4f / %.4f MN\n",
+              r_up.ps / 1e6, r_up.sb / 1e6, r_down.ps / 1e6, r_down.sb / 1e6);
+  EXPECT_GT(r_up.Asymmetry(), 0.01);
+  EXPECT_LT(r_down.Asymmetry(), 1e-3);
+
+  // Synchronised: symmetric both ways, and every check of the set-down passes at every instant.
+  const SheerLegRun sync = RunSheerLeg(true, false);
+  ASSERT_EQ(sync.steps.size(), 5u);
+  const SimulatedStep& s_down = StepNamed(sync.steps, "set-down-on-the-barge");
+  const Pair s_main = MaxTensions(m, s_down, "sling_main_ps", "sling_main_sb");
+  const Pair s_top = MaxTensions(m, s_down, "sling_top_ps", "sling_top_sb");
+  std::printf("[measured] synchronised: set-down main slings %.4f / %.4f MN, top %.4f / %.4f MN\n",
+              s_main.ps / 1e6, s_main.sb / 1e6, s_top.ps / 1e6, s_top.sb / 1e6);
+  EXPECT_LT(s_main.Asymmetry(), 1e-3);
+  EXPECT_LT(s_top.Asymmetry(), 1e-3);
+  for (const SimulatedStep& s : sync.steps) {
+    for (const CheckResult& c : s.checks) {
+      std::printf("[measured] synchronised %s: %s %s %s worst %.6g at %.2f s: %s\n", s.name.c_str(),
+                  c.ok ? "ok" : "FAIL", c.kind.c_str(), c.subject.c_str(), c.worst.value,
+                  c.worst.time, c.worst.text.c_str());
+      if (s.name == "set-down-on-the-barge" || s.name == "hoist-to-clearance") {
+        EXPECT_TRUE(c.ok) << s.name << " " << c.kind << " " << c.subject << ": " << c.worst.text;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -30,10 +30,11 @@ SimulateOptions Fast() {
   return o;
 }
 
-std::vector<SimulatedStep> Simulate(const SceneModel& m, const SimulateOptions& o = Fast()) {
+std::vector<SimulatedStep> Simulate(const SceneModel& m, const SimulateOptions& o = Fast(),
+                                    int code = kExitOk) {
   std::vector<SimulatedStep> steps;
   std::ostringstream err;
-  EXPECT_EQ(SimulatePlan(m, o, steps, nullptr, err), kExitOk) << err.str();
+  EXPECT_EQ(SimulatePlan(m, o, steps, nullptr, err), code) << err.str();
   EXPECT_EQ(steps.size(), m.plan.size());
   return steps;
 }
@@ -113,7 +114,9 @@ TEST(SimulateDeterminism, TwoRunsGiveIdenticalCsvAndText) {
             "time[s],step,crane.main_hook.x[m],crane.main_hook.y[m],crane.main_hook.z[m],"
             "payload.x[m],payload.y[m],payload.z[m],crane.hoist.tension[N],crane.base.fx[N],"
             "crane.base.fy[N],crane.base.fz[N],crane.base.mx[N*m],crane.base.my[N*m],"
-            "crane.base.mz[N*m]");
+            "crane.base.mz[N*m],crane.hoist.rope_mbl[ok],crane.hoist.slack_rope[ok],"
+            "crane.main_hook.clearance[ok],payload.clearance[ok],payload.load_tilt[ok],"
+            "crane.luff_drive.actuator_range[ok]");
   size_t rows = 0;
   for (char c : csv[0]) rows += c == '\n' ? 1 : 0;
   std::printf("[measured] %zu CSV rows; text:\n%s", rows - 1, text[0].c_str());
@@ -245,6 +248,16 @@ TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
 // hooks' rocking grew while the top hooks hoisted, and two steps did not settle.)
 SceneModel SteadySheerLeg() { return Compile(kScenes + "sheer_leg_platform.yaml"); }
 
+// Its one failing check in the time domain: when the A-frame stops luffing back, the main
+// spreader bar, which statics leaves 1.03 m from the A-frame, swings to just under the scene's
+// 1 m margin before it settles.
+const char kSheerLegLuffBackClearance[] =
+    "liftplan: check failed: simulate: step 'luff-back': clearance spreader_main at t = ";
+void ExpectOnlyTheLuffBackClearanceFails(const std::string& err) {
+  EXPECT_EQ(err.find(kSheerLegLuffBackClearance), 0u) << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;  // one line
+}
+
 // The default demo: the 900 t topside standing on its jacket (22.8 m) is lifted off, hoisted,
 // luffed back and set down on the barge (18 m, a plan step's `supports`), slings slack. It runs
 // to the end with the support reaction in the CSV and the text, and two runs give
@@ -256,7 +269,8 @@ TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
     SimulateOptions o = Fast();
     o.csv_path = ::testing::TempDir() + "simulate_sheer_leg_" + std::to_string(i) + ".csv";
     std::ostringstream out, err;
-    ASSERT_EQ(RunSimulate(m, o, out, err), kExitOk) << err.str();
+    ASSERT_EQ(RunSimulate(m, o, out, err), kExitCheckFailed) << err.str();
+    ExpectOnlyTheLuffBackClearanceFails(err.str());
     text[i] = out.str();
     csv[i] = ReadFile(o.csv_path);
     std::remove(o.csv_path.c_str());
@@ -282,7 +296,7 @@ TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
 // domain where friction stops it after the tuggers were let go): there its height is compared.
 TEST(SimulateSupports, SheerLegSettlesLikeStatics) {
   const SceneModel m = SteadySheerLeg();
-  const std::vector<SimulatedStep> steps = Simulate(m);
+  const std::vector<SimulatedStep> steps = Simulate(m, Fast(), kExitCheckFailed);
   ASSERT_EQ(steps.size(), 5u);
   const int topside = m.FindBody("topside");
   const Body& body = m.bodies[topside];
