@@ -344,8 +344,14 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     for (size_t a = 0; a < na; ++a) {
       from[a] = world->ActuatorValue(static_cast<int>(a));
       to[a] = step.statics.statics.actuator_value[a];
-      if (!o.synchronised_moves) world->SetActuatorTarget(static_cast<int>(a), to[a]);
+      // A tugger winch holds its new tension at once: it takes no part in the ramp.
+      if (!o.synchronised_moves || model.actuators[a].kind == Actuator::Kind::kTuggerWinch) {
+        world->SetActuatorTarget(static_cast<int>(a), to[a]);
+      }
     }
+    const auto paced = [&](size_t a) {
+      return model.actuators[a].kind != Actuator::Kind::kTuggerWinch && to[a] != from[a];
+    };
 
     // 1. Move, undamped: count the steps each actuator is still on its way (synchronised: the
     // steps in which it is the one that sets the pace).
@@ -353,7 +359,8 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     std::vector<int64_t> moving(na, 0);
     const int64_t move_limit = whole_steps(o.move_max_sec);
     // Synchronised: the fraction of the move commanded so far (all of it when nothing moves).
-    double ramp = from == to ? 1.0 : 0.0;
+    double ramp = 1.0;
+    for (size_t a = 0; a < na; ++a) ramp = paced(a) ? 0.0 : ramp;
     int64_t advanced = 0;
     for (int64_t n = 0;; ++n) {
       bool done = true;
@@ -363,8 +370,8 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
         double share = 1.0 - ramp;
         int pace = -1;
         for (size_t a = 0; a < na; ++a) {
+          if (!paced(a)) continue;
           const double distance = std::abs(to[a] - from[a]);
-          if (distance == 0.0) continue;
           const int ai = static_cast<int>(a);
           const double rate = model.actuators[a].speed.At(world->ActuatorLoad(ai)) * h / distance;
           if (rate < share || pace < 0) pace = static_cast<int>(a);
@@ -372,10 +379,13 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
         }
         ramp = 1.0 - ramp - share < 1e-12 ? 1.0 : ramp + share;
         for (size_t a = 0; a < na; ++a) {
+          if (!paced(a)) continue;
           world->SetActuatorTarget(static_cast<int>(a),
                                    ramp == 1.0 ? to[a] : from[a] + ramp * (to[a] - from[a]));
         }
         if (pace >= 0) ++moving[pace];
+        // An actuator without speed holds the ramp where it is: the move runs into move_max_sec.
+        if (ramp < 1.0) done = false;
       }
       for (size_t a = 0; a < na; ++a) {
         const int ai = static_cast<int>(a);
