@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "planner/cli.h"
 #include "engine/compile/compiler.h"
+#include "planner/cli.h"
 #include "tests/test_support.h"
 
 namespace liftplan {
