@@ -104,28 +104,17 @@ std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& m) 
 
 StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), clearance_(model) {}
 
-std::vector<CheckResult> StepChecker::Check(const SceneState& s,
-                                            const std::vector<LiftBasis>& lifts) const {
-  std::vector<CheckResult> out;
+// Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
+// gravity, less the hook's own weight), with the lift's weight contingency. An in-air chart
+// takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
+// 10.3.3). A chart whose SWL includes the hook block compares it with the hook's mass added.
+void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                                  const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                                  std::vector<CheckResult>& out) const {
   const CheckSettings& settings = model_.checks;
-  const Eigen::Vector3d g = GravityInVessel(model_);
-  const Eigen::Vector3d up = -g.normalized();
   const auto lift_of = [&](int lift) -> const LiftBasis* {
     return lift >= 0 ? &lifts[static_cast<size_t>(lift)] : nullptr;
   };
-
-  // Rope paths of the equilibrium: which ropes touch which bodies, and their pull on each hook.
-  std::vector<RopePath> paths(model_.ropes.size());
-  for (size_t r = 0; r < model_.ropes.size(); ++r) {
-    if (s.ropes[r].active) {
-      paths[r] = ComputeRopePath(model_, kin_, model_.ropes[r], s.poses, s.ropes[r].touched);
-    }
-  }
-
-  // Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
-  // gravity, less the hook's own weight), with the lift's weight contingency. An in-air chart
-  // takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
-  // 10.3.3). A chart whose SWL includes the hook block compares it with the hook's mass added.
   for (const LoadChart& chart : model_.load_charts) {
     const Body& hook = model_.bodies[chart.hook];
     Eigen::Vector3d pull = Eigen::Vector3d::Zero();
@@ -172,11 +161,19 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
                            FormatLength(chart.radius.back()) + ")");
     out.push_back(c);
   }
+}
 
-  // Ropes: the dynamic line tension against MBL over the safety factor (crane ropes: the
-  // tension with the contingency and the DAF of the lift on their hook; slings and grommets
-  // also times the skew load factor; tugger lines hold their winch's constant tension); slack
-  // lines.
+// Ropes: the dynamic line tension against MBL over the safety factor (crane ropes: the
+// tension with the contingency and the DAF of the lift on their hook; slings and grommets
+// also times the skew load factor; tugger lines hold their winch's constant tension); slack
+// lines.
+void StepChecker::CheckRopes(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                             const std::vector<RopePath>& /*paths*/, const Eigen::Vector3d& /*up*/,
+                             std::vector<CheckResult>& out) const {
+  const CheckSettings& settings = model_.checks;
+  const auto lift_of = [&](int lift) -> const LiftBasis* {
+    return lift >= 0 ? &lifts[static_cast<size_t>(lift)] : nullptr;
+  };
   for (size_t r = 0; r < model_.ropes.size(); ++r) {
     const Rope& rope = model_.ropes[r];
     const RopeState& rs = s.ropes[r];
@@ -248,58 +245,67 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
       out.push_back(c);
     }
   }
+}
 
-  // Rigging SWLs of hooks, spreader bars and shackles: the load that hangs from the item (what
-  // it exerts along gravity on the bodies coupled below it and on the slings from it), with the
-  // contingency and the lift's DAF; shackles, which carry one sling, also the skew load factor.
-  {
-    std::vector<double> below(model_.bodies.size(), 0.0);
-    size_t e = 0;
-    for (size_t b = 0; b < model_.bodies.size(); ++b) {
-      const int parent = model_.bodies[b].primary.parent;
-      if (parent != kVessel) below[parent] += up.dot(s.couplings[b].force);
-      for (const Coupling& x : model_.bodies[b].extra) {
-        if (x.parent != kVessel) below[x.parent] += up.dot(s.extra_couplings[e].force);
-        ++e;
-      }
-    }
-    for (size_t r = 0; r < model_.ropes.size(); ++r) {
-      const Rope& rope = model_.ropes[r];
-      if (!s.ropes[r].active || rope.kind == Rope::Kind::kRope ||
-          rope.kind == Rope::Kind::kTugger) {
-        continue;
-      }
-      for (const RopeSpan& span : paths[r].spans) {
-        const double len = span.Length();
-        if (len < 1e-12 || span.body_a == kVessel || span.body_a != rope.path[0].body) continue;
-        const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
-        below[span.body_a] -= span.multiplicity * s.ropes[r].line_tension * up.dot(u);
-      }
-    }
-    for (size_t b = 0; b < model_.bodies.size(); ++b) {
-      const Body& body = model_.bodies[b];
-      if (!(body.swl > 0.0)) continue;
-      const LiftBasis* lift = lift_of(LiftOfBody(lifts, static_cast<int>(b)));
-      const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
-      const double daf = lift != nullptr ? lift->daf : 1.0;
-      const double skew = lift != nullptr && body.role == BodyRole::kShackle ? lift->skew : 1.0;
-      const double load = std::max(0.0, below[b]) / model_.gravity;
-      CheckResult c;
-      c.kind = "rigging_swl";
-      c.subject = body.name;
-      c.value = load * contingency * daf * skew;
-      c.limit = body.swl / model_.gravity;
-      c.utilisation = c.value / c.limit;
-      c.ok = c.value <= c.limit;
-      c.text = "dynamic load " + FormatMass(c.value) + " (" + FormatMass(load) +
-               Factors(contingency, daf, skew) + ") against SWL " + FormatMass(c.limit) + ": " +
-               Percent(c.utilisation);
-      out.push_back(c);
+// Rigging SWLs of hooks, spreader bars and shackles: the load that hangs from the item (what
+// it exerts along gravity on the bodies coupled below it and on the slings from it), with the
+// contingency and the lift's DAF; shackles, which carry one sling, also the skew load factor.
+void StepChecker::CheckRiggingItems(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                                    const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                                    std::vector<CheckResult>& out) const {
+  const auto lift_of = [&](int lift) -> const LiftBasis* {
+    return lift >= 0 ? &lifts[static_cast<size_t>(lift)] : nullptr;
+  };
+  std::vector<double> below(model_.bodies.size(), 0.0);
+  size_t e = 0;
+  for (size_t b = 0; b < model_.bodies.size(); ++b) {
+    const int parent = model_.bodies[b].primary.parent;
+    if (parent != kVessel) below[parent] += up.dot(s.couplings[b].force);
+    for (const Coupling& x : model_.bodies[b].extra) {
+      if (x.parent != kVessel) below[x.parent] += up.dot(s.extra_couplings[e].force);
+      ++e;
     }
   }
+  for (size_t r = 0; r < model_.ropes.size(); ++r) {
+    const Rope& rope = model_.ropes[r];
+    if (!s.ropes[r].active || rope.kind == Rope::Kind::kRope || rope.kind == Rope::Kind::kTugger) {
+      continue;
+    }
+    for (const RopeSpan& span : paths[r].spans) {
+      const double len = span.Length();
+      if (len < 1e-12 || span.body_a == kVessel || span.body_a != rope.path[0].body) continue;
+      const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
+      below[span.body_a] -= span.multiplicity * s.ropes[r].line_tension * up.dot(u);
+    }
+  }
+  for (size_t b = 0; b < model_.bodies.size(); ++b) {
+    const Body& body = model_.bodies[b];
+    if (!(body.swl > 0.0)) continue;
+    const LiftBasis* lift = lift_of(LiftOfBody(lifts, static_cast<int>(b)));
+    const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
+    const double daf = lift != nullptr ? lift->daf : 1.0;
+    const double skew = lift != nullptr && body.role == BodyRole::kShackle ? lift->skew : 1.0;
+    const double load = std::max(0.0, below[b]) / model_.gravity;
+    CheckResult c;
+    c.kind = "rigging_swl";
+    c.subject = body.name;
+    c.value = load * contingency * daf * skew;
+    c.limit = body.swl / model_.gravity;
+    c.utilisation = c.value / c.limit;
+    c.ok = c.value <= c.limit;
+    c.text = "dynamic load " + FormatMass(c.value) + " (" + FormatMass(load) +
+             Factors(contingency, daf, skew) + ") against SWL " + FormatMass(c.limit) + ": " +
+             Percent(c.utilisation);
+    out.push_back(c);
+  }
+}
 
-  // Clearance: every hanging body against the vessel's hull and every crane part it is not
-  // coupled or roped to.
+// Clearance: every hanging body against the vessel's hull and every crane part it is not
+// coupled or roped to.
+void StepChecker::CheckClearances(const SceneState& s, const std::vector<LiftBasis>& /*lifts*/,
+                                  const std::vector<RopePath>& paths, const Eigen::Vector3d& /*up*/,
+                                  std::vector<CheckResult>& out) const {
+  const CheckSettings& settings = model_.checks;
   const auto linked = [&](int hanging, int standing) {
     const Body& b = model_.bodies[hanging];
     if (b.primary.parent == standing) return true;
@@ -351,8 +357,13 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
              margin_text;
     out.push_back(c);
   }
+}
 
-  // Load tilt from the vertical.
+// Load tilt from the vertical.
+void StepChecker::CheckLoadTilt(const SceneState& s, const std::vector<LiftBasis>& /*lifts*/,
+                                const std::vector<RopePath>& /*paths*/, const Eigen::Vector3d& up,
+                                std::vector<CheckResult>& out) const {
+  const CheckSettings& settings = model_.checks;
   for (size_t b = 0; b < model_.bodies.size(); ++b) {
     if (model_.bodies[b].role != BodyRole::kLoad) continue;
     const double cosine = std::clamp(s.poses[b].R.col(2).dot(up), -1.0, 1.0);
@@ -367,8 +378,13 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
              " (" + Basis(settings.max_tilt_stated, "0027/ND 5.3.2") + ")";
     out.push_back(c);
   }
+}
 
-  // Actuator ranges and cylinder strokes.
+// Actuator ranges and cylinder strokes.
+void StepChecker::CheckActuatorRanges(const SceneState& s, const std::vector<LiftBasis>& /*lifts*/,
+                                      const std::vector<RopePath>& /*paths*/,
+                                      const Eigen::Vector3d& /*up*/,
+                                      std::vector<CheckResult>& out) const {
   for (size_t a = 0; a < model_.actuators.size(); ++a) {
     const Actuator& act = model_.actuators[a];
     if (!(act.max > act.min) || act.kind == Actuator::Kind::kWinch) continue;
@@ -385,6 +401,28 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
     if (!c.ok) c.text = show(v) + " outside " + show(act.min) + " to " + show(act.max);
     out.push_back(c);
   }
+}
+
+std::vector<CheckResult> StepChecker::Check(const SceneState& s,
+                                            const std::vector<LiftBasis>& lifts) const {
+  std::vector<CheckResult> out;
+  const Eigen::Vector3d g = GravityInVessel(model_);
+  const Eigen::Vector3d up = -g.normalized();
+
+  // Rope paths of the equilibrium: which ropes touch which bodies, and their pull on each hook.
+  std::vector<RopePath> paths(model_.ropes.size());
+  for (size_t r = 0; r < model_.ropes.size(); ++r) {
+    if (s.ropes[r].active) {
+      paths[r] = ComputeRopePath(model_, kin_, model_.ropes[r], s.poses, s.ropes[r].touched);
+    }
+  }
+
+  CheckLoadCharts(s, lifts, paths, up, out);
+  CheckRopes(s, lifts, paths, up, out);
+  CheckRiggingItems(s, lifts, paths, up, out);
+  CheckClearances(s, lifts, paths, up, out);
+  CheckLoadTilt(s, lifts, paths, up, out);
+  CheckActuatorRanges(s, lifts, paths, up, out);
   return out;
 }
 

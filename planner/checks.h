@@ -10,6 +10,7 @@
 
 #include "engine/compile/scene_model.h"
 #include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
 #include "engine/physics/clearance.h"
 #include "engine/statics/scene_state.h"
 #include "engine/statics/statics.h"
@@ -85,6 +86,26 @@ class StepChecker {
                                  const std::vector<LiftBasis>& lifts) const;
 
  private:
+  // The checks of Check(), by kind, at the state s with its rope paths; each appends to out.
+  void CheckLoadCharts(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                       const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                       std::vector<CheckResult>& out) const;
+  void CheckRopes(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                  const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                  std::vector<CheckResult>& out) const;
+  void CheckRiggingItems(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                         const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                         std::vector<CheckResult>& out) const;
+  void CheckClearances(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                       const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                       std::vector<CheckResult>& out) const;
+  void CheckLoadTilt(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                     const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                     std::vector<CheckResult>& out) const;
+  void CheckActuatorRanges(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                           const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                           std::vector<CheckResult>& out) const;
+
   const SceneModel& model_;
   Kinematics kin_;
   ClearanceQuery clearance_;

@@ -132,22 +132,11 @@ struct View {
   std::string overlay;
 };
 
-std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
-                       const std::vector<RenderState>& states,
-                       const std::vector<std::vector<View>>& views, const ReportOptions& options,
-                       const std::string& scene_sha256) {
+// The summary table: per step its equilibrium, hook loads, highest rope utilisation, warnings
+// and limit checks.
+std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& steps,
+                        const std::vector<RenderState>& states) {
   std::ostringstream o;
-  const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
-    << "</style>\n</head>\n<body>\n";
-  o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
-  o << CoverSheetHtml(m, steps, options, scene_sha256);
-  o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
-    << "are what the vessel exerts on the crane, about the crane base point, in vessel "
-    << "axes.</p>\n";
-
-  // Summary.
   o << "<h2>Summary</h2>\n<table>\n<tr>" << Th("Step") << Th("Name") << Th("Equilibrium")
     << Th("Hook loads") << Th("Highest rope utilisation (tension / MBL)") << Th("Warnings")
     << Th("Limit checks") << "</tr>\n";
@@ -206,6 +195,25 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
     }
   }
   o << "</table>\n";
+  return o.str();
+}
+
+std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
+                       const std::vector<RenderState>& states,
+                       const std::vector<std::vector<View>>& views, const ReportOptions& options,
+                       const std::string& scene_sha256) {
+  std::ostringstream o;
+  const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
+    << "</style>\n</head>\n<body>\n";
+  o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
+  o << CoverSheetHtml(m, steps, options, scene_sha256);
+  o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
+    << "are what the vessel exerts on the crane, about the crane base point, in vessel "
+    << "axes.</p>\n";
+
+  o << SummaryHtml(m, steps, states);
   o << "<p class=\"meta\">Hook load: the resultant pull of the ropes on the hook (hook block, "
     << "rigging and load). Rope utilisation: line tension in one part over its minimum breaking "
     << "load, without a safety factor; it is a figure, not a check. Limit checks: load charts "

@@ -138,6 +138,47 @@ std::vector<std::string> StepWarnings(const SceneModel& m, const StepResult& ste
   return out;
 }
 
+namespace {
+
+// Each lift's design basis: its bodies and slings, masses, static hook load, DAF and skew
+// load factor with their bases.
+void WriteLiftsJson(const SceneModel& m, const std::vector<LiftBasis>& lifts, JsonWriter& w) {
+  w.Key("lifts").BeginArray();
+  for (const LiftBasis& lift : lifts) {
+    w.BeginObject();
+    w.Key("name").String(lift.name);
+    const auto names = [&](const char* key, const std::vector<int>& bodies) {
+      w.Key(key).BeginArray();
+      for (int b : bodies) w.String(m.bodies[b].name);
+      w.EndArray();
+    };
+    names("hooks", lift.hooks);
+    names("loads", lift.loads);
+    names("rigging", lift.rigging);
+    w.Key("slings").BeginArray();
+    for (int r : lift.slings) w.String(m.ropes[r].name);
+    w.EndArray();
+    w.Key("net_mass").Number(lift.net_mass);
+    w.Key("rigging_mass").Number(lift.rigging_mass);
+    w.Key("static_hook_load").Number(lift.static_hook_load);
+    w.Key("daf").Number(lift.daf);
+    w.Key("daf_basis").String(lift.daf_basis);
+    w.Key("indeterminate").Bool(lift.indeterminate);
+    w.Key("skew_load_factor").Number(lift.skew);
+    w.Key("skew_computed");
+    if (lift.skew_computed > 0.0) {
+      w.Number(lift.skew_computed);
+    } else {
+      w.Null();
+    }
+    w.Key("skew_basis").String(lift.skew_basis);
+    w.EndObject();
+  }
+  w.EndArray();
+}
+
+}  // namespace
+
 void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
   const StaticsResult& s = step.statics;
   w.BeginObject();
@@ -251,38 +292,7 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
     w.Null();
   }
   WriteDesignBasisJson(m, w);
-  w.Key("lifts").BeginArray();
-  for (const LiftBasis& lift : step.lifts) {
-    w.BeginObject();
-    w.Key("name").String(lift.name);
-    const auto names = [&](const char* key, const std::vector<int>& bodies) {
-      w.Key(key).BeginArray();
-      for (int b : bodies) w.String(m.bodies[b].name);
-      w.EndArray();
-    };
-    names("hooks", lift.hooks);
-    names("loads", lift.loads);
-    names("rigging", lift.rigging);
-    w.Key("slings").BeginArray();
-    for (int r : lift.slings) w.String(m.ropes[r].name);
-    w.EndArray();
-    w.Key("net_mass").Number(lift.net_mass);
-    w.Key("rigging_mass").Number(lift.rigging_mass);
-    w.Key("static_hook_load").Number(lift.static_hook_load);
-    w.Key("daf").Number(lift.daf);
-    w.Key("daf_basis").String(lift.daf_basis);
-    w.Key("indeterminate").Bool(lift.indeterminate);
-    w.Key("skew_load_factor").Number(lift.skew);
-    w.Key("skew_computed");
-    if (lift.skew_computed > 0.0) {
-      w.Number(lift.skew_computed);
-    } else {
-      w.Null();
-    }
-    w.Key("skew_basis").String(lift.skew_basis);
-    w.EndObject();
-  }
-  w.EndArray();
+  WriteLiftsJson(m, step.lifts, w);
   w.Key("move_instants").Int(step.move_instants);
   w.Key("checks").BeginArray();
   for (const CheckResult& c : step.checks) {

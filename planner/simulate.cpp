@@ -254,6 +254,80 @@ SceneState SampleWorld(const SceneModel& m, const SceneWorld& world,
   return s;
 }
 
+namespace {
+
+// The world clamps targets to the range or stroke, so a statics value outside it could not be
+// reached: refuse rather than simulate a different lift (true when refused, with the message).
+bool OutsideRange(const SceneModel& model, const SimulatedStep& s, std::ostream& err) {
+  for (size_t a = 0; a < model.actuators.size(); ++a) {
+    const Actuator& act = model.actuators[a];
+    const double v = s.statics.statics.actuator_value[a];
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(act.max - act.min));
+    if ((act.min == 0.0 && act.max == 0.0) ||
+        (v >= act.min - tolerance && v <= act.max + tolerance)) {
+      continue;
+    }
+    const bool linear = act.kind == Actuator::Kind::kWinch || act.kind == Actuator::Kind::kCylinder;
+    const auto show = [linear](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
+    err << "liftplan: error: simulate: step '" << s.name << "': actuator '" << act.name
+        << "': the step needs " << show(v) << ", outside its range [" << show(act.min) << ", "
+        << show(act.max) << "]\n";
+    return true;
+  }
+  return false;
+}
+
+// The step's rigging, tuggers and support planes, as the step sets them.
+void ApplyStepInputs(const PlanStep& plan_step, SceneWorld& world) {
+  for (int r : plan_step.attach) world.SetRopeActive(r, true);
+  for (int r : plan_step.detach) world.SetRopeActive(r, false);
+  for (const PlanStep::TuggerTension& t : plan_step.tuggers) {
+    world.SetTuggerTension(t.rope, t.tension);
+  }
+  for (const PlanStep::SupportHeight& sh : plan_step.supports) {
+    if (sh.remove) {
+      world.RemoveSupportPlane(sh.body);
+    } else {
+      world.SetSupportHeight(sh.body, sh.height);
+    }
+  }
+}
+
+// Every failing check, with the step and the instant where it is worst; exit 1 when any.
+int ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, std::ostream& err) {
+  int code = kExitOk;
+  for (const SimulatedStep& s : steps) {
+    for (const CheckResult& c : s.checks) {
+      if (c.ok) continue;
+      err << "liftplan: check failed: simulate: step '" << s.name << "': " << c.kind << " "
+          << c.subject << " at t = " << FormatFixed(s.start_sec + c.worst.time, 3)
+          << " s: " << c.worst.text << "\n";
+      code = kExitCheckFailed;
+    }
+  }
+  return code;
+}
+
+// The settling phase of a step: viscous damping on the hanging bodies until all of them rest
+// for the hold time, or the settle time runs out, or the world fails.
+void Settle(Runner& runner, SceneWorld& world, const SimulateOptions& o, SimulatedStep& step) {
+  const double h = o.dt_sec;
+  const auto whole_steps = [h](double sec) { return static_cast<int64_t>(std::llround(sec / h)); };
+  world.SetSettlingDamping(o.settle_damping_per_sec);
+  const int64_t hold_steps = std::max<int64_t>(1, whole_steps(o.settle_hold_sec));
+  const int64_t settle_limit = whole_steps(o.settle_max_sec);
+  int64_t quiet = 0, n = 0;
+  while (quiet < hold_steps && n < settle_limit && world.Failure().empty()) {
+    runner.Advance();
+    ++n;
+    quiet = runner.AtRest(o.settle_speed) ? quiet + 1 : 0;
+  }
+  step.settled = quiet >= hold_steps;
+  step.settle_sec = static_cast<double>(n) * h;
+}
+
+}  // namespace
+
 int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
                  std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
   steps.clear();
@@ -304,41 +378,12 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
       ReportStaticsFailure(s.statics, err);
       return kExitNotConverged;
     }
-    // The world clamps targets to the range or stroke, so a statics value outside it could not
-    // be reached: refuse rather than simulate a different lift.
-    for (size_t a = 0; a < model.actuators.size(); ++a) {
-      const Actuator& act = model.actuators[a];
-      const double v = s.statics.statics.actuator_value[a];
-      const double tolerance = 1e-9 * std::max(1.0, std::abs(act.max - act.min));
-      if ((act.min == 0.0 && act.max == 0.0) ||
-          (v >= act.min - tolerance && v <= act.max + tolerance)) {
-        continue;
-      }
-      const bool linear =
-          act.kind == Actuator::Kind::kWinch || act.kind == Actuator::Kind::kCylinder;
-      const auto show = [linear](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
-      err << "liftplan: error: simulate: step '" << s.name << "': actuator '" << act.name
-          << "': the step needs " << show(v) << ", outside its range [" << show(act.min) << ", "
-          << show(act.max) << "]\n";
-      return kExitCheckFailed;
-    }
+    if (OutsideRange(model, s, err)) return kExitCheckFailed;
     SimulatedStep& step = s;
     runner.Begin(step);
     step.start_sec = world->time_sec();
 
-    // The step's rigging and tuggers, then every actuator's target.
-    for (int r : plan_step.attach) world->SetRopeActive(r, true);
-    for (int r : plan_step.detach) world->SetRopeActive(r, false);
-    for (const PlanStep::TuggerTension& t : plan_step.tuggers) {
-      world->SetTuggerTension(t.rope, t.tension);
-    }
-    for (const PlanStep::SupportHeight& sh : plan_step.supports) {
-      if (sh.remove) {
-        world->RemoveSupportPlane(sh.body);
-      } else {
-        world->SetSupportHeight(sh.body, sh.height);
-      }
-    }
+    ApplyStepInputs(plan_step, *world);
     const size_t na = model.actuators.size();
     std::vector<double> from(na), to(na);
     for (size_t a = 0; a < na; ++a) {
@@ -419,38 +464,17 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     step.wait_sec = static_cast<double>(wait_steps) * h;
 
     // 3. Settle, damped.
-    world->SetSettlingDamping(o.settle_damping_per_sec);
-    const int64_t hold_steps = std::max<int64_t>(1, whole_steps(o.settle_hold_sec));
-    const int64_t settle_limit = whole_steps(o.settle_max_sec);
-    int64_t quiet = 0, n = 0;
-    while (quiet < hold_steps && n < settle_limit && world->Failure().empty()) {
-      runner.Advance();
-      ++n;
-      quiet = runner.AtRest(o.settle_speed) ? quiet + 1 : 0;
-    }
+    Settle(runner, *world, o, step);
     // A state that became non-finite stops the world (SceneWorld::Failure): say so, never a NaN.
     if (!world->Failure().empty()) {
       err << "liftplan: error: simulate: step '" << step.name << "': " << world->Failure() << "\n";
       return kExitNotConverged;
     }
-    step.settled = quiet >= hold_steps;
-    step.settle_sec = static_cast<double>(n) * h;
     world->SetSettlingDamping(0.0);
     runner.Finish();
     steps.push_back(std::move(s));
   }
-  // Every failing check, with the step and the instant where it is worst.
-  int code = kExitOk;
-  for (const SimulatedStep& s : steps) {
-    for (const CheckResult& c : s.checks) {
-      if (c.ok) continue;
-      err << "liftplan: check failed: simulate: step '" << s.name << "': " << c.kind << " "
-          << c.subject << " at t = " << FormatFixed(s.start_sec + c.worst.time, 3)
-          << " s: " << c.worst.text << "\n";
-      code = kExitCheckFailed;
-    }
-  }
-  return code;
+  return ReportSimulatedChecks(steps, err);
 }
 
 std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedStep& s) {

@@ -193,12 +193,8 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
     const size_t i = points[k];
     const size_t j = points[k + 1];
     RopeSpan span;
-    span.body_a = rope.path[i].kind == RopePoint::Kind::kWinch
-                      ? model.actuators[rope.path[i].index].body
-                      : rope.path[i].body;
-    span.body_b = rope.path[j].kind == RopePoint::Kind::kWinch
-                      ? model.actuators[rope.path[j].index].body
-                      : rope.path[j].body;
+    span.body_a = body_of(rope.path[i]);
+    span.body_b = body_of(rope.path[j]);
     span.p_a = departure[i];
     span.p_b = arrival[j];
     span.multiplicity = (k + 2 == points.size()) ? rope.parts : 1;
