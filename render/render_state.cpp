@@ -13,6 +13,11 @@ namespace liftplan {
 
 RenderState MakeRenderState(const SceneModel& model, const StaticsResult& statics,
                             const std::string& title) {
+  return MakeRenderState(model, StateOf(statics), title);
+}
+
+RenderState MakeRenderState(const SceneModel& model, const SceneState& statics,
+                            const std::string& title) {
   RenderState s;
   s.poses = statics.poses;
   s.title = title;

@@ -16,6 +16,7 @@
 #include "engine/compile/scene_model.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/rope_path.h"
+#include "engine/statics/scene_state.h"
 #include "engine/statics/statics.h"
 #include "render/camera.h"
 #include "render/png.h"
@@ -47,6 +48,10 @@ struct RenderState {
 // touches, no highlights, and labels: `title`, then each hook's load (the pull of its ropes, in
 // tonnes) and the rope utilisation (line tension over MBL) of every rope that has an MBL.
 RenderState MakeRenderState(const SceneModel& model, const StaticsResult& statics,
+                            const std::string& title);
+// The same of any scene state: a statics equilibrium's (as above) or an instant of the time
+// domain (planner/simulate.h, SampleWorld).
+RenderState MakeRenderState(const SceneModel& model, const SceneState& state,
                             const std::string& title);
 
 struct RenderOptions {

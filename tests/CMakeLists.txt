@@ -26,6 +26,7 @@ add_executable(liftplan_tests
   simulate_checks_test.cpp
   scenes_test.cpp
   heave_compensator_test.cpp
+  mid_simulate_state_test.cpp
   units_test.cpp
   waves_test.cpp
   render_test.cpp

@@ -7,12 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/cli.h"
 #include "engine/compile/compiler.h"
-#include "render/png.h"
-#include "render/renderer.h"
+#include "planner/cli.h"
 #include "planner/report.h"
 #include "planner/static_plan.h"
+#include "render/png.h"
+#include "render/renderer.h"
 
 namespace liftplan {
 namespace {

@@ -25,8 +25,8 @@
 #include "engine/model/rope_path.h"
 #include "engine/physics/private/motion_spline.h"
 #include "engine/physics/private/path_row.h"
-#include "engine/physics/scene_world.h"
 #include "engine/physics/private/support_rows.h"
+#include "engine/physics/scene_world.h"
 
 static_assert(
     std::is_same<btScalar, double>::value,
