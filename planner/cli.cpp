@@ -344,12 +344,7 @@ std::optional<SceneModel> Compile(const Options& o, std::ostream& err) {
 }
 
 void ReportFailure(const StepResult& step, std::ostream& err) {
-  err << "liftplan: error: step '" << step.name << "': no equilibrium: " << step.statics.failure;
-  if (!step.statics.unsettled.empty()) {
-    err << "; not settled:";
-    for (const std::string& b : step.statics.unsettled) err << " " << b;
-  }
-  err << "\n";
+  err << "liftplan: error: " << NoEquilibriumText(step) << "\n";
 }
 
 int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {

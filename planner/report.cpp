@@ -467,12 +467,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   }
   if (steps.size() != model.plan.size() || !steps.back().statics.converged) {
     const StepResult& last = steps.back();
-    std::string why = "step '" + last.name + "': no equilibrium: " + last.statics.failure;
-    if (!last.statics.unsettled.empty()) {
-      why += "; not settled:";
-      for (const std::string& b : last.statics.unsettled) why += " " + b;
-    }
-    return fail(why, kExitNotConverged);
+    return fail(NoEquilibriumText(last), kExitNotConverged);
   }
 
   // Snapshots: per step the isometric view with its labels, a side elevation and a plan view,

@@ -207,13 +207,8 @@ bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) 
 }
 
 void ReportStaticsFailure(const StepResult& step, std::ostream& err) {
-  err << "liftplan: error: simulate: step '" << step.name
-      << "': no statics equilibrium to drive to: " << step.statics.failure;
-  if (!step.statics.unsettled.empty()) {
-    err << "; not settled:";
-    for (const std::string& b : step.statics.unsettled) err << " " << b;
-  }
-  err << "\n";
+  err << "liftplan: error: simulate: "
+      << NoEquilibriumText(step, "no statics equilibrium to drive to") << "\n";
 }
 
 }  // namespace

@@ -6,6 +6,15 @@
 
 namespace liftplan {
 
+std::string NoEquilibriumText(const StepResult& step, const std::string& what) {
+  std::string text = "step '" + step.name + "': " + what + ": " + step.statics.failure;
+  if (!step.statics.unsettled.empty()) {
+    text += "; not settled:";
+    for (const std::string& b : step.statics.unsettled) text += " " + b;
+  }
+  return text;
+}
+
 double MoveDuration(const Actuator& a, double from, double to, double load) {
   const double distance = std::abs(to - from);
   if (distance == 0.0 || a.speed.speed.empty()) return 0.0;

@@ -29,6 +29,10 @@ struct StepResult {
   int move_instants = 0;
 };
 
+// The one account of a step without an equilibrium, for every command that meets one:
+// "step 'NAME': WHAT: the solver's failure[; not settled: BODY...]".
+std::string NoEquilibriumText(const StepResult& step, const std::string& what = "no equilibrium");
+
 // Seconds an actuator needs to move from `from` to `to` carrying at most `load` (N or N*m): at
 // its speed limit, on a trapezoidal profile when it has an acceleration limit.
 double MoveDuration(const Actuator& actuator, double from, double to, double load);
