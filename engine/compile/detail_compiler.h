@@ -324,12 +324,6 @@ class Compiler {
 
   bool OnCraneOrVessel(int body, int crane) const;
 
-  // A crane is driven when every DOF of its parts is fixed or moved by a joint drive or slewing
-  // gear and nothing acts between its parts and the vessel alone (a rope or cylinder, a fixed
-  // coupling of a hook, load or rigging body): the engine then moves its parts as prescribed
-  // instead of simulating them as one multibody.
-  bool IsDrivenCrane(int crane) const;
-
   // Crane parts: no closed loops; and on a crane that is not driven (one multibody of one-DOF
   // joints), a parent on the same crane and at most one free or actuated DOF per part.
   void CheckCranePartJoints(const std::vector<bool>& driven);

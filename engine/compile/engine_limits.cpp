@@ -34,45 +34,6 @@ bool Compiler::OnCraneOrVessel(int body, int crane) const {
          (model_.bodies[body].role == BodyRole::kCranePart && model_.bodies[body].crane == crane);
 }
 
-bool Compiler::IsDrivenCrane(int crane) const {
-  bool any = false;
-  for (const Body& body : model_.bodies) {
-    if (body.role != BodyRole::kCranePart || body.crane != crane) continue;
-    any = true;
-    if (!body.extra.empty()) return false;
-    for (const DofMode& d : body.primary.dofs) {
-      if (d.kind == DofMode::Kind::kFree) return false;
-      if (d.kind != DofMode::Kind::kActuated) continue;
-      const Actuator::Kind k = model_.actuators[d.actuator].kind;
-      if (k != Actuator::Kind::kJointDrive && k != Actuator::Kind::kSlewingGear) return false;
-    }
-  }
-  if (!any) return false;
-  for (const Rope& rope : model_.ropes) {
-    if (rope.kind == Rope::Kind::kTugger) continue;
-    bool moved = false;
-    for (const RopePoint& p : rope.path) moved = moved || !OnCraneOrVessel(p.body, crane);
-    if (!moved) return false;
-  }
-  for (const Actuator& a : model_.actuators) {
-    if (a.kind == Actuator::Kind::kCylinder && OnCraneOrVessel(a.body, crane) &&
-        OnCraneOrVessel(a.to_body, crane)) {
-      return false;
-    }
-  }
-  for (size_t b = 0; b < model_.bodies.size(); ++b) {
-    const Body& body = model_.bodies[b];
-    if (body.role == BodyRole::kCranePart) continue;
-    for (size_t i = 0; i <= body.extra.size(); ++i) {
-      const Coupling& k = CouplingOf(static_cast<int>(b), static_cast<int>(i));
-      if (k.SuppressedCount() == 6 && k.parent != kVessel && OnCraneOrVessel(k.parent, crane)) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 void Compiler::CheckCranePartJoints(const std::vector<bool>& driven) {
   for (size_t i = 0; i < model_.bodies.size(); ++i) {
     const Body& b = model_.bodies[i];
@@ -214,7 +175,8 @@ void Compiler::CheckRowBodies(const std::vector<int>& multi) {
 
 void Compiler::CheckEngineLimits() {
   std::vector<bool> driven(model_.cranes.size());
-  for (size_t c = 0; c < model_.cranes.size(); ++c) driven[c] = IsDrivenCrane(static_cast<int>(c));
+  for (size_t c = 0; c < model_.cranes.size(); ++c)
+    driven[c] = liftplan::IsDrivenCrane(model_, static_cast<int>(c));
   CheckCranePartJoints(driven);
   CheckHangingCouplings();
   CheckRowBodies(Multibodies(driven));

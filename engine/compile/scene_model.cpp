@@ -92,4 +92,45 @@ int SceneModel::FreeDofCount() const {
   return n;
 }
 
+bool IsDrivenCrane(const SceneModel& m, int crane) {
+  const auto on_crane_or_vessel = [&](int b) {
+    return b == kVessel || (m.bodies[b].role == BodyRole::kCranePart && m.bodies[b].crane == crane);
+  };
+  bool any = false;
+  for (const Body& body : m.bodies) {
+    if (body.role != BodyRole::kCranePart || body.crane != crane) continue;
+    any = true;
+    if (!body.extra.empty()) return false;
+    for (const DofMode& d : body.primary.dofs) {
+      if (d.kind == DofMode::Kind::kFree) return false;
+      if (d.kind != DofMode::Kind::kActuated) continue;
+      const Actuator::Kind k = m.actuators[d.actuator].kind;
+      if (k != Actuator::Kind::kJointDrive && k != Actuator::Kind::kSlewingGear) return false;
+    }
+  }
+  if (!any) return false;
+  for (const Rope& rope : m.ropes) {
+    if (rope.kind == Rope::Kind::kTugger) continue;
+    bool moved = false;
+    for (const RopePoint& p : rope.path) moved = moved || !on_crane_or_vessel(p.body);
+    if (!moved) return false;
+  }
+  for (const Actuator& a : m.actuators) {
+    if (a.kind == Actuator::Kind::kCylinder && on_crane_or_vessel(a.body) &&
+        on_crane_or_vessel(a.to_body)) {
+      return false;
+    }
+  }
+  for (const Body& body : m.bodies) {
+    if (body.role == BodyRole::kCranePart) continue;
+    for (size_t i = 0; i <= body.extra.size(); ++i) {
+      const Coupling& k = i == 0 ? body.primary : body.extra[i - 1];
+      if (k.SuppressedCount() == 6 && k.parent != kVessel && on_crane_or_vessel(k.parent)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace liftplan

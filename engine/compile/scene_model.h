@@ -309,4 +309,12 @@ struct SceneModel {
   int FreeDofCount() const;
 };
 
+// A crane is driven when every DOF of its parts is fixed or moved by a joint drive or slewing
+// gear (none free, none held by a rope or cylinder) and nothing would be left between driven
+// parts and the vessel alone: a rope or cylinder needs a body the time domain moves, a fixed
+// coupling from a hook, load or rigging body a multibody to hold. The time domain moves such a
+// crane's parts as prescribed (physics/scene_world.h); the compiler refuses for the others
+// what the time domain cannot build (compile/engine_limits.cpp).
+bool IsDrivenCrane(const SceneModel& model, int crane);
+
 }  // namespace liftplan

@@ -78,7 +78,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   w.BuildVessel();
   w.kinematic_crane.assign(m.cranes.size(), false);
   for (size_t c = 0; c < m.cranes.size(); ++c)
-    w.kinematic_crane[c] = w.IsDriven(static_cast<int>(c));
+    w.kinematic_crane[c] = IsDrivenCrane(m, static_cast<int>(c));
   w.kin_config = config;
   w.kin_poses = X;
   w.kin_v.assign(n, Eigen::Vector3d::Zero());

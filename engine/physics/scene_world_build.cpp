@@ -207,49 +207,6 @@ void SceneWorld::Impl::BuildCrane(int crane, const Configuration& config) {
   Finish(added);
 }
 
-bool SceneWorld::Impl::IsDriven(int crane) const {
-  const auto on_crane_or_vessel = [&](int b) {
-    return b == kVessel ||
-           (model.bodies[b].role == BodyRole::kCranePart && model.bodies[b].crane == crane);
-  };
-  bool any = false;
-  for (const Body& body : model.bodies) {
-    if (body.role != BodyRole::kCranePart || body.crane != crane) continue;
-    any = true;
-    if (!body.extra.empty()) return false;
-    for (const DofMode& d : body.primary.dofs) {
-      if (d.kind == DofMode::Kind::kFree) return false;
-      if (d.kind != DofMode::Kind::kActuated) continue;
-      const Actuator::Kind k = model.actuators[d.actuator].kind;
-      if (k != Actuator::Kind::kJointDrive && k != Actuator::Kind::kSlewingGear) return false;
-    }
-  }
-  if (!any) return false;
-  for (const Rope& rope : model.ropes) {
-    if (rope.kind == Rope::Kind::kTugger) continue;
-    bool moved = false;
-    for (const RopePoint& p : rope.path) moved = moved || !on_crane_or_vessel(PointBody(p));
-    if (!moved) return false;
-  }
-  for (const Actuator& a : model.actuators) {
-    if (a.kind == Actuator::Kind::kCylinder && on_crane_or_vessel(a.body) &&
-        on_crane_or_vessel(a.to_body)) {
-      return false;
-    }
-  }
-  for (size_t b = 0; b < model.bodies.size(); ++b) {
-    const Body& body = model.bodies[b];
-    if (body.role == BodyRole::kCranePart) continue;
-    for (size_t i = 0; i <= body.extra.size(); ++i) {
-      const Coupling& k = CouplingOf(static_cast<int>(b), static_cast<int>(i));
-      if (k.SuppressedCount() == 6 && k.parent != kVessel && on_crane_or_vessel(k.parent)) {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 SceneWorld::Impl::Joint SceneWorld::Impl::ClassifyCoupling(int child, const Coupling& k) const {
   const std::string who = "body '" + model.bodies[child].name + "'";
   int suppressed = 0;

@@ -216,12 +216,6 @@ struct SceneWorld::Impl {
 
   void BuildCrane(int crane, const Configuration& config);
 
-  // A crane is driven when every DOF of its parts is fixed or moved by a joint drive or slewing
-  // gear (none free, none held by a rope or cylinder) and nothing would be left between driven
-  // parts and the vessel alone: a rope or cylinder needs a body Bullet moves, a fixed coupling
-  // from a hook, load or rigging body a multibody to hold.
-  bool IsDriven(int crane) const;
-
   // The poses of the driven cranes' parts at the end of the step (actuators at their ramped
   // values) and their velocities over it.
   void MoveDrivenCranes();
