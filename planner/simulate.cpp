@@ -358,6 +358,9 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
   }
   if (csv) CsvHeader(model, *csv);
   Runner runner(model, *world, sample_every, csv);
+  // Each actuator's static load where the last step ended: a move's speed limit is read from the
+  // speed table at the larger static load of its start and end (StaticPlan's step durations).
+  std::vector<double> loads_before = first.statics.actuator_load;
 
   for (size_t i = 0; i < model.plan.size(); ++i) {
     const PlanStep& plan_step = model.plan[i];
@@ -380,10 +383,16 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
 
     ApplyStepInputs(plan_step, *world);
     const size_t na = model.actuators.size();
-    std::vector<double> from(na), to(na);
+    std::vector<double> from(na), to(na), speed(na, 0.0);
     for (size_t a = 0; a < na; ++a) {
       from[a] = world->ActuatorValue(static_cast<int>(a));
       to[a] = step.statics.statics.actuator_value[a];
+      const double static_load =
+          std::max(std::abs(loads_before[a]), std::abs(step.statics.statics.actuator_load[a]));
+      speed[a] = model.actuators[a].speed.At(static_load);
+      if (!o.speed_at_dynamic_load && model.actuators[a].kind != Actuator::Kind::kTuggerWinch) {
+        world->SetActuatorSpeed(static_cast<int>(a), speed[a]);
+      }
       // A tugger winch holds its new tension at once: it takes no part in the ramp.
       if (!o.synchronised_moves || model.actuators[a].kind == Actuator::Kind::kTuggerWinch) {
         world->SetActuatorTarget(static_cast<int>(a), to[a]);
@@ -413,7 +422,10 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
           if (!paced(a)) continue;
           const double distance = std::abs(to[a] - from[a]);
           const int ai = static_cast<int>(a);
-          const double rate = model.actuators[a].speed.At(world->ActuatorLoad(ai)) * h / distance;
+          const double v = o.speed_at_dynamic_load
+                               ? model.actuators[a].speed.At(world->ActuatorLoad(ai))
+                               : speed[a];
+          const double rate = v * h / distance;
           if (rate < share || pace < 0) pace = static_cast<int>(a);
           share = std::min(share, rate);
         }
@@ -466,6 +478,7 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
       return kExitNotConverged;
     }
     world->SetSettlingDamping(0.0);
+    loads_before = step.statics.statics.actuator_load;
     runner.Finish();
     steps.push_back(std::move(s));
   }

@@ -13,17 +13,23 @@
 //      SimulateOptions::synchronised_moves): every actuator's target moves from where it stood
 //      to its statics value along one ramp parameter s, all together, as statics' own path
 //      checks assume (path_checks.h) and as the hoists of a multi-hook lift are run; each time
-//      step s advances as far as the slowest actuator goes at its speed limit for its load at
-//      that instant (load-dependent where the scene gives a table), and the others keep to
-//      their share of the move. The move's duration is then the whole move; the governing
-//      actuator is the one that set the pace most often: ceil(distance / (speed x dt)) steps
-//      for one actuator at a constant speed limit. Independent (synchronised_moves false):
-//      each actuator ramps on its own at its speed limit, and a reference such as a hook height
-//      is met only at the end of the move. Winches whose speed falls with their load then run
-//      apart while they lower a load shared by several hooks: the lighter winch pays out
-//      faster, its hook goes lower and sheds still more load (while hoisting the lighter one
-//      gains: stable). The sheer leg's set-down so loses a sling pair and overloads the others
-//      (simulate_checks_test.cpp).
+//      step s advances as far as the slowest actuator goes at its speed limit in one step, and
+//      the others keep to their share of the move. The move's duration is then the whole move;
+//      the governing actuator is the one that set the pace most often: ceil(distance /
+//      (speed x dt)) steps for one actuator at a constant speed limit. Independent
+//      (synchronised_moves false): each actuator ramps on its own at its speed limit, and a
+//      reference such as a hook height is met only at the end of the move.
+//      The speed limit of a move is the one statics' step durations use (MoveDuration): the
+//      scene's speed table at the larger of the actuator's static loads at the move's start
+//      and end, held for the whole move (SceneWorld::SetActuatorSpeed), as a winch is run at
+//      the speed its load chart allows for the lift. Read instead at the load of each instant
+//      (speed_at_dynamic_load, for studies), a table whose speed falls with the load makes
+//      lowering unstable: more tension slows the payout, the falling load is braked and
+//      stretches the rope further, which slows the payout more (negative damping, a growth
+//      rate of about EA/L x |dv/dT| / 2), while hoisting is damped the same way. The sheer
+//      leg's four hooks so set a 900 t topside bouncing on its way down; run independently
+//      the winches also run apart: the lighter winch pays out faster, its hook goes lower and
+//      sheds still more load, and the lift loses a sling pair (simulate_checks_test.cpp).
 //   2. Wait: the step's `wait`, rounded to whole time steps.
 //   3. Settle: SceneWorld::SetSettlingDamping(settle_damping_per_sec) on the floating bodies
 //      (hooks, loads, rigging), until every one of them moves slower than settle_speed (m/s, and
@@ -92,6 +98,7 @@ struct SimulateOptions {
   double settle_max_sec = 300.0;        // s, at most, per step
   double move_max_sec = 24 * 3600.0;    // s: a move not done by then is an error (exit 3)
   bool synchronised_moves = true;       // the actuators' targets move together (see above)
+  bool speed_at_dynamic_load = false;   // speed tables read at the instant's load (see above)
 };
 
 struct SimulatedStep {

@@ -272,9 +272,12 @@ plan:
       sheer_leg.main_sb_height: 45.8 m
       sheer_leg.top_ps_height: 47.1 m
       sheer_leg.top_sb_height: 47.1 m
+  # Luffed back to 75 deg, not further: the main spreader then hangs 1.11 m from the A-frame in
+  # statics and 1.10 m at the closest instant of the move in the time domain (at 76 deg, 1.03 m
+  # in statics and 0.99 m as the load trails the luffing A-frame: below the 1 m margin).
   - name: luff-back
     set:
-      sheer_leg.aframe_luff: 76 deg
+      sheer_leg.aframe_luff: 75 deg
   - name: set-down-on-the-barge              # grillage on the transport barge at 18 m
     supports: {topside: 18 m}
     set:

@@ -226,7 +226,7 @@ struct SheerLegRun {
   std::string err;
 };
 
-SheerLegRun RunSheerLeg(bool synchronised, bool speed_rises_with_load) {
+SheerLegRun RunSheerLeg(bool synchronised, bool speed_rises_with_load, bool speed_at_dynamic_load) {
   SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
   if (speed_rises_with_load) {
     for (Actuator& a : m.actuators) {
@@ -235,6 +235,7 @@ SheerLegRun RunSheerLeg(bool synchronised, bool speed_rises_with_load) {
   }
   SimulateOptions o = Fast();
   o.synchronised_moves = synchronised;
+  o.speed_at_dynamic_load = speed_at_dynamic_load;
   SheerLegRun run;
   std::ostringstream err;
   run.code = SimulatePlan(m, o, run.steps, nullptr, err);
@@ -261,20 +262,21 @@ const SimulatedStep& StepNamed(const std::vector<SimulatedStep>& steps, const st
 }
 
 // Why the topside rocked on the way down. With the winches run independently, each at the speed
-// its load allows (30, 20, 8 m/min at 0, 400, 900 kN), lowering is unstable: the winch of the
-// lighter hook pays out faster, its hook goes lower, its sling sheds load, and it runs faster
-// still. A difference of a few newtons grows until a sling pair goes slack and the others carry
-// the load: the port/starboard symmetry of the lift breaks in 'set-down-on-the-barge', before
-// the topside lands, and the checks fail there (the original plan as the time domain ran it).
-// Hoisting is stable (the lighter winch hauls faster and takes load back), so 'hoist-to-clearance'
-// stays symmetric. The same scene with every speed table reversed (speed rising with the load)
-// turns it round: the hoist breaks the symmetry and the lowering keeps it. Same solver, same
-// constraint order, same time step: the asymmetry comes from the winches' speed law, not from
-// the numerics. Synchronised moves (the default, simulate.h) hold every hook to its share of the
-// move and keep the lift symmetric through the set-down.
+// its load of the instant allows (30, 20, 8 m/min at 0, 400, 900 kN), lowering is unstable: the
+// winch of the lighter hook pays out faster, its hook goes lower, its sling sheds load, and it
+// runs faster still. A difference of a few newtons grows until a sling pair goes slack and the
+// others carry the load: the port/starboard symmetry of the lift breaks in 'set-down-on-the-barge',
+// before the topside lands, and the checks fail there (the original plan as the time domain ran
+// it). Hoisting is stable (the lighter winch hauls faster and takes load back), so
+// 'hoist-to-clearance' stays symmetric. The same scene with every speed table reversed (speed
+// rising with the load) turns it round: the hoist breaks the symmetry and the lowering keeps it.
+// Same solver, same constraint order, same time step: the asymmetry comes from the winches' speed
+// law, not from the numerics. Synchronised moves at the plan's speeds (the defaults, simulate.h:
+// each winch's speed read once from its static load) hold every hook to its share of the move and
+// keep the lift symmetric through the set-down.
 TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
   const SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
-  const SheerLegRun independent = RunSheerLeg(false, false);
+  const SheerLegRun independent = RunSheerLeg(false, false, true);
   ASSERT_EQ(independent.code, kExitCheckFailed) << independent.err;
   ASSERT_EQ(independent.steps.size(), 5u);
   std::printf("[measured] independent winches:\n%s", independent.err.c_str());
@@ -305,7 +307,7 @@ TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
             std::string::npos);
 
   // Speed rising with the load: the hoist breaks the symmetry, the lowering keeps it.
-  const SheerLegRun rising = RunSheerLeg(false, true);
+  const SheerLegRun rising = RunSheerLeg(false, true, true);
   ASSERT_EQ(rising.steps.size(), 5u);
   const Pair r_down = MaxTensions(m, StepNamed(rising.steps, "set-down-on-the-barge"),
                                   "sling_main_ps", "sling_main_sb");
@@ -317,7 +319,7 @@ TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
   EXPECT_LT(r_down.Asymmetry(), 1e-3);
 
   // Synchronised: symmetric both ways, and every check of the set-down passes at every instant.
-  const SheerLegRun sync = RunSheerLeg(true, false);
+  const SheerLegRun sync = RunSheerLeg(true, false, false);
   ASSERT_EQ(sync.steps.size(), 5u);
   const SimulatedStep& s_down = StepNamed(sync.steps, "set-down-on-the-barge");
   const Pair s_main = MaxTensions(m, s_down, "sling_main_ps", "sling_main_sb");
@@ -336,6 +338,96 @@ TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace liftplan
+
+namespace liftplan {
+namespace {
+
+// A winch whose speed falls with its load (tests/data/simulate_e4_speed_law.yaml: 165 t on one
+// undamped hoist part), run at 1 ms as `liftplan simulate` runs it.
+struct SpeedLawRun {
+  int code = -1;
+  std::vector<SimulatedStep> steps;
+  SceneModel model;
+};
+SpeedLawRun RunSpeedLaw(bool speed_at_dynamic_load) {
+  SpeedLawRun run;
+  run.model = Compile(kData + "simulate_e4_speed_law.yaml");
+  SimulateOptions o;
+  o.speed_at_dynamic_load = speed_at_dynamic_load;
+  std::ostringstream err;
+  run.code = SimulatePlan(run.model, o, run.steps, nullptr, err);
+  return run;
+}
+
+// The transient bounds of step i of a run: the static tension T0 at the step's end, and the
+// tension amplitude v sqrt(k m) of the hanging mass set oscillating by a start or a stop at speed
+// v, k = EA / L at the longest and the shortest payout L of the move.
+struct Transient {
+  double t0 = 0, a_min = 0, a_max = 0, peak = 0;
+};
+Transient TransientOf(const SpeedLawRun& run, int i) {
+  const SceneModel& m = run.model;
+  const int rope = m.FindRope("crane.hoist");
+  const int winch = m.FindActuator("crane.hoist_winch");
+  const double mass = 165e3;  // hook 5 t + payload 160 t
+  const double ea = m.ropes[rope].ea;
+  const StaticsResult& before = run.steps[i - 1].statics.statics;
+  const StaticsResult& end = run.steps[i].statics.statics;
+  Transient t;
+  t.t0 = end.ropes[rope].line_tension;
+  const double v = m.actuators[winch].speed.At(t.t0);
+  const double shortest = std::min(before.actuator_value[winch], end.actuator_value[winch]);
+  const double longest = std::max(before.actuator_value[winch], end.actuator_value[winch]);
+  t.a_min = v * std::sqrt(ea / longest * mass);
+  t.a_max = v * std::sqrt(ea / shortest * mass);
+  t.peak = run.steps[i].max_rope_tension[rope];
+  std::printf("[measured] %s: T0 %.4f MN, v %.4f m/s, amplitude %.4f..%.4f MN, peak %.4f MN\n",
+              run.steps[i].name.c_str(), t.t0 / 1e6, v, t.a_min / 1e6, t.a_max / 1e6, t.peak / 1e6);
+  return t;
+}
+
+// The plan's speed (the table at the static load, held over the move, as statics' step
+// durations use it): the move starts and stops at full speed, and each start or stop sets the
+// hanging mass m oscillating on the rope's stiffness k = EA / L (L the payout, the unstretched
+// length) with a tension amplitude of v sqrt(k m) about the static tension T0: the largest
+// tension of the step lies between T0 + v sqrt(k m) (one transient) and T0 + 2 v sqrt(k m)
+// (start and stop in phase).
+TEST(SimulateSpeedLaw, ThePlanSpeedLowersWithinTheStartAndStopTransients) {
+  const SpeedLawRun plan = RunSpeedLaw(false);
+  ASSERT_EQ(plan.code, kExitOk);
+  ASSERT_EQ(plan.steps.size(), 3u);
+  for (int i : {1, 2}) {
+    const Transient t = TransientOf(plan, i);
+    EXPECT_GT(t.peak, t.t0 + 0.97 * t.a_min) << plan.steps[i].name;
+    EXPECT_LT(t.peak, t.t0 + 2.03 * t.a_max) << plan.steps[i].name;
+  }
+}
+
+// Read at each instant's load instead, the same table makes lowering unstable (more tension,
+// slower payout, the falling load braked harder: negative damping of k |dv/dT| / 2, about
+// 1.1 1/s here): the rope goes slack during the move and snatches. Hoisting is damped by the
+// same law and stays within the transient bound.
+TEST(SimulateSpeedLaw, TheSpeedAtEachInstantsLoadMakesLoweringUnstable) {
+  const SpeedLawRun plan = RunSpeedLaw(false);
+  const SpeedLawRun dynamic = RunSpeedLaw(true);
+  ASSERT_EQ(plan.steps.size(), 3u);
+  ASSERT_EQ(dynamic.steps.size(), 3u);
+  EXPECT_EQ(dynamic.code, kExitCheckFailed);
+  const SimulatedStep& lower = dynamic.steps[1];
+  const CheckResult* slack = Find(lower.checks, "slack_rope", "crane.hoist");
+  ASSERT_TRUE(slack);
+  EXPECT_FALSE(slack->ok) << slack->worst.text;
+  EXPECT_LT(slack->worst.time - lower.start_sec, lower.move_sec);
+  const Transient plan_lower = TransientOf(plan, 1);
+  const Transient dynamic_lower = TransientOf(dynamic, 1);
+  EXPECT_GT(dynamic_lower.peak, dynamic_lower.t0 + 2.03 * dynamic_lower.a_max);
+  EXPECT_GT(dynamic_lower.peak, 1.5 * plan_lower.peak);
+  const Transient dynamic_raise = TransientOf(dynamic, 2);
+  EXPECT_LT(dynamic_raise.peak, dynamic_raise.t0 + 2.03 * dynamic_raise.a_max);
 }
 
 }  // namespace

@@ -243,25 +243,16 @@ TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
   EXPECT_LT(worst, 1e-6 * largest);
 }
 
-// The shipped sheer leg as it is: 2 % rope damping and the winches' load-dependent speeds. (Before
+// The shipped sheer leg as it is: 2 % rope damping and the winches' load-dependent speeds, each
+// move at the speed of its static load. It passes every check at every instant. (Before
 // the lumped tackle's length was made stationary at its tangent point, rope_path.h, its main
 // hooks' rocking grew while the top hooks hoisted, and two steps did not settle.)
 SceneModel SteadySheerLeg() { return Compile(kScenes + "sheer_leg_platform.yaml"); }
 
-// Its one failing check in the time domain: when the A-frame stops luffing back, the main
-// spreader bar, which statics leaves 1.03 m from the A-frame, swings to just under the scene's
-// 1 m margin before it settles.
-const char kSheerLegLuffBackClearance[] =
-    "liftplan: check failed: simulate: step 'luff-back': clearance spreader_main at t = ";
-void ExpectOnlyTheLuffBackClearanceFails(const std::string& err) {
-  EXPECT_EQ(err.find(kSheerLegLuffBackClearance), 0u) << err;
-  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;  // one line
-}
-
 // The default demo: the 900 t topside standing on its jacket (22.8 m) is lifted off, hoisted,
 // luffed back and set down on the barge (18 m, a plan step's `supports`), slings slack. It runs
 // to the end with the support reaction in the CSV and the text, and two runs give
-// byte-identical CSV and text.
+// byte-identical CSV and text, every check passing.
 TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
   const SceneModel m = SteadySheerLeg();
   std::string text[2], csv[2];
@@ -269,8 +260,8 @@ TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
     SimulateOptions o = Fast();
     o.csv_path = ::testing::TempDir() + "simulate_sheer_leg_" + std::to_string(i) + ".csv";
     std::ostringstream out, err;
-    ASSERT_EQ(RunSimulate(m, o, out, err), kExitCheckFailed) << err.str();
-    ExpectOnlyTheLuffBackClearanceFails(err.str());
+    ASSERT_EQ(RunSimulate(m, o, out, err), kExitOk) << err.str();
+    EXPECT_EQ(err.str(), "");
     text[i] = out.str();
     csv[i] = ReadFile(o.csv_path);
     std::remove(o.csv_path.c_str());
@@ -296,7 +287,7 @@ TEST(SimulateSupports, SheerLegRunsToTheEndDeterministically) {
 // domain where friction stops it after the tuggers were let go): there its height is compared.
 TEST(SimulateSupports, SheerLegSettlesLikeStatics) {
   const SceneModel m = SteadySheerLeg();
-  const std::vector<SimulatedStep> steps = Simulate(m, Fast(), kExitCheckFailed);
+  const std::vector<SimulatedStep> steps = Simulate(m, Fast(), kExitOk);
   ASSERT_EQ(steps.size(), 5u);
   const int topside = m.FindBody("topside");
   const Body& body = m.bodies[topside];

@@ -154,6 +154,12 @@ void SceneWorld::SetActuatorTarget(int actuator, double value) {
   impl_->actuators[actuator].target = value;
 }
 
+void SceneWorld::SetActuatorSpeed(int actuator, double speed) {
+  CheckIndex(actuator, impl_->actuators.size(), "actuator");
+  if (!std::isfinite(speed)) Refuse("actuator speed must be finite");
+  impl_->actuators[actuator].fixed_speed = speed < 0 ? -1.0 : speed;
+}
+
 double SceneWorld::ActuatorValue(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
   const Actuator& a = impl_->model.actuators[actuator];

@@ -52,10 +52,10 @@
 //   then that of the rope's lower end. Tuggers pull their load with their constant tension along
 //   the line to the vessel point (the winch holds the tension), plus the same half weight.
 // - Winches: SetActuatorTarget changes the payout, the unstretched length, at no more than the
-//   speed limit interpolated at the current line tension. Cylinders: one bilateral length row
-//   between their two vertices whose target rate puts the length on the ramped value at the end
-//   of the step (erp 1, as the joint motors); the read-out is the force, positive pushing the
-//   ends apart.
+//   speed limit interpolated at the current line tension (or the fixed SetActuatorSpeed).
+//   Cylinders: one bilateral length row between their two vertices whose target rate puts the
+//   length on the ramped value at the end of the step (erp 1, as the joint motors); the read-out is
+//   the force, positive pushing the ends apart.
 //
 // Supports (support_rows.h): each support vertex of a load is a contact with its horizontal
 // plane z = height (vessel frame; SetSupportHeight, RemoveSupportPlane): an implicit,
@@ -144,6 +144,11 @@ class SceneWorld {
   // speed limit. Winch: payout (m); joint drive, slewing gear: the coupling angle (rad) or offset
   // (m); cylinder: length (m). Targets outside a given range or stroke are clamped to it.
   void SetActuatorTarget(int actuator, double value);
+  // The speed limit of the actuator's moves from now on: a fixed speed (>= 0; m/s, or rad/s for
+  // slewing gears and joint drives), as a plan holds one speed over a move, chosen from the
+  // static load (planner/simulate.h); or, negative (the default), the scene's speed table at
+  // the actuator's load of the last step, instant by instant.
+  void SetActuatorSpeed(int actuator, double speed);
   // The ramped value the actuator holds now (the payout is the rope's unstretched length).
   double ActuatorValue(int actuator) const;
   // The target it ramps to (after clamping to the range or stroke).

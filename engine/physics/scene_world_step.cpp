@@ -238,7 +238,7 @@ void SceneWorld::Impl::Step() {
 void SceneWorld::Impl::StepActuators() {
   for (size_t a = 0; a < actuators.size(); ++a) {
     ActuatorState& s = actuators[a];
-    const double speed = model.actuators[a].speed.At(s.load);
+    const double speed = s.fixed_speed >= 0 ? s.fixed_speed : model.actuators[a].speed.At(s.load);
     s.value += RampStep(s, speed, model.actuators[a].acceleration);
     if (s.motor) s.motor->setPositionTarget(s.value, 1.0);
   }

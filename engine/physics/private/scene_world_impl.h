@@ -106,6 +106,7 @@ struct SceneWorld::Impl {
     double target = 0;
     double rate = 0;  // the last step's rate of change
     double load = 0;
+    double fixed_speed = -1;  // SetActuatorSpeed; negative: the speed table at `load`
     std::unique_ptr<btMultiBodyJointMotor> motor;
     std::unique_ptr<PathRow> row;  // cylinders
     int rope = -1;                 // winches: the rope it pays out
