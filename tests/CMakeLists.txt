@@ -42,7 +42,31 @@ target_compile_definitions(liftplan_tests PRIVATE
 set_source_files_properties(output_files_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
 add_dependencies(liftplan_tests liftplan)
-gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# Tests labelled `long`: whole sheer-leg plans run in the time domain or re-solved over a sweep,
+# and full reports. They cost 50-280 s each under AddressSanitizer at -O1 (4/5 of the sanitizer
+# suite's time), and the same code runs under the sanitizers in the shorter tests on smaller
+# scenes, in golden.sheer_leg_platform (the whole sheer-leg plan in statics) and in
+# SimulateSupports.SheerLegSettlesLikeStatics (the sheer leg in the time domain). The README's
+# test command runs every test; .ci/run's sanitizer suite runs `ctest -LE long`.
+set(LIFTPLAN_LONG_TESTS
+  SimulateChecks.SheerLegIndependentWinchesRockTheTopsideOnTheWayDown
+  SimulateSupports.SheerLegRunsToTheEndDeterministically
+  StaticsEnvelopeContinuity.SheerLegMainHookLoadIsSmoothOverHeel
+  StaticsEnvelope.SheerLegHookLoadsChangeContinuouslyWithHeel
+  RiggingSwl.ASpreaderBarAboveItsSwlFails
+  SceneWorldReactions.SheerLegPinsDrivesAndBaseMatchStatics
+  ReportViews.ClearanceLineJoinsTheNearestPoints
+  Expect.EveryShippedSceneMatchesItsGoldenFile
+  LiftBasis.TheDafFollowsTheWholeLiftOnEveryHook
+  RenderPresets.EveryPresetFramesTheCraneOfEveryShippedScene
+  PlanSteps.ALoadIsSetDownUntilItsSlingsHangSlack
+  ReportTables.HookLoadsAddUpToTheWeights
+  ReportTables.RiggingRowsFollowTheEquilibrium)
+list(JOIN LIFTPLAN_LONG_TESTS ":" liftplan_long_filter)
+gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "-${liftplan_long_filter}")
+gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "${liftplan_long_filter}" PROPERTIES LABELS long)
 
 # The installed command itself, as a user runs it.
 add_test(NAME cli.check_e4_scene
