@@ -8,6 +8,7 @@ add_library(liftplan_planner STATIC
   path_checks.cpp
   report.cpp
   report_data.cpp
+  report_charts.cpp
   report_hash.cpp
   report_sections.cpp
   results.cpp

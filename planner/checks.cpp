@@ -104,6 +104,11 @@ std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& m) 
 
 StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), clearance_(model) {}
 
+double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int hook) {
+  const Eigen::Vector3d d = poses[hook].p - model.cranes[model.bodies[hook].crane].base;
+  return std::hypot(d.x(), d.y());
+}
+
 // Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
 // gravity, less the hook's own weight), with the lift's weight contingency. An in-air chart
 // takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
@@ -135,8 +140,7 @@ void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBas
     const double daf = in_air ? (lift != nullptr ? lift->daf : 1.0) : 1.0;
     const double shl = std::max(0.0, pull.dot(up) / model_.gravity - hook.mass);
     const double block = chart.includes_hook_block ? hook.mass : 0.0;
-    const Eigen::Vector3d d = s.poses[chart.hook].p - model_.cranes[hook.crane].base;
-    const double radius = std::hypot(d.x(), d.y());
+    const double radius = HookRadius(model_, s.poses, chart.hook);
     bool inside = false;
     const double swl = ChartSwl(chart, radius, settings.hs, inside);
     CheckResult c;

@@ -59,6 +59,9 @@ double OffshoreDaf(double static_hook_load_kg);
 // chart; outside it the SWL is 0.
 double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside);
 
+// A hook's radius, m: its horizontal distance (vessel axes) from its crane's base point.
+double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int hook);
+
 // Bending reduction of a grommet's capacity over a pin, 0027/ND 7: 1 - 0.5 / sqrt(D / d).
 double BendingEfficiency(double pin_diameter, double rope_diameter);
 

@@ -87,8 +87,16 @@ MoveChecker::MoveChecker(const SceneModel& model, const StaticsSolver& solver,
 }
 
 int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
-                       const std::vector<LiftBasis>& lifts,
-                       std::vector<CheckResult>& checks) const {
+                       const std::vector<LiftBasis>& lifts, std::vector<CheckResult>& checks,
+                       std::vector<MoveSample>* path) const {
+  const auto sample = [&](const StaticsResult& at, double s) {
+    if (path == nullptr) return;
+    MoveSample m{s * in.move_duration, {}};
+    for (const RopeState& r : at.ropes) m.line_tension.push_back(r.active ? r.line_tension : NAN);
+    path->push_back(std::move(m));
+  };
+  if (path != nullptr) path->clear();
+  sample(*in.start, 0.0);
   const double margin = model_.checks.clearance;
   const double bound = margin > 0.0 ? margin : 0.5;
   const double resolution = std::max(0.01, margin / 100.0);
@@ -194,6 +202,7 @@ int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
       fold(here, next);
       ++instants;
     }
+    sample(at, next);
     previous_clearance = clearance;
     previous_poses = at.poses;
     config = trial;

@@ -53,6 +53,13 @@ struct MoveInputs {
   double move_duration = 0.0;          // s
 };
 
+// One solved instant of a move: its time into the move (s) and every rope's line tension (N, one
+// part; NaN while the rope is not in the lift).
+struct MoveSample {
+  double time = 0.0;
+  std::vector<double> line_tension;
+};
+
 // Largest distance of a body's shape from its origin, m (0: no shape).
 double ShapeReach(const Shape& shape);
 
@@ -70,9 +77,10 @@ class MoveChecker {
 
   // Solves the move's path and folds every sub-step's checks into `checks` (the step's checks at
   // its end, `end`): each gets along_move and its worst instant, and fails when that instant
-  // fails. Returns the number of instants checked, the end included.
+  // fails. Returns the number of instants checked, the end included. `path`, when given,
+  // receives every solved instant from the start (0 s) to the end, in order.
   int Check(const MoveInputs& in, const StaticsResult& end, const std::vector<LiftBasis>& lifts,
-            std::vector<CheckResult>& checks) const;
+            std::vector<CheckResult>& checks, std::vector<MoveSample>* path = nullptr) const;
 
  private:
   const SceneModel& model_;

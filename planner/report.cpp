@@ -36,11 +36,6 @@ constexpr int kViewHeight = 540;
 
 std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
 
-// A step's name on a chart axis: "3 hoist".
-std::string StepLabel(const std::vector<StepResult>& steps, size_t i) {
-  return std::to_string(i + 1) + " " + steps[i].name;
-}
-
 std::string ImageName(size_t index, const std::string& step) {
   char prefix[32];
   std::snprintf(prefix, sizeof prefix, "step_%02zu_", index + 1);
@@ -201,14 +196,14 @@ std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& step
 std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
                        const std::vector<RenderState>& states,
                        const std::vector<std::vector<View>>& views, const ReportOptions& options,
-                       const std::string& scene_sha256) {
+                       const std::vector<FileHash>& inputs) {
   std::ostringstream o;
   const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
     << "</style>\n</head>\n<body>\n";
   o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
-  o << CoverSheetHtml(m, steps, options, scene_sha256);
+  o << CoverSheetHtml(m, steps, options, inputs);
   o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
     << "are what the vessel exerts on the crane, about the crane base point, in vessel "
     << "axes.</p>\n";
@@ -225,8 +220,8 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
 
   // Plots.
   o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
-    << StepUtilisationChart(steps) << StepTensionChart(m, steps) << StepReactionCharts(m, steps)
-    << "</div>\n";
+    << StepUtilisationChart(steps) << LoadChartPlots(m, steps) << PlanTensionTimeChart(m, steps)
+    << StepTensionChart(m, steps) << StepReactionCharts(m, steps) << "</div>\n";
 
   // Steps.
   o << "<h2>Steps</h2>\n";
@@ -296,23 +291,6 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
   return o.str();
 }
 
-void ReactionSeries(const SceneModel& m, const std::vector<StepResult>& steps, bool moment,
-                    std::vector<ChartSeries>& out) {
-  const char* axes[] = {"x", "y", "z"};
-  for (size_t k = 0; k < m.cranes.size(); ++k) {
-    for (int a = 0; a < 3; ++a) {
-      ChartSeries s;
-      s.name = m.cranes[k].name + (moment ? " M" : " F") + axes[a];
-      s.dashed = k % 2 == 1;
-      for (const StepResult& step : steps) {
-        const Wrench& w = step.statics.bases[k];
-        s.y.push_back(step.statics.converged ? (moment ? w.moment[a] : w.force[a]) / 1e3 : NAN);
-      }
-      out.push_back(s);
-    }
-  }
-}
-
 }  // namespace
 
 std::string StepsCsv(const SceneModel& m, const std::vector<StepResult>& steps) {
@@ -349,101 +327,6 @@ std::string StepsCsv(const SceneModel& m, const std::vector<StepResult>& steps) 
   return o.str();
 }
 
-std::string StepTensionChart(const SceneModel& m, const std::vector<StepResult>& steps) {
-  LineChart c;
-  c.title = "Rope tensions over the steps (one part of line)";
-  c.x_label = "plan step";
-  c.y_label = "line tension [kN]";
-  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
-  for (size_t r = 0; r < m.ropes.size(); ++r) {
-    ChartSeries s;
-    s.name = m.ropes[r].name;
-    s.dashed = m.ropes[r].kind != Rope::Kind::kRope;
-    bool any = false;
-    for (const StepResult& step : steps) {
-      const RopeState& rs = step.statics.ropes[r];
-      const bool shown = rs.active && step.statics.converged;
-      s.y.push_back(shown ? rs.line_tension / 1e3 : NAN);
-      any = any || shown;
-    }
-    if (any) c.series.push_back(s);
-  }
-  c.width = 640;
-  c.height = 340;
-  return SvgLineChart(c);
-}
-
-std::string StepUtilisationChart(const std::vector<StepResult>& steps) {
-  LineChart c;
-  c.title = "Highest utilisation of each kind of limit check over the steps";
-  c.x_label = "plan step";
-  c.y_label = "utilisation [%] (100 % = at the limit)";
-  for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
-  const char* kinds[] = {"load_chart", "rope_mbl", "load_tilt"};
-  for (const char* kind : kinds) {
-    ChartSeries s;
-    s.name = kind;
-    bool any = false;
-    for (const StepResult& step : steps) {
-      double worst = NAN;
-      for (const CheckResult& check : step.checks) {
-        if (check.kind != kind) continue;
-        worst = std::isnan(worst) ? check.utilisation : std::max(worst, check.utilisation);
-      }
-      s.y.push_back(std::isnan(worst) ? NAN : 100.0 * worst);
-      any = any || !std::isnan(worst);
-    }
-    if (any) c.series.push_back(s);
-  }
-  ChartSeries limit;
-  limit.name = "limit";
-  limit.dashed = true;
-  limit.y.assign(steps.size(), 100.0);
-  if (!c.series.empty()) c.series.push_back(limit);
-  c.width = 640;
-  c.height = 340;
-  return c.series.empty() ? std::string() : SvgLineChart(c);
-}
-
-std::string StepReactionCharts(const SceneModel& m, const std::vector<StepResult>& steps) {
-  std::string out;
-  for (bool moment : {false, true}) {
-    LineChart c;
-    c.title =
-        moment ? "Base reaction moments over the steps" : "Base reaction forces over the steps";
-    c.x_label = "plan step";
-    c.y_label = moment ? "moment [kN*m]" : "force [kN]";
-    for (size_t i = 0; i < steps.size(); ++i) c.categories.push_back(StepLabel(steps, i));
-    ReactionSeries(m, steps, moment, c.series);
-    out += SvgLineChart(c);
-  }
-  return out;
-}
-
-std::string SweepReactionCharts(const SceneModel& m, int controller,
-                                const std::vector<double>& values,
-                                const std::vector<StepResult>& points) {
-  const bool angle = controller >= 0 && IsAngleController(m, controller);
-  const std::string name = controller >= 0 ? m.controllers[controller].name : "value";
-  std::string out;
-  for (bool moment : {false, true}) {
-    LineChart c;
-    c.title =
-        std::string(moment ? "Base reaction moments" : "Base reaction forces") + " against " + name;
-    c.x_label = name + (angle ? " [deg]" : " [m]");
-    c.x_degrees = angle;
-    c.y_label = moment ? "moment [kN*m]" : "force [kN]";
-    const size_t n = std::min(values.size(), points.size());
-    for (size_t i = 0; i < n; ++i) c.x.push_back(angle ? values[i] * 180.0 / kPi : values[i]);
-    std::vector<StepResult> used(points.begin(), points.begin() + n);
-    ReactionSeries(m, used, moment, c.series);
-    c.width = 720;
-    c.height = 360;
-    out += SvgLineChart(c);
-  }
-  return out;
-}
-
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
                 std::ostream& err, std::string* results_json, const ReportOptions& report_options) {
   const auto fail = [&](const std::string& why, int code) {
@@ -452,8 +335,8 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   };
   if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
   std::string error;
-  std::string scene_sha256;
-  if (!Sha256File(model.file, scene_sha256, error)) return fail(error, kExitBadInput);
+  std::vector<FileHash> inputs;
+  if (!HashInputFiles(model, inputs, error)) return fail(error, kExitBadInput);
   OutputFolder folder;
   if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
 
@@ -543,7 +426,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   if (!WriteText(folder.path() / "results.json", w.str() + "\n", error) ||
       !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
       !WriteText(folder.path() / "index.html",
-                 ReportHtml(model, steps, states, views, report_options, scene_sha256), error)) {
+                 ReportHtml(model, steps, states, views, report_options, inputs), error)) {
     return fail(error, kExitBadInput);
   }
   if (!folder.Commit(error)) return fail(error, kExitBadInput);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/compile/scene_model.h"
+#include "planner/report_charts.h"
 #include "planner/report_data.h"
 #include "planner/static_plan.h"
 
@@ -35,21 +36,6 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
 // One row per step: step, name, converged, iterations, hook positions (m), rope tensions (N,
 // one part), crane base reactions (N, N*m). The first line names the columns with their units.
 std::string StepsCsv(const SceneModel& model, const std::vector<StepResult>& steps);
-
-// Inline SVG line charts over the plan steps: the line tension of every active rope (kN), and
-// the force (kN) and moment (kN*m) components of every crane base reaction.
-std::string StepTensionChart(const SceneModel& model, const std::vector<StepResult>& steps);
-// The highest utilisation per kind of check (load chart, rope MBL, tilt) over the steps, with
-// the 100 % line; empty when no step has such a check.
-std::string StepUtilisationChart(const std::vector<StepResult>& steps);
-std::string StepReactionCharts(const SceneModel& model, const std::vector<StepResult>& steps);
-
-// Inline SVG charts of a sweep: every crane base reaction (force components in kN, moment
-// components in kN*m) against the varied controller's value (deg for angles, m for lengths).
-// `values` (SI) and `points` run in parallel; points that did not converge leave gaps.
-std::string SweepReactionCharts(const SceneModel& model, int controller,
-                                const std::vector<double>& values,
-                                const std::vector<StepResult>& points);
 
 // A sweep's report folder: index.html with the base reactions against the varied value,
 // snapshots of the first, middle and last points, a table of every point with its checks, and

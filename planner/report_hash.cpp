@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace liftplan {
@@ -99,6 +100,28 @@ bool Sha256File(const std::string& path, std::string& hex, std::string& error) {
     return false;
   }
   hex = Sha256Hex(s.str());
+  return true;
+}
+
+bool HashInputFiles(const SceneModel& model, std::vector<FileHash>& out, std::string& error) {
+  out.clear();
+  std::set<std::string> seen;
+  const auto add = [&](const std::string& path, const char* what) {
+    if (path.empty() || !seen.insert(path).second) return true;
+    FileHash f{path, what, {}};
+    if (!Sha256File(path, f.sha256, error)) return false;
+    out.push_back(std::move(f));
+    return true;
+  };
+  if (!add(model.file, "scene")) return false;
+  for (size_t i = 1; i < model.scene_files.size(); ++i) {  // [0] is the scene file itself
+    if (!add(model.scene_files[i], "include")) return false;
+  }
+  if (model.vessel.has_motion && !add(model.vessel.motion.file, "motion")) return false;
+  if (!add(model.vessel.mesh, "mesh")) return false;
+  for (const Body& b : model.bodies) {
+    if (!add(b.mesh, "mesh")) return false;
+  }
   return true;
 }
 

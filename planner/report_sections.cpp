@@ -32,13 +32,20 @@ std::string PassFail(bool ok) {
 const char* ReportVersion() { return kVersion; }
 
 std::string CoverSheetHtml(const SceneModel& m, const std::vector<StepResult>& steps,
-                           const ReportOptions& options, const std::string& scene_sha256) {
+                           const ReportOptions& options, const std::vector<FileHash>& inputs) {
   std::ostringstream o;
   const Governing g = FindGoverning(steps);
   o << "<section id=\"cover\">\n<table class=\"cover\">\n";
   o << "<tr><th>Scene file</th><td id=\"scene-file\">" << EscapeXml(m.file) << "</td></tr>\n";
-  o << "<tr><th>SHA-256 of the scene file</th><td id=\"scene-sha256\"><code>" << scene_sha256
-    << "</code></td></tr>\n";
+  o << "<tr><th>SHA-256 of the scene file</th><td id=\"scene-sha256\"><code>"
+    << (inputs.empty() ? std::string() : inputs.front().sha256) << "</code></td></tr>\n";
+  o << "<tr><th>Other input files (SHA-256)</th><td id=\"input-files\">";
+  if (inputs.size() <= 1) o << "none";
+  for (size_t i = 1; i < inputs.size(); ++i) {
+    o << (i > 1 ? "<br>" : "") << inputs[i].what << " " << EscapeXml(inputs[i].path) << ": <code>"
+      << inputs[i].sha256 << "</code>";
+  }
+  o << "</td></tr>\n";
   o << "<tr><th>Overrides (--set)</th><td id=\"overrides\">";
   if (options.overrides.empty()) {
     o << "none";

@@ -11,6 +11,7 @@
 #include "engine/compile/scene_model.h"
 #include "engine/model/kinematics.h"
 #include "planner/report_data.h"
+#include "planner/report_hash.h"
 #include "planner/static_plan.h"
 #include "render/camera.h"
 
@@ -19,11 +20,12 @@ namespace liftplan {
 // The version written on the cover sheet.
 const char* ReportVersion();
 
-// <section id="cover">: title, scene file and its SHA-256 (`scene_sha256`), the --set overrides,
-// the date, the liftplan version, the banner (<div id="banner">) and the design basis
+// <section id="cover">: title, scene file and its SHA-256 (`inputs` front), every other input
+// file with its SHA-256 (includes, motion file, meshes: <td id="input-files">), the --set
+// overrides, the date, the liftplan version, the banner (<div id="banner">) and the design basis
 // (<table id="design-basis">).
 std::string CoverSheetHtml(const SceneModel& model, const std::vector<StepResult>& steps,
-                           const ReportOptions& options, const std::string& scene_sha256);
+                           const ReportOptions& options, const std::vector<FileHash>& inputs);
 
 // <table id="weights">: per lift its loads and rigging with mass, COG and contingency, the
 // static hook load they add up to; and <table id="hook-loads">: per step the statics hook load

@@ -64,7 +64,7 @@ void StaticPlan::CheckMove(StepResult& r, MoveInputs in, double wait) const {
   in.rope_active = rope_active_;
   in.support_height = support_height_;
   in.move_duration = std::max(0.0, r.duration - wait);
-  r.move_instants = mover_.Check(in, r.statics, r.lifts, r.checks);
+  r.move_instants = mover_.Check(in, r.statics, r.lifts, r.checks, &r.path);
 }
 
 StaticPlan::StaticPlan(const SceneModel& model)

@@ -27,6 +27,9 @@ struct StepResult {
   // How many instants of the move were checked (path_checks.h), the end included; 0 for the
   // first step (the set-up) and sweep points, which are checked at their equilibrium only.
   int move_instants = 0;
+  // The solved instants of the move, from its start to the step's end (empty like
+  // move_instants): what the report plots against time.
+  std::vector<MoveSample> path;
 };
 
 // The one account of a step without an equilibrium, for every command that meets one:

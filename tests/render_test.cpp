@@ -297,7 +297,10 @@ TEST(RenderSvg, ChartIsSelfContained) {
   LineChart c;
   c.title = "tension <per part>";
   c.categories = {"a", "b", "c"};
-  c.series = {{"rope", {1.0, 2.5, 2.0}, false}};
+  ChartSeries rope;
+  rope.name = "rope";
+  rope.y = {1.0, 2.5, 2.0};
+  c.series = {rope};
   const std::string svg = SvgLineChart(c);
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find("&lt;per part&gt;"), std::string::npos);
@@ -308,6 +311,41 @@ TEST(RenderSvg, ChartIsSelfContained) {
   EXPECT_DOUBLE_EQ(lo, 0.0);
   EXPECT_DOUBLE_EQ(hi, 10.0);
   EXPECT_EQ(ticks.size(), 6u);
+}
+
+// Discrete states as points alone (no path joins them), a curve as a line alone, point labels,
+// and marks on a numeric axis.
+size_t Count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+TEST(RenderSvg, PointsLinesLabelsAndMarks) {
+  LineChart c;
+  c.title = "styles";
+  c.x = {0.0, 10.0, 20.0};
+  c.marks = {{10.0, "2 hoist"}, {30.0, "beyond the axis"}};
+  ChartSeries points;
+  points.name = "steps";
+  points.style = ChartSeries::Style::kPoints;
+  points.y = {1.0, NAN, 3.0};
+  points.labels = {"1", "", "3"};
+  ChartSeries line;
+  line.name = "limit";
+  line.style = ChartSeries::Style::kLine;
+  line.y = {4.0, 4.0, 4.0};
+  c.series = {points};
+  std::string svg = SvgLineChart(c);
+  EXPECT_EQ(Count(svg, "<path"), 0u) << svg;
+  EXPECT_EQ(Count(svg, "<circle"), 3u);  // two points and the legend's
+  EXPECT_NE(svg.find(">1</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">3</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">2 hoist</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("beyond the axis"), std::string::npos);
+  c.series = {line};
+  svg = SvgLineChart(c);
+  EXPECT_EQ(Count(svg, "<path"), 1u);
+  EXPECT_EQ(Count(svg, "<circle"), 0u);
 }
 
 // Writes review images of every shipped scene when LIFTPLAN_RENDER_REVIEW names a folder.

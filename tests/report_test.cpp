@@ -436,6 +436,55 @@ TEST(ReportCharts, SweepReactionsAgainstTheVariedValue) {
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') > 50, true);
 }
 
+size_t Occurrences(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// One load-chart plot per chart: the SWL curve and one point per step, labelled with the step's
+// number; the tensions against time run over the whole plan, through every solved instant of
+// every move, with each step's start marked.
+TEST(ReportCharts, LoadChartsAndTensionsAlongThePlan) {
+  const SceneModel model = Load(kScenes + "/knuckle_boom.yaml");
+  StaticPlan plan(model);
+  const std::vector<StepResult> steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
+  ASSERT_TRUE(steps.back().statics.converged);
+  ASSERT_FALSE(model.load_charts.empty());
+  const std::string plots = LoadChartPlots(model, steps);
+  EXPECT_EQ(Occurrences(plots, "<svg"), model.load_charts.size());
+  for (const LoadChart& chart : model.load_charts) {
+    EXPECT_NE(plots.find("Load chart: " + model.bodies[chart.hook].name), std::string::npos);
+  }
+  // A curve, and a point (plus the legend's) for every step.
+  EXPECT_EQ(Occurrences(plots, "<path"), model.load_charts.size());
+  EXPECT_EQ(Occurrences(plots, "<circle"), model.load_charts.size() * (steps.size() + 1));
+  for (size_t i = 0; i < steps.size(); ++i) {
+    EXPECT_NE(plots.find(">" + std::to_string(i + 1) + "</text>"), std::string::npos) << i;
+  }
+
+  size_t instants = 0;
+  double total = 0.0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const StepResult& s = steps[i];
+    total += s.duration;
+    instants += s.path.size();
+    if (!s.path.empty()) {
+      EXPECT_EQ(s.path.front().time, 0.0);
+      EXPECT_NEAR(s.path.back().time, s.duration - model.plan[i].wait, 1e-9);  // the move's end
+      EXPECT_EQ(static_cast<int>(s.path.size()), s.move_instants + 1);         // with the start
+    }
+  }
+  ASSERT_GT(instants, steps.size());
+  const std::string time = PlanTensionTimeChart(model, steps);
+  EXPECT_NE(time.find("time from the start of the plan [s]"), std::string::npos);
+  for (size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_NE(time.find(">" + std::to_string(i + 1) + "</text>"), std::string::npos) << i;
+  }
+  EXPECT_EQ(Occurrences(time, "<circle"), 0u);  // lines only
+  std::printf("[measured] knuckle boom: %zu solved instants over %.1f s\n", instants, total);
+}
+
 // SHA-256 against FIPS 180-4's examples and lengths around the padding boundaries (55, 56, 64,
 // 119, 120 bytes; digests from an independent implementation).
 TEST(ReportHash, Sha256OfKnownMessages) {
@@ -717,6 +766,22 @@ TEST(ReportCover, NoGoBannerOverridesDateAndSameBytes) {
   EXPECT_NE(banner.find("'slew-to-port'"), std::string::npos) << banner;
   EXPECT_EQ(Inner(html, "id=\"overrides\"", "</td>"), "<code>vessel.heel=0.5deg</code>");
   EXPECT_EQ(Inner(html, "id=\"report-date\"", "</td>"), "2026-12-15");
+  // Every input by its content: the included scene and each drawing mesh, once each.
+  const std::string inputs = Inner(html, "id=\"input-files\"", "</td>");
+  std::string sha, error;
+  const std::string include =
+      (fs::path(kData) / "../../scenes/e4_simple_crane.yaml").lexically_normal().string();
+  ASSERT_TRUE(Sha256File(include, sha, error)) << error;
+  EXPECT_NE(inputs.find("include " + include + ": <code>" + sha + "</code>"), std::string::npos)
+      << inputs;
+  const SceneModel model = Load(scene);
+  ASSERT_EQ(model.scene_files.size(), 2u);
+  EXPECT_EQ(model.scene_files[1], include);
+  for (const std::string& mesh :
+       {model.vessel.mesh, model.bodies[model.FindBody("crane.jib")].mesh}) {
+    ASSERT_TRUE(Sha256File(mesh, sha, error)) << error;
+    EXPECT_EQ(Occurrences(inputs, "mesh " + mesh + ": <code>" + sha + "</code>"), 1u) << inputs;
+  }
   // Both bodies of the failed clearance are marked in the overlay.
   EXPECT_NE(html.find("class=\"dim clearance failed\""), std::string::npos);
   for (const auto& e : fs::directory_iterator(tmp.path() / "one")) {

@@ -454,9 +454,12 @@ std::optional<SceneModel> CompileDocument(const DocNode& document, Diagnostics& 
 std::optional<SceneModel> CompileScene(const std::string& path,
                                        const std::vector<Override>& overrides,
                                        Diagnostics& diagnostics) {
-  std::optional<DocNode> doc = LoadDocument(path, overrides, diagnostics);
+  std::vector<std::string> files;
+  std::optional<DocNode> doc = LoadDocument(path, overrides, diagnostics, &files);
   if (!doc) return std::nullopt;
-  return CompileDocument(*doc, diagnostics);
+  std::optional<SceneModel> model = CompileDocument(*doc, diagnostics);
+  if (model) model->scene_files = files;
+  return model;
 }
 
 }  // namespace liftplan

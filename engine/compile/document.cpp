@@ -112,6 +112,8 @@ class IncludeResolver {
  public:
   IncludeResolver(Budget& budget, Diagnostics& diag) : budget_(budget), diag_(diag) {}
 
+  std::vector<std::string> files_read;  // every file read, once, in the order read
+
   bool ResolveFile(const std::string& path, const SourceLoc& from, DocNode& out) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
@@ -152,6 +154,7 @@ class IncludeResolver {
     }
     std::string text;
     if (!ReadSceneFile(path, from, text, diag_)) return false;
+    files_read.push_back(path);
     const bool ok = ResolveText(text, path, key, out);
     Cached& entry = cache_[key];
     entry.ok = ok;
@@ -509,11 +512,12 @@ std::string DocNode::Describe() const {
 }
 
 std::optional<DocNode> LoadDocument(const std::string& path, const std::vector<Override>& overrides,
-                                    Diagnostics& diagnostics) {
+                                    Diagnostics& diagnostics, std::vector<std::string>* files) {
   Budget budget;
   IncludeResolver resolver(budget, diagnostics);
   DocNode doc;
   const bool ok = resolver.ResolveFile(path, SourceLoc{path, 0, 0}, doc);
+  if (files != nullptr) *files = resolver.files_read;
   return Finish(std::move(doc), ok, overrides, budget, diagnostics);
 }
 

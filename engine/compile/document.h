@@ -73,8 +73,11 @@ struct Override {
 // and parsed once however often it is included), then applies the overrides. Returns nothing and
 // fills `diagnostics` on bad YAML, a second YAML document, a missing, cyclic or unreadable
 // include, an input beyond the limits above, or an override whose path names nothing.
+// `files`, when given, receives the path of every file read: the scene first, then each
+// include once, in the order they were first read.
 std::optional<DocNode> LoadDocument(const std::string& path, const std::vector<Override>& overrides,
-                                    Diagnostics& diagnostics);
+                                    Diagnostics& diagnostics,
+                                    std::vector<std::string>* files = nullptr);
 
 // The same from text, for tests: `path` names the text in messages and anchors relative includes.
 std::optional<DocNode> LoadDocumentFromString(const std::string& text, const std::string& path,

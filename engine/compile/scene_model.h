@@ -289,6 +289,9 @@ const char* RopeKindName(Rope::Kind kind);
 
 struct SceneModel {
   std::string file;  // the scene file it was compiled from
+  // Every scene file read to compile it: `file` first, then its includes, each once, in the
+  // order read (CompileScene; empty for a model compiled from a document).
+  std::vector<std::string> scene_files;
   std::string name;
   double gravity = 9.80665;  // m/s^2
   Vessel vessel;

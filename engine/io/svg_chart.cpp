@@ -154,6 +154,14 @@ std::string SvgLineChart(const LineChart& c) {
            "\" text-anchor=\"middle\">" +
            TickText(t, x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : x_hi - x_lo) + "</text>\n";
     }
+    for (const LineChart::Mark& mark : c.marks) {
+      if (!(mark.x >= x_lo && mark.x <= x_hi)) continue;
+      const double x = X(mark.x);
+      o += "<line x1=\"" + Num(x) + "\" y1=\"" + Num(top) + "\" x2=\"" + Num(x) + "\" y2=\"" +
+           Num(top + plot_h) + "\" stroke=\"#999\" stroke-dasharray=\"2 3\"/>\n";
+      o += "<text x=\"" + Num(x + 3) + "\" y=\"" + Num(top + 11) +
+           "\" font-size=\"10\" fill=\"#555\">" + EscapeXml(mark.label) + "</text>\n";
+    }
   } else {
     for (size_t i = 0; i < n; ++i) {
       o += "<text x=\"" + Num(X(static_cast<double>(i))) + "\" y=\"" + Num(top + plot_h + 16) +
@@ -182,24 +190,37 @@ std::string SvgLineChart(const LineChart& c) {
       path += (pen_down ? " L" : " M") + Num(X(xv)) + " " + Num(Y(s.y[i]));
       pen_down = true;
     }
-    if (!path.empty()) {
+    const bool line = s.style != ChartSeries::Style::kPoints;
+    const bool points = s.style == ChartSeries::Style::kPoints ||
+                        (s.style == ChartSeries::Style::kLineAndPoints && n <= 40);
+    if (line && !path.empty()) {
       o += "<path d=\"" + path.substr(1) + "\" fill=\"none\" stroke=\"" + colour +
            "\" stroke-width=\"2\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
     }
-    if (n <= 40) {
-      for (size_t i = 0; i < n && i < s.y.size(); ++i) {
-        if (!std::isfinite(s.y[i])) continue;
-        const double xv = numeric ? c.x[i] : static_cast<double>(i);
-        o += "<circle cx=\"" + Num(X(xv)) + "\" cy=\"" + Num(Y(s.y[i])) + "\" r=\"3.5\" fill=\"" +
-             colour + "\"/>\n";
+    for (size_t i = 0; i < n && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      const double xv = numeric ? c.x[i] : static_cast<double>(i);
+      if (points) {
+        o += "<circle cx=\"" + Num(X(xv)) + "\" cy=\"" + Num(Y(s.y[i])) + "\" r=\"" +
+             (s.style == ChartSeries::Style::kPoints ? "4.5" : "3.5") + "\" fill=\"" + colour +
+             "\"/>\n";
+      }
+      if (i < s.labels.size() && !s.labels[i].empty()) {
+        o += "<text x=\"" + Num(X(xv) + 6) + "\" y=\"" + Num(Y(s.y[i]) - 6) +
+             "\" font-size=\"11\" fill=\"" + colour + "\">" + EscapeXml(s.labels[i]) + "</text>\n";
       }
     }
     // Legend: three entries a row below the plot.
     const double lx = left + (k % 3) * (plot_w / 3.0);
     const double ly = c.height + 20.0 * (k / 3) - 6.0;
-    o += "<line x1=\"" + Num(lx) + "\" y1=\"" + Num(ly - 4) + "\" x2=\"" + Num(lx + 22) +
-         "\" y2=\"" + Num(ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
-         (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    if (s.style == ChartSeries::Style::kPoints) {
+      o += "<circle cx=\"" + Num(lx + 11) + "\" cy=\"" + Num(ly - 4) + "\" r=\"4.5\" fill=\"" +
+           colour + "\"/>\n";
+    } else {
+      o += "<line x1=\"" + Num(lx) + "\" y1=\"" + Num(ly - 4) + "\" x2=\"" + Num(lx + 22) +
+           "\" y2=\"" + Num(ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
+           (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+    }
     o +=
         "<text x=\"" + Num(lx + 28) + "\" y=\"" + Num(ly) + "\">" + EscapeXml(s.name) + "</text>\n";
   }

@@ -8,9 +8,14 @@
 namespace liftplan {
 
 struct ChartSeries {
+  // Lines and points (up to 40 points on the x axis), a line alone (a limit, a curve), or points
+  // alone (discrete states such as plan steps, which nothing joins).
+  enum class Style { kLineAndPoints, kLine, kPoints };
   std::string name;
   std::vector<double> y;  // one value per x; a non-finite value leaves a gap
   bool dashed = false;
+  Style style = Style::kLineAndPoints;
+  std::vector<std::string> labels;  // optional, one per x: drawn beside the point
 };
 
 struct LineChart {
@@ -21,6 +26,13 @@ struct LineChart {
   std::vector<double> x;
   bool x_degrees = false;  // ticks at 15, 30, 45 or 90 deg steps
   std::vector<std::string> categories;
+  // Numeric x: vertical marks with a label at the top (the start of each plan step on a time
+  // axis).
+  struct Mark {
+    double x = 0.0;
+    std::string label;
+  };
+  std::vector<Mark> marks;
   std::vector<ChartSeries> series;
   int width = 640;  // px
   int height = 320;

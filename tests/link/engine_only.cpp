@@ -33,7 +33,10 @@ int main(int argc, char** argv) {
   LineChart chart;
   chart.title = "probe";
   chart.x = {0.0, 1.0};
-  chart.series.push_back({"y", {0.0, 1.0}, false});
+  ChartSeries series;
+  series.name = "y";
+  series.y = {0.0, 1.0};
+  chart.series.push_back(series);
   JsonWriter json(false);
   json.BeginObject()
       .Key("converged")
