@@ -23,3 +23,20 @@ target_link_libraries(liftplan_planner PUBLIC liftplan_render liftplan_engine li
 # the report marker print this one string.
 set_source_files_properties(version.cpp PROPERTIES
                             COMPILE_DEFINITIONS LIFTPLAN_VERSION="${PROJECT_VERSION}")
+
+# The interactive window (`liftplan gui`, planner/gui/): GLFW and Dear ImGui 1.86 from Debian
+# (libglfw3-dev, libimgui-dev: headers and a static libimgui.a with the GLFW and OpenGL3
+# backends; no CMake config, so through pkg-config). Its 3D view is the report's renderer. No GL
+# library is linked: GLFW and ImGui's OpenGL3 backend load libGL at run time, and OSMesa stays
+# the renderer's GL (render/CMakeLists.txt).
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_sources(liftplan_planner PRIVATE
+  gui/panels.cpp
+  gui/run.cpp
+  gui/script.cpp
+  gui/session.cpp
+  gui/window.cpp
+)
+liftplan_include_view(liftplan_planner PUBLIC planner/gui)
+target_link_libraries(liftplan_planner PRIVATE PkgConfig::IMGUI PkgConfig::GLFW3)

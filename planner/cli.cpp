@@ -11,6 +11,7 @@
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
 #include "planner/expect.h"
+#include "planner/gui/gui.h"
 #include "planner/output_files.h"
 #include "planner/report.h"
 #include "planner/results.h"
@@ -37,8 +38,7 @@ constexpr const char* kUsage =
     "                  the plan run in time, step by step, at the actuators' speed limits\n"
     "  report SCENE --out DIR\n"
     "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n"
-    "\n"
-    "Planned, refused until it works: gui.\n"
+    "  gui SCENE       the interactive window: controllers, live checks, the plan by hand\n"
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -141,6 +141,24 @@ constexpr const char* kSweepUsage =
     "empty folder or an earlier report, as 'liftplan report --out').\n"
     "Exit 1 when a check failed at a point, 3 when a point does not converge.\n";
 
+constexpr const char* kGuiUsage =
+    "usage: liftplan gui SCENE [--set PATH=VALUE]... [--script FILE]\n"
+    "\n"
+    "Opens the scene in a window (GLFW and Dear ImGui): the report's 3D view (drag to orbit,\n"
+    "right-drag to pan, wheel to zoom; isometric, side, plan and follow-hook presets), a slider\n"
+    "for every controller in the scene's units, the equilibrium re-solved from the last one as a\n"
+    "slider moves, every limit check live (failing rows and bodies red, utilisation bars), the\n"
+    "hook loads, rope tensions and base reactions. When no equilibrium is found the window says\n"
+    "why and keeps the last one. The plan is a list: click a step to see its end; add the\n"
+    "current references as a step, rename, move and delete steps, and save them to a new scene\n"
+    "file that includes SCENE and overrides its plan (SCENE is never rewritten): 'liftplan\n"
+    "solve' of that file gives the poses the window showed. The snapshot button writes the\n"
+    "view as the report draws it (1280x720 PNG).\n"
+    "Needs a display: without one it exits 2; run it under a virtual display with\n"
+    "  xvfb-run -a liftplan gui SCENE\n"
+    "  --script FILE  run the UI actions in FILE frame by frame (for tests and demonstrations;\n"
+    "                 see docs/gui.md), then stay open unless it ends with 'quit'\n";
+
 struct Options {
   std::string command;
   std::string scene;
@@ -156,6 +174,7 @@ struct Options {
   std::string out;          // report
   std::string date_option;  // report --date
   std::string date;         // report: --date or SOURCE_DATE_EPOCH, YYYY-MM-DD, or empty
+  std::string script;       // gui --script
 };
 
 // The commands this build runs, each with its help, in the order the help lists them.
@@ -163,11 +182,9 @@ struct Command {
   const char* name;
   const char* usage;
 };
-constexpr Command kCommands[] = {{"check", kCheckUsage},
-                                 {"solve", kSolveUsage},
-                                 {"sweep", kSweepUsage},
-                                 {"simulate", kSimulateUsage},
-                                 {"report", kReportUsage}};
+constexpr Command kCommands[] = {{"check", kCheckUsage},   {"solve", kSolveUsage},
+                                 {"sweep", kSweepUsage},   {"simulate", kSimulateUsage},
+                                 {"report", kReportUsage}, {"gui", kGuiUsage}};
 
 const Command* FindCommand(const std::string& name) {
   for (const Command& c : kCommands) {
@@ -187,8 +204,6 @@ std::string CommandList(const char* last_separator) {
   return list;
 }
 
-bool IsPlanned(const std::string& c) { return c == "gui"; }
-
 int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& out,
               std::ostream& err) {
   if (args.empty()) {
@@ -205,13 +220,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   }
   o.command = args[0];
   if (FindCommand(o.command) == nullptr) {
-    if (IsPlanned(o.command)) {
-      err << "liftplan: error: '" << o.command
-          << "' is not available in this build yet; available: " << CommandList(", ") << "\n";
-    } else {
-      err << "liftplan: error: unknown command '" << o.command << "'; expected "
-          << CommandList(" or ") << " (see 'liftplan --help')\n";
-    }
+    err << "liftplan: error: unknown command '" << o.command << "'; expected "
+        << CommandList(" or ") << " (see 'liftplan --help')\n";
     return kExitBadInput;
   }
   const auto value_of = [&](size_t& i, const std::string& a, const std::string& name,
@@ -236,7 +246,7 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
     std::string value;
     if (a == "-h" || a == "--help") {
       o.help = true;
-    } else if (a == "--json") {
+    } else if (a == "--json" && o.command != "gui") {
       o.json = true;
     } else if (is_option(a, "--set")) {
       if (!value_of(i, a, "--set", value)) return kExitBadInput;
@@ -260,6 +270,8 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
       if (!value_of(i, a, "--dt", o.dt)) return kExitBadInput;
     } else if (o.command == "simulate" && is_option(a, "--csv")) {
       if (!value_of(i, a, "--csv", o.csv)) return kExitBadInput;
+    } else if (o.command == "gui" && is_option(a, "--script")) {
+      if (!value_of(i, a, "--script", o.script)) return kExitBadInput;
     } else if (o.command == "solve" && is_option(a, "--expect")) {
       if (!value_of(i, a, "--expect", o.expect)) return kExitBadInput;
     } else if (o.command == "solve" && is_option(a, "--write-expect")) {
@@ -538,6 +550,11 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   if (o.command == "solve") return Solve(*model, o, out, err);
   if (o.command == "sweep") return Sweep(*model, o, out, err);
   if (o.command == "simulate") return Simulate(*model, o, out, err);
+  if (o.command == "gui") {
+    GuiWindowOptions window;
+    window.script = o.script;
+    return RunGui(o.scene, o.overrides, window, out, err);
+  }
   if (o.command == "report") {
     std::string results_json;
     const int code = WriteReport(*model, o.out, err, err, o.json ? &results_json : nullptr,

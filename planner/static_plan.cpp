@@ -165,15 +165,21 @@ StepResult StaticPlan::RunStep(int index) {
 }
 
 StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
+  return SolveWith(std::vector<StaticsTarget>{extra});
+}
+
+StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra) {
   std::vector<StaticsTarget> targets = targets_;
-  bool replaced = false;
-  for (StaticsTarget& t : targets) {
-    if (t.controller == extra.controller) {
-      t.value = extra.value;
-      replaced = true;
+  for (const StaticsTarget& e : extra) {
+    bool replaced = false;
+    for (StaticsTarget& t : targets) {
+      if (t.controller == e.controller) {
+        t.value = e.value;
+        replaced = true;
+      }
     }
+    if (!replaced) targets.push_back(e);
   }
-  if (!replaced) targets.push_back(extra);
   StepResult r;
   r.name = last_name_;
   r.targets = targets;

@@ -55,6 +55,9 @@ class StaticPlan {
   // After Run(): the equilibrium for one more reference value on top of the last step's
   // (a sweep point), warm-started from the last call that converged.
   StepResult SolveWith(const StaticsTarget& extra);
+  // The same for several references at once (the interactive window's controllers), each
+  // replacing the last step's reference of its controller or added to them.
+  StepResult SolveWith(const std::vector<StaticsTarget>& extra);
 
  private:
   void ApplyStep(const PlanStep& step);

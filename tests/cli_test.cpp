@@ -23,15 +23,6 @@ TEST(Cli, HelpDescribesEveryOptionAndTheExitCodes) {
   EXPECT_NE(c.out.find("usage: liftplan check SCENE"), std::string::npos);
 }
 
-TEST(Cli, CommandsNotBuiltYetAreRefusedNotIgnored) {
-  for (const char* command : {"gui"}) {
-    const CliRun r = Cli({command, kE4});
-    EXPECT_EQ(r.code, kExitBadInput) << command;
-    EXPECT_NE(r.err.find("is not available in this build yet"), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty());
-  }
-}
-
 TEST(Cli, UnknownCommandAndOptionAreBadInput) {
   EXPECT_EQ(Cli({"chek", kE4}).code, kExitBadInput);
   const CliRun r = Cli({"check", kE4, "--dt", "0.01"});

@@ -35,3 +35,8 @@ add_executable(report_benchmark report_benchmark.cpp)
 target_link_libraries(report_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
 target_compile_definitions(report_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The interactive window's frame while a slider is dragged (planner/gui/); needs a display.
+add_executable(gui_benchmark gui_benchmark.cpp)
+target_link_libraries(gui_benchmark PRIVATE liftplan_planner benchmark::benchmark liftplan_options)
+target_compile_definitions(gui_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,23 @@
+// `liftplan gui SCENE`: the interactive window (window.h), as the command line calls it.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/compile/document.h"
+
+namespace liftplan {
+
+struct GuiWindowOptions {
+  int width = 1280;  // px, the window
+  int height = 800;
+  std::string script;  // an action script (script.h); empty: none
+};
+
+// Opens the scene in the window and runs it until it is closed or its script quits. Exit 2 with
+// how to run it when there is no display, on a scene that does not compile or a bad script.
+int RunGui(const std::string& scene, const std::vector<Override>& overrides,
+           const GuiWindowOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace liftplan

@@ -1,0 +1,137 @@
+// What the interactive window (`liftplan gui`) shows and edits, without the window: the scene,
+// the plan as the engineer edits it, the controllers' references, the equilibrium they give
+// with its checks, and the scene file that saves the edited plan. The window (window.h) draws
+// this state and feeds it the engineer's actions; tests drive it directly.
+//
+// Everything is computed by the planner's public interfaces, the ones `solve` runs: a plan step
+// is StaticPlan::Run up to it, a moved controller is StaticPlan::SolveWith from the last
+// equilibrium (warm), the checks are the StepChecker's. An edited plan is recompiled from the
+// very text that `save` writes, so a step of the timeline is what `solve` of the saved file
+// gives.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/compile/document.h"
+#include "engine/compile/scene_model.h"
+#include "planner/static_plan.h"
+
+namespace liftplan {
+
+// One controller as the window offers it: a slider in the scene's units (deg or m).
+struct GuiControl {
+  int controller = -1;
+  bool angle = false;  // rad (shown in deg), else m
+  // The slider's range, SI. Slew angles and actuator controllers take their actuators' range
+  // (a full turn, or 0 to 100 m for a winch, when the scene gives none); luff angles 0 to 90 deg;
+  // hook heights, depths below the tip and outreaches 60 m about where the scene starts (never
+  // below 0 for outreach and depth). The statics and the actuator_range check say when a
+  // reference is more than the crane can do.
+  double min = 0.0;
+  double max = 0.0;
+  double value = 0.0;      // SI: the reference in force, else where the state has it
+  bool in_force = false;   // a plan step set it or the engineer moved it
+  std::string blocked_by;  // a controller in force that drives one of its actuators
+};
+
+// A step of the edited plan, as the scene file writes it.
+struct GuiStep {
+  std::string name;
+  DocNode node;        // the step's mapping, written back as it was read
+  bool added = false;  // added in the window (else read from the scene)
+};
+
+class GuiSession {
+ public:
+  // Compiles the scene as every command does (includes, overrides) and shows the end of its
+  // first step. On failure returns null and the diagnostics in `error`.
+  static std::unique_ptr<GuiSession> Open(const std::string& scene,
+                                          const std::vector<Override>& overrides,
+                                          std::string& error);
+  ~GuiSession();
+
+  const SceneModel& model() const { return *model_; }
+  // Counts the models compiled: changes when an edit of the plan recompiled the scene (a
+  // renderer that holds the model must then be made again).
+  int model_generation() const { return generation_; }
+  const std::string& scene_path() const { return scene_; }
+
+  // Runs the plan up to step k as `solve` does and shows its end. False when step k (or one
+  // before it) has no equilibrium: diagnosis() says why and the last step that converged is
+  // shown.
+  bool ShowStep(int k);
+  int shown_step() const { return shown_; }
+  // The end of every step as `solve` finds it (stops at the first without an equilibrium).
+  const std::vector<StepResult>& plan_results() const { return plan_results_; }
+
+  const std::vector<GuiControl>& controls() const { return controls_; }
+  // The control of a controller (model().controllers index), or null.
+  const GuiControl* Control(int controller) const;
+  // Sets a controller's reference (SI), clamped to the control's range; Update() solves it.
+  // False (and why) for a controller blocked by another in force.
+  bool SetReference(int controller, double value, std::string& error);
+  // Solves the references set since the last call, warm from the last equilibrium found.
+  // Returns true when it solved something (converged or not).
+  bool Update();
+  // The equilibrium shown: the last one found, with its checks.
+  const StepResult& result() const { return result_; }
+  // Why the last solve found no equilibrium; empty when it converged.
+  const std::string& diagnosis() const { return diagnosis_; }
+  // True when result() comes from references moved in the window.
+  bool moved() const { return moved_; }
+
+  const std::vector<GuiStep>& steps() const { return steps_; }
+  // Inserts the references in force as a step after the step shown (its `set` holds those that
+  // differ from the shown step's) and shows it, solved from the start of the plan. False (and
+  // why) for a name that is empty or taken, or when the plan with it does not compile.
+  bool AddStep(const std::string& name, std::string& error);
+  bool RenameStep(int index, const std::string& name, std::string& error);
+  // Moves step `index` to position `to`; refused when the plan then does not compile.
+  bool MoveStep(int index, int to, std::string& error);
+  bool DeleteStep(int index, std::string& error);
+  // A step name the plan does not hold yet: "step-N".
+  std::string NewStepName() const;
+
+  // The scene file for `path`: `include:`s the scene (a path relative to path's folder),
+  // repeats the --set overrides outside the plan, and gives the edited plan.
+  bool PlanFileText(const std::string& path, std::string& text, std::string& error) const;
+  // Writes PlanFileText whole. Refuses the scene file itself and any existing file that this
+  // window did not write (its first line is kPlanFileMarker).
+  bool Save(const std::string& path, std::string& error) const;
+  static constexpr const char* kPlanFileMarker = "# liftplan gui: a plan edited in the window";
+
+ private:
+  GuiSession() = default;
+  bool Recompile(const std::vector<GuiStep>& steps, std::string& error);
+  bool PlanFileText(const std::string& path, const std::vector<GuiStep>& steps, std::string& text,
+                    std::string& error) const;
+  void ResetControls();
+  void UpdateBlocked();
+
+  std::string scene_;
+  std::vector<Override> overrides_;
+  std::unique_ptr<SceneModel> model_;
+  std::unique_ptr<StaticPlan> plan_;
+  int generation_ = 0;
+  int shown_ = 0;
+  std::vector<StepResult> plan_results_;
+  std::vector<GuiControl> controls_;
+  bool dirty_ = false;
+  bool moved_ = false;
+  StepResult result_;
+  std::string diagnosis_;
+  std::vector<GuiStep> steps_;
+};
+
+// Where a controller's reference stands in `poses` and `actuator_value`, measured as the scene
+// format defines each kind (docs/format.md, Controllers); for a slider's start.
+double MeasureController(const SceneModel& model, int controller, const std::vector<Pose>& poses,
+                         const std::vector<double>& actuator_value);
+
+// A reference as a plan step writes it: "41.5 deg", "40.3 m": 12 significant digits, more
+// where the reader needs them to give back the same double.
+std::string ReferenceText(double value, bool angle);
+
+}  // namespace liftplan

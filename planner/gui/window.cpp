@@ -1,0 +1,413 @@
+#include "planner/gui/window.h"
+
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "engine/compile/units.h"
+#include "engine/io/json_writer.h"
+#include "engine/model/controllers.h"
+#include "planner/output_files.h"
+
+namespace liftplan {
+
+// The GL functions the window calls itself, from glfwGetProcAddress in its own context. The
+// names' declarations in <GL/gl.h> only give the types: nothing links libGL.
+struct GuiWindow::Gl {
+  decltype(&glGenTextures) GenTextures = nullptr;
+  decltype(&glDeleteTextures) DeleteTextures = nullptr;
+  decltype(&glBindTexture) BindTexture = nullptr;
+  decltype(&glTexImage2D) TexImage2D = nullptr;
+  decltype(&glTexParameteri) TexParameteri = nullptr;
+  decltype(&glPixelStorei) PixelStorei = nullptr;
+  decltype(&glReadPixels) ReadPixels = nullptr;
+  decltype(&glViewport) Viewport = nullptr;
+  decltype(&glClearColor) ClearColor = nullptr;
+  decltype(&glClear) Clear = nullptr;
+
+  template <typename F>
+  static bool Load(F& f, const char* name) {
+    f = reinterpret_cast<F>(glfwGetProcAddress(name));
+    return f != nullptr;
+  }
+  bool LoadAll() {
+    return Load(GenTextures, "glGenTextures") && Load(DeleteTextures, "glDeleteTextures") &&
+           Load(BindTexture, "glBindTexture") && Load(TexImage2D, "glTexImage2D") &&
+           Load(TexParameteri, "glTexParameteri") && Load(PixelStorei, "glPixelStorei") &&
+           Load(ReadPixels, "glReadPixels") && Load(Viewport, "glViewport") &&
+           Load(ClearColor, "glClearColor") && Load(Clear, "glClear");
+  }
+};
+
+namespace {
+
+std::string g_glfw_error;
+void GlfwError(int code, const char* text) {
+  g_glfw_error = std::string(text) + " (GLFW error " + std::to_string(code) + ")";
+}
+
+constexpr const char* kNoDisplay =
+    "there is no display to open the window on (DISPLAY is not set or the X server cannot be "
+    "reached); run it on a desktop, or under a virtual display: xvfb-run -a liftplan gui SCENE";
+
+}  // namespace
+
+GuiWindow::GuiWindow(GuiSession& session) : session_(session) {}
+
+std::unique_ptr<GuiWindow> GuiWindow::Open(GuiSession& session, const GuiWindowOptions& options,
+                                           std::string& error) {
+  std::unique_ptr<GuiWindow> w(new GuiWindow(session));
+  if (!w->Init(options, error)) return nullptr;
+  return w;
+}
+
+bool GuiWindow::Init(const GuiWindowOptions& options, std::string& error) {
+  glfwSetErrorCallback(GlfwError);
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0' || !glfwInit()) {
+    error = kNoDisplay;
+    if (!g_glfw_error.empty()) error += "\n  (" + g_glfw_error + ")";
+    return false;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  const std::string title = "liftplan gui: " + session_.scene_path();
+  window_ = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
+  if (window_ == nullptr) {
+    error = "cannot open a window with an OpenGL 3.3 context: " + g_glfw_error;
+    return false;
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(0);  // the frame rate is the solver's and the renderer's, not the monitor's
+  gl_ = std::make_unique<Gl>();
+  if (!gl_->LoadAll()) {
+    error = "the window's OpenGL context lacks the texture functions";
+    return false;
+  }
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is the program's, nothing is written
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  imgui_ready_ = true;
+  new_step_name_ = session_.NewStepName();
+  const std::string stem = session_.scene_path().substr(0, session_.scene_path().rfind('.'));
+  save_path_ = stem + "_plan.yaml";
+  snapshot_path_ = stem + "_snapshot.png";
+  return true;
+}
+
+GuiWindow::~GuiWindow() {
+  renderer_.reset();
+  if (window_ != nullptr) {
+    glfwMakeContextCurrent(window_);
+    if (texture_ != 0) gl_->DeleteTextures(1, &texture_);
+  }
+  if (imgui_ready_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (window_ != nullptr) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+void GuiWindow::EnsureRenderer() {
+  if (renderer_ && renderer_generation_ == session_.model_generation()) return;
+  renderer_ = std::make_unique<Renderer>(session_.model());
+  renderer_generation_ = session_.model_generation();
+  view_dirty_ = true;
+  if (!camera_moved_) view_.width = 0;  // frame the new model at the next view
+  history_.clear();
+}
+
+std::string GuiWindow::Title() const {
+  const SceneModel& m = session_.model();
+  std::string scene = m.name;
+  if (scene.empty()) {
+    scene = m.file.substr(m.file.find_last_of('/') + 1);
+    scene = scene.substr(0, scene.rfind('.'));
+  }
+  const int n = static_cast<int>(m.plan.size());
+  const int k = session_.shown_step();
+  // As the report titles a step (planner/report.cpp), so that the snapshot is its image.
+  std::string title = scene + "  |  step " + std::to_string(k + 1) + "/" + std::to_string(n) +
+                      ": " + session_.result().name;
+  if (session_.moved()) {
+    title += ", moved by hand";
+  }
+  return title;
+}
+
+RenderState GuiWindow::ViewState() const {
+  const SceneModel& m = session_.model();
+  const StepResult& r = session_.result();
+  RenderState state = MakeRenderState(m, r.statics, Title());
+  // What fails a check is drawn highlighted, as in the report; a failed clearance marks both.
+  for (const CheckResult& c : r.checks) {
+    if (c.ok) continue;
+    const int b = m.FindBody(c.subject);
+    if (b >= 0) state.body_highlight[b] = true;
+    const int rope = m.FindRope(c.subject);
+    if (rope >= 0) state.rope_highlight[rope] = true;
+    const int other = c.kind == "clearance" ? m.FindBody(c.other) : -1;
+    if (other >= 0) state.body_highlight[other] = true;
+  }
+  return state;
+}
+
+void GuiWindow::SetPreset(Preset preset) {
+  preset_ = preset;
+  camera_moved_ = false;
+  view_.width = 0;  // framed at the next view
+  view_dirty_ = true;
+}
+
+void GuiWindow::RenderView(int width, int height) {
+  if (session_.result().statics.poses.empty()) return;
+  EnsureRenderer();
+  const RenderState state = ViewState();
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.labels = labels_;
+  static constexpr CameraPreset kPresets[] = {CameraPreset::kIsometric, CameraPreset::kSide,
+                                              CameraPreset::kPlan, CameraPreset::kAlongHook};
+  options.preset = kPresets[static_cast<int>(preset_)];
+  const bool reframe = view_.width != width || view_.height != height;
+  if (!camera_moved_ && (reframe || preset_ == Preset::kFollow)) {
+    camera_ = renderer_->AutoCamera(state, options);
+  }
+  options.fixed_camera = true;
+  options.camera = camera_;
+  if (mark_hooks_) {
+    for (size_t b = 0; b < session_.model().bodies.size(); ++b) {
+      if (session_.model().bodies[b].role == BodyRole::kHook)
+        options.markers.push_back(session_.result().statics.poses[b].p);
+    }
+  }
+  render_error_.clear();
+  if (!renderer_->Render(state, options, view_, render_error_)) view_ = Image{};
+  // Renderer::Render made the OSMesa context current; the window's is made current again (in
+  // two calls, so that GLX binds it even where it believes it still is).
+  glfwMakeContextCurrent(nullptr);
+  glfwMakeContextCurrent(window_);
+  UploadView();
+  view_dirty_ = false;
+}
+
+void GuiWindow::UploadView() {
+  if (view_.width == 0) return;
+  if (texture_ == 0) gl_->GenTextures(1, &texture_);
+  gl_->BindTexture(GL_TEXTURE_2D, texture_);
+  gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGB, view_.width, view_.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                  view_.rgb.data());
+}
+
+void GuiWindow::HandleViewInput(const ImVec2& origin, const ImVec2& size) {
+  (void)origin;
+  (void)size;
+  if (!ImGui::IsItemHovered()) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const Eigen::Vector3d d = camera_.eye - camera_.target;
+  const Eigen::Vector3d forward = -d.normalized();
+  const Eigen::Vector3d right = forward.cross(camera_.up).normalized();
+  const Eigen::Vector3d up = right.cross(forward);
+  bool moved = false;
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+    // Orbit: about the vertical through the target, and about the camera's horizontal axis.
+    const double yaw = -0.008 * io.MouseDelta.x;
+    const double pitch = -0.008 * io.MouseDelta.y;
+    const Eigen::AngleAxisd about_z(yaw, Eigen::Vector3d::UnitZ());
+    Eigen::Vector3d nd = about_z * d;
+    Eigen::Vector3d nup = about_z * camera_.up;
+    const Eigen::Vector3d r2 = about_z * right;
+    const Eigen::AngleAxisd about_right(pitch, r2);
+    const Eigen::Vector3d pd = about_right * nd;
+    // Keep the eye off the vertical, where the view would flip.
+    if (std::abs(pd.normalized().z()) < 0.995) {
+      nd = pd;
+      nup = about_right * nup;
+    }
+    camera_.eye = camera_.target + nd;
+    camera_.up = nup;
+    moved = true;
+  } else if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
+             ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
+    // Pan: the target moves with the pointer, at the target's depth.
+    const double per_px = 2.0 * d.norm() * std::tan(0.5 * camera_.fov_y) / std::max(1.0f, size.y);
+    const Eigen::Vector3d shift = (-io.MouseDelta.x * right + io.MouseDelta.y * up) * per_px;
+    camera_.eye += shift;
+    camera_.target += shift;
+    moved = true;
+  }
+  if (io.MouseWheel != 0.0f) {
+    camera_.eye = camera_.target + d * std::pow(0.88, io.MouseWheel);
+    moved = true;
+  }
+  if (moved) {
+    camera_moved_ = true;
+    view_dirty_ = true;
+  }
+}
+
+void GuiWindow::DrawLabels(const ImVec2& origin) {
+  // The renderer tags each hook with its load; the loads get their names here, under them.
+  if (!labels_ || view_.width == 0 || !renderer_) return;
+  const SceneModel& m = session_.model();
+  const Pose X_WV = renderer_->WorldFromVessel();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (m.bodies[b].role != BodyRole::kLoad) continue;
+    Eigen::Vector2d px;
+    if (!camera_.Project(X_WV.Apply(session_.result().statics.poses[b].p), view_.width,
+                         view_.height, px))
+      continue;
+    if (px.x() < 0 || px.y() < 0 || px.x() > view_.width || px.y() > view_.height) continue;
+    const char* text = m.bodies[b].name.c_str();
+    const ImVec2 extent = ImGui::CalcTextSize(text);
+    const ImVec2 at(origin.x + static_cast<float>(px.x()) - 0.5f * extent.x,
+                    origin.y + static_cast<float>(px.y()) + 14.0f);
+    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1),
+                        ImVec2(at.x + extent.x + 3, at.y + extent.y + 1),
+                        IM_COL32(20, 30, 45, 190));
+    draw->AddText(at, IM_COL32(170, 225, 255, 255), text);
+  }
+}
+
+std::vector<double> GuiWindow::HookLoads() const {
+  // A hook's load: the pull of the ropes that end on it (line tension times parts), as mass.
+  const SceneModel& m = session_.model();
+  const StaticsResult& s = session_.result().statics;
+  std::vector<double> loads;
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    if (m.bodies[b].role != BodyRole::kHook) continue;
+    double pull = 0.0;
+    for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
+      if (!s.ropes[r].active || m.ropes[r].path.empty()) continue;
+      if (m.ropes[r].path.back().body == static_cast<int>(b))
+        pull += s.ropes[r].line_tension * m.ropes[r].parts;
+    }
+    loads.push_back(pull / m.gravity);
+  }
+  return loads;
+}
+
+bool GuiWindow::DragSlider(const std::string& controller, double value, std::string& error) {
+  const int c = session_.model().FindController(controller);
+  if (c < 0) {
+    error = "no controller '" + controller + "' in the scene";
+    return false;
+  }
+  if (!session_.SetReference(c, value, error)) return false;
+  return true;
+}
+
+void GuiWindow::Remember(const std::string& label) {
+  const ImVec2 a = ImGui::GetItemRectMin();
+  const ImVec2 b = ImGui::GetItemRectMax();
+  items_[label] = {a.x, a.y, b.x, b.y};
+}
+
+bool GuiWindow::Frame() {
+  glfwPollEvents();
+  if (glfwWindowShouldClose(window_)) return false;
+  if (session_.Update()) {
+    view_dirty_ = true;
+    // One sample a solve: each hook's load (t) and each rope's line tension (kN).
+    std::vector<float> sample;
+    for (double t : HookLoads()) sample.push_back(static_cast<float>(t / 1000.0));
+    for (const RopeState& r : session_.result().statics.ropes)
+      sample.push_back(static_cast<float>(r.line_tension / 1000.0));
+    if (history_.size() >= 240) history_.erase(history_.begin());
+    history_.push_back(sample);
+  }
+  if (renderer_generation_ != session_.model_generation()) EnsureRenderer();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  if (script_mouse_) {
+    io.MousePos = ImVec2(mouse_x_, mouse_y_);
+    io.MouseDown[0] = mouse_down_;
+    io.MouseWheel += wheel_;
+    wheel_ = 0.0f;
+  }
+  ImGui::NewFrame();
+  items_.clear();
+  ControlsPanel();
+  PlanPanel();
+  ViewPanel();
+  ChecksPanel();
+  ResultsPanel();
+  ImGui::Render();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  gl_->Viewport(0, 0, w, h);
+  gl_->ClearColor(0.10f, 0.11f, 0.13f, 1.0f);
+  gl_->Clear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (capture_into_ != nullptr) ReadBack(w, h, *capture_into_);
+  glfwSwapBuffers(window_);
+  return true;
+}
+
+bool GuiWindow::Capture(Image& image, std::string& error) {
+  // One more frame, read back from its buffer before the swap.
+  image = Image{};
+  capture_into_ = &image;
+  Frame();
+  capture_into_ = nullptr;
+  if (image.width == 0) {
+    error = "the window has no framebuffer to read";
+    return false;
+  }
+  return true;
+}
+
+void GuiWindow::ReadBack(int w, int h, Image& image) {
+  if (w <= 0 || h <= 0) return;
+  std::vector<unsigned char> rgb(static_cast<size_t>(w) * h * 3);
+  gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_->ReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  image.width = w;
+  image.height = h;
+  image.rgb.resize(rgb.size());
+  const size_t row = static_cast<size_t>(w) * 3;
+  for (int y = 0; y < h; ++y)  // GL rows are bottom-up
+    std::copy_n(&rgb[static_cast<size_t>(h - 1 - y) * row], row, &image.rgb[y * row]);
+}
+
+bool GuiWindow::Snapshot(const std::string& path, std::string& error) {
+  if (session_.result().statics.poses.empty()) {
+    error = "snapshot: there is no equilibrium to draw";
+    return false;
+  }
+  EnsureRenderer();
+  const RenderState state = ViewState();
+  RenderOptions options;  // the report's step image: 1280 x 720, labels, shadows
+  static constexpr CameraPreset kPresets[] = {CameraPreset::kIsometric, CameraPreset::kSide,
+                                              CameraPreset::kPlan, CameraPreset::kAlongHook};
+  options.preset = kPresets[static_cast<int>(preset_)];
+  if (camera_moved_) {
+    options.fixed_camera = true;
+    options.camera = camera_;
+  }
+  Image image;
+  const bool ok = renderer_->Render(state, options, image, error);
+  glfwMakeContextCurrent(nullptr);
+  glfwMakeContextCurrent(window_);
+  if (!ok) return false;
+  return WritePng(path, image, error);
+}
+
+}  // namespace liftplan

@@ -1,0 +1,82 @@
+// The interactive window's frame while a controller is dragged: the warm re-solve with its
+// checks, the report's renderer drawing the view, the texture upload, ImGui's panels and the
+// swap. The sheer leg does not slew (its A-frame stands on a heel pin), so its A-frame luff is
+// the slider dragged: after luff-back the 900 t topside hangs on four hooks, and every frame
+// moves the luff by up to 0.5 deg as a hand on a slider does. Target: median frame <= 16 ms.
+//
+// Needs a display: run it under Xvfb, e.g.
+//   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/benchmarks/gui_benchmark
+// Without one it says so and runs nothing.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "engine/base/numbers.h"
+#include "planner/gui/window.h"
+
+namespace liftplan {
+namespace {
+
+void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
+  std::string error;
+  std::unique_ptr<GuiSession> session = GuiSession::Open(
+      std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/sheer_leg_platform.yaml", {}, error);
+  if (!session) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  if (!session->ShowStep(3)) {  // luff-back: the topside hanging
+    state.SkipWithError("luff-back has no equilibrium");
+    return;
+  }
+  std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, GuiWindowOptions{}, error);
+  if (!window) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  for (int i = 0; i < 5; ++i) window->Frame();
+  const int luff = session->model().FindController("sheer_leg.aframe_luff");
+  std::vector<double> frame_ms;
+  int i = 0;
+  for (auto _ : state) {
+    const double deg = 76.0 + 0.5 * std::sin(0.05 * i++);
+    const auto t0 = std::chrono::steady_clock::now();
+    session->SetReference(luff, deg * kPi / 180.0, error);
+    window->Frame();
+    frame_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!session->diagnosis().empty()) {
+      state.SkipWithError(session->diagnosis().c_str());
+      break;
+    }
+  }
+  if (!frame_ms.empty()) {
+    std::sort(frame_ms.begin(), frame_ms.end());
+    state.counters["median_frame_ms"] = frame_ms[frame_ms.size() / 2];
+    state.counters["p90_frame_ms"] = frame_ms[frame_ms.size() * 9 / 10];
+  }
+}
+BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)->Unit(benchmark::kMillisecond)->Iterations(200);
+
+}  // namespace
+}  // namespace liftplan
+
+int main(int argc, char** argv) {
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0') {
+    std::printf(
+        "gui_benchmark: no display, nothing run; run it under a virtual display:\n"
+        "  xvfb-run -a -s \"-screen 0 1280x800x24\" %s\n",
+        argv[0]);
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

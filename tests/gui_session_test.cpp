@@ -1,0 +1,300 @@
+// The interactive window's state without a window (planner/gui/session.h): references moved
+// by hand give the equilibrium `solve` gives for them, checks follow, and a plan edited in the
+// window saves to a file whose `solve` gives the poses the window showed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/base/numbers.h"
+#include "planner/gui/gui.h"
+#include "planner/gui/script.h"
+#include "planner/gui/session.h"
+#include "test_support.h"
+
+namespace liftplan {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kE4 = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple_crane.yaml";
+
+std::unique_ptr<GuiSession> Open(const std::string& scene, const std::vector<Override>& o = {}) {
+  std::string error;
+  std::unique_ptr<GuiSession> s = GuiSession::Open(scene, o, error);
+  EXPECT_TRUE(s) << error;
+  return s;
+}
+
+// The end of the plan's last step as `solve` finds it, for the scene with overrides.
+StepResult SolveScene(const std::string& scene, const std::vector<Override>& overrides) {
+  Diagnostics diag;
+  std::optional<SceneModel> m = CompileScene(scene, overrides, diag);
+  EXPECT_TRUE(m) << diag.Format();
+  if (!m) return {};
+  StaticPlan plan(*m);
+  std::vector<StepResult> steps = plan.Run(static_cast<int>(m->plan.size()) - 1);
+  return steps.back();
+}
+
+const CheckResult* FindCheck(const StepResult& r, const std::string& kind,
+                             const std::string& subject) {
+  for (const CheckResult& c : r.checks) {
+    if (c.kind == kind && c.subject == subject) return &c;
+  }
+  return nullptr;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("liftplan_gui_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(GuiSession, OpensAtTheFirstStepAsSolveFindsIt) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const StepResult solved = SolveScene(kE4, {});
+  ASSERT_TRUE(s->result().statics.converged);
+  const int hook = s->model().FindBody("crane.main_hook");
+  ASSERT_GE(hook, 0);
+  // The same code path from the same start: the same bits.
+  EXPECT_EQ(s->result().statics.poses[hook].p, solved.statics.poses[hook].p);
+  EXPECT_FALSE(s->moved());
+  const GuiControl* slew = s->Control(s->model().FindController("crane.slew"));
+  ASSERT_NE(slew, nullptr);
+  EXPECT_TRUE(slew->in_force);
+  EXPECT_TRUE(slew->angle);
+  EXPECT_DOUBLE_EQ(slew->value, 0.0);
+  // No range on the slewing gear: a full turn either way.
+  EXPECT_DOUBLE_EQ(slew->min, -kPi);
+  EXPECT_DOUBLE_EQ(slew->max, kPi);
+  // The luff drive's range is [-82 deg, 0 deg]: a luff angle's slider runs 0 to 90 deg.
+  const GuiControl* luff = s->Control(s->model().FindController("crane.luff"));
+  ASSERT_NE(luff, nullptr);
+  EXPECT_DOUBLE_EQ(luff->max, 0.5 * kPi);
+}
+
+TEST(GuiSession, SlewMovedByHandGivesTheEquilibriumSolveGivesForThatSlew) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const int slew = s->model().FindController("crane.slew");
+  const int hook = s->model().FindBody("crane.main_hook");
+  std::string error;
+  // Dragged in steps, each re-solved warm from the one before.
+  for (double deg : {5.0, 10.0, 20.0, 30.0}) {
+    ASSERT_TRUE(s->SetReference(slew, deg * kPi / 180.0, error)) << error;
+    ASSERT_TRUE(s->Update());
+    ASSERT_TRUE(s->diagnosis().empty()) << s->diagnosis();
+  }
+  EXPECT_FALSE(s->Update());  // nothing moved since: nothing solved
+  EXPECT_TRUE(s->moved());
+  const StepResult solved = SolveScene(kE4, {Override{"plan.0.set.crane.slew=30deg"}});
+  ASSERT_TRUE(solved.statics.converged);
+  const Eigen::Vector3d a = s->result().statics.poses[hook].p;
+  const Eigen::Vector3d b = solved.statics.poses[hook].p;
+  EXPECT_LT((a - b).norm(), 1e-6) << a.transpose() << " vs " << b.transpose();
+  // The slewing gear turned the house by the slider's 30 deg about the column (vessel z).
+  const Eigen::Matrix3d& house = s->result().statics.poses[s->model().FindBody("crane.house")].R;
+  EXPECT_NEAR(std::atan2(house(1, 0), house(0, 0)) * 180.0 / kPi, 30.0, 1e-9);
+  EXPECT_NEAR(house(2, 2), 1.0, 1e-12);
+}
+
+TEST(GuiSession, LoweringTheLoadTowardsTheDeckFailsTheClearanceCheck) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const CheckResult* before = FindCheck(s->result(), "clearance", "payload");
+  ASSERT_NE(before, nullptr);
+  EXPECT_TRUE(before->ok) << before->text;
+  // The payload's bottom hangs 1.2 m above the deck; the margin is 1 m. 0.5 m lower clashes.
+  std::string error;
+  ASSERT_TRUE(s->SetReference(s->model().FindController("crane.hook_below_tip"), 20.5, error));
+  ASSERT_TRUE(s->Update());
+  const CheckResult* after = FindCheck(s->result(), "clearance", "payload");
+  ASSERT_NE(after, nullptr);
+  EXPECT_FALSE(after->ok) << after->text;
+  EXPECT_NEAR(after->value, before->value - 0.5, 0.05);
+}
+
+TEST(GuiSession, ReferenceOutsideTheSliderIsClampedAndBlockedControllerRefused) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  std::string error;
+  const int luff = s->model().FindController("crane.luff");
+  ASSERT_TRUE(s->SetReference(luff, 2.0, error));  // 115 deg
+  EXPECT_DOUBLE_EQ(s->Control(luff)->value, 0.5 * kPi);
+  EXPECT_FALSE(s->SetReference(luff, std::nan(""), error));
+  EXPECT_EQ(error, "expected a finite reference");
+}
+
+TEST(GuiSession, AddedStepSavesToAFileWhoseSolveGivesThePosesShown) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const fs::path dir = TempDir("save");
+  std::string error;
+  ASSERT_TRUE(s->SetReference(s->model().FindController("crane.slew"), 25 * kPi / 180, error));
+  ASSERT_TRUE(s->SetReference(s->model().FindController("crane.luff"), 50 * kPi / 180, error));
+  ASSERT_TRUE(s->Update());
+  ASSERT_TRUE(s->diagnosis().empty()) << s->diagnosis();
+  const std::vector<Pose> shown = s->result().statics.poses;
+  ASSERT_TRUE(s->AddStep("slew-and-luff", error)) << error;
+  ASSERT_EQ(s->steps().size(), 2u);
+  EXPECT_EQ(s->steps()[1].name, "slew-and-luff");
+  EXPECT_EQ(s->shown_step(), 1);
+  // The new step, solved from the start of the edited plan, stands where the window stood.
+  for (size_t b = 0; b < shown.size(); ++b)
+    EXPECT_LT((s->result().statics.poses[b].p - shown[b].p).norm(), 1e-3) << b;
+
+  const std::string saved = (dir / "e4_by_hand.yaml").string();
+  ASSERT_TRUE(s->Save(saved, error)) << error;
+  std::ifstream in(saved);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind(GuiSession::kPlanFileMarker, 0), 0u) << text;
+  EXPECT_NE(text.find("include: " + fs::path(kE4).lexically_relative(dir).generic_string()),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("crane.slew: 25 deg"), std::string::npos) << text;
+  EXPECT_NE(text.find("crane.luff: 50 deg"), std::string::npos) << text;
+
+  // `solve` of the saved file: the step's hook and load where the window showed them.
+  const StepResult solved = SolveScene(saved, {});
+  ASSERT_TRUE(solved.statics.converged);
+  EXPECT_EQ(solved.name, "slew-and-luff");
+  for (size_t b = 0; b < shown.size(); ++b)
+    EXPECT_LT((solved.statics.poses[b].p - shown[b].p).norm(), 1e-3) << b;
+  const CliRun run = Cli({"solve", saved});
+  EXPECT_NE(run.code, kExitBadInput) << run.err;
+  EXPECT_NE(run.out.find("step 2"), std::string::npos) << run.out;
+}
+
+TEST(GuiSession, StepsAreRenamedMovedAndDeletedAndThePlanRecompiled) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const int generation = s->model_generation();
+  const int slew = s->model().FindController("crane.slew");
+  const int gear = s->model().FindActuator("crane.slew_gear");
+  std::string error;
+  ASSERT_TRUE(s->SetReference(slew, 0.2, error));
+  ASSERT_TRUE(s->Update());
+  ASSERT_TRUE(s->AddStep("a", error)) << error;
+  ASSERT_TRUE(s->SetReference(slew, 0.4, error));
+  ASSERT_TRUE(s->Update());
+  ASSERT_TRUE(s->AddStep("b", error)) << error;
+  ASSERT_EQ(s->model().plan.size(), 3u);
+  EXPECT_GT(s->model_generation(), generation);
+  EXPECT_FALSE(s->AddStep("a", error));
+  EXPECT_EQ(error, "the plan has a step 'a' already");
+  EXPECT_FALSE(s->RenameStep(0, "b", error));
+  EXPECT_EQ(error, "the plan has a step 'b' already");
+  ASSERT_TRUE(s->RenameStep(0, "rigging", error)) << error;
+  EXPECT_EQ(s->model().plan[0].name, "rigging");
+  // b before a: the plan ends at a's slew.
+  ASSERT_TRUE(s->MoveStep(2, 1, error)) << error;
+  EXPECT_EQ(s->model().plan[1].name, "b");
+  EXPECT_EQ(s->shown_step(), 1);
+  ASSERT_EQ(s->plan_results().size(), 3u);
+  EXPECT_DOUBLE_EQ(s->plan_results()[2].statics.actuator_value[gear], 0.2);
+  ASSERT_TRUE(s->DeleteStep(2, error)) << error;
+  EXPECT_EQ(s->model().plan.size(), 2u);
+  EXPECT_DOUBLE_EQ(s->plan_results()[1].statics.actuator_value[gear], 0.4);
+  ASSERT_TRUE(s->DeleteStep(1, error)) << error;
+  EXPECT_FALSE(s->DeleteStep(0, error));
+  EXPECT_EQ(error, "a plan needs at least one step");
+  // The scene file is never the save target.
+  EXPECT_FALSE(s->Save(kE4, error));
+  EXPECT_EQ(error, "save: " + kE4 + " is the scene file; the window never rewrites it");
+}
+
+TEST(GuiSession, SaveRefusesAFileTheWindowDidNotWrite) {
+  auto s = Open(kE4);
+  ASSERT_TRUE(s);
+  const fs::path dir = TempDir("foreign");
+  const std::string other = (dir / "notes.yaml").string();
+  std::ofstream(other) << "mine: 1\n";
+  std::string error;
+  EXPECT_FALSE(s->Save(other, error));
+  EXPECT_EQ(error, "save: " + other +
+                       " exists and was not written by this window; choose a new "
+                       "name");
+  std::ifstream in(other);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "mine: 1");
+}
+
+TEST(GuiSession, OverridesOutsideThePlanAreRepeatedInTheSavedFile) {
+  auto s = Open(kE4, {Override{"vessel.heel=3deg"}, Override{"plan.0.set.crane.slew=10deg"}});
+  ASSERT_TRUE(s);
+  const fs::path dir = TempDir("overrides");
+  const std::string saved = (dir / "heeled.yaml").string();
+  std::string error;
+  ASSERT_TRUE(s->Save(saved, error)) << error;
+  Diagnostics diag;
+  std::optional<SceneModel> m = CompileScene(saved, {}, diag);
+  ASSERT_TRUE(m) << diag.Format();
+  EXPECT_NEAR(m->vessel.heel, 3 * kPi / 180, 1e-12);
+  EXPECT_NEAR(m->plan[0].set.back().value, 10 * kPi / 180, 1e-12);
+  const StepResult a = SolveScene(saved, {});
+  const int hook = m->FindBody("crane.main_hook");
+  EXPECT_LT((a.statics.poses[hook].p - s->result().statics.poses[hook].p).norm(), 1e-9);
+
+  auto listed = Open(kE4, {Override{"cranes.crane.base.0=0m"}});
+  ASSERT_TRUE(listed);
+  EXPECT_FALSE(listed->Save((dir / "listed.yaml").string(), error));
+  EXPECT_EQ(error,
+            "--set cranes.crane.base.0=0m: a list item cannot be repeated in a file that "
+            "includes the scene; write the value into a copy of the scene instead");
+}
+
+TEST(GuiScript, BadActionsAreRefusedWithTheirLineAndColumn) {
+  const fs::path dir = TempDir("script");
+  const std::string path = (dir / "bad.txt").string();
+  std::ofstream(path) << "# a comment\nframes 2\n  slidr crane.slew 3 deg\n";
+  std::vector<ScriptAction> actions;
+  std::string error;
+  EXPECT_FALSE(ReadScript(path, actions, error));
+  EXPECT_EQ(error, path +
+                       ":3:3: error: expected an action (frames, slider, click, mouse, down, up, "
+                       "drag, wheel, name, preset, capture, snapshot, save, dump, quit), found "
+                       "'slidr'");
+  std::ofstream(path) << "mouse 10\n";
+  actions.clear();
+  EXPECT_FALSE(ReadScript(path, actions, error));
+  EXPECT_EQ(error, path + ":1:6: error: expected 2 arguments after 'mouse', found 1");
+  std::ofstream(path) << "slider crane.slew 30 deg\nclick Add step\n";
+  actions.clear();
+  ASSERT_TRUE(ReadScript(path, actions, error)) << error;
+  ASSERT_EQ(actions.size(), 2u);
+  EXPECT_EQ(actions[0].args, (std::vector<std::string>{"crane.slew", "30 deg"}));
+  EXPECT_EQ(actions[1].args, (std::vector<std::string>{"Add step"}));
+}
+
+TEST(GuiCli, WithoutADisplayItExitsTwoAndSaysHowToRunIt) {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display != nullptr ? display : "";
+  unsetenv("DISPLAY");
+  const CliRun r = Cli({"gui", kE4});
+  if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("liftplan: error: gui: there is no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("xvfb-run -a liftplan gui SCENE"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(GuiCli, OptionsItDoesNotHonourAreRefused) {
+  const CliRun json = Cli({"gui", kE4, "--json"});
+  EXPECT_EQ(json.code, kExitBadInput);
+  EXPECT_NE(json.err.find("gui: unknown option '--json'"), std::string::npos) << json.err;
+  const CliRun script = Cli({"gui", kE4, "--script", "/nonexistent/script.txt"});
+  EXPECT_EQ(script.code, kExitBadInput);
+  EXPECT_NE(script.err.find("/nonexistent/script.txt: error: cannot read the script"),
+            std::string::npos)
+      << script.err;
+  const CliRun help = Cli({"gui", "--help"});
+  EXPECT_EQ(help.code, kExitOk);
+  EXPECT_NE(help.out.find("usage: liftplan gui SCENE"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace liftplan
