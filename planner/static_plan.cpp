@@ -168,7 +168,8 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   return SolveWith(std::vector<StaticsTarget>{extra});
 }
 
-StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra) {
+StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra,
+                                 const std::vector<LiftBasis>* basis) {
   std::vector<StaticsTarget> targets = targets_;
   for (const StaticsTarget& e : extra) {
     bool replaced = false;
@@ -188,10 +189,15 @@ StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra) {
                             support_height_);
   if (r.statics.converged) {
     constraint_forces_ = r.statics.constraint_forces;
-    r.lifts = lifts_;
-    const SolveInputs in{
-        &config_, &targets, &rope_active_, &tugger_tension_, &constraint_forces_, &support_height_};
-    ApplySkewLoadFactors(model_, r.statics, in, r.lifts);
+    if (basis != nullptr) {
+      r.lifts = *basis;
+    } else {
+      r.lifts = lifts_;
+      const SolveInputs in{
+          &config_,        &targets, &rope_active_, &tugger_tension_, &constraint_forces_,
+          &support_height_};
+      ApplySkewLoadFactors(model_, r.statics, in, r.lifts);
+    }
     r.checks = checker_.Check(StateOf(r.statics), r.lifts);
   } else {
     config_ = last_good;  // the next point starts from the last equilibrium found

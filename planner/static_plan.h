@@ -56,8 +56,12 @@ class StaticPlan {
   // (a sweep point), warm-started from the last call that converged.
   StepResult SolveWith(const StaticsTarget& extra);
   // The same for several references at once (the interactive window's controllers), each
-  // replacing the last step's reference of its controller or added to them.
-  StepResult SolveWith(const std::vector<StaticsTarget>& extra);
+  // replacing the last step's reference of its controller or added to them. With `basis`, the
+  // lifts' design basis is taken as given (a plan step's, skew load factors included) instead
+  // of computed again at the new equilibrium: a computed skew load factor solves its lift once
+  // more per sling, which a dragged slider cannot wait for.
+  StepResult SolveWith(const std::vector<StaticsTarget>& extra,
+                       const std::vector<LiftBasis>* basis = nullptr);
 
  private:
   void ApplyStep(const PlanStep& step);

@@ -306,6 +306,7 @@ bool GuiSession::ShowStep(int k) {
     k = last;
   }
   result_ = run.back();
+  basis_ = result_.lifts;
   shown_ = k;
   ResetControls();
   return ok;
@@ -389,7 +390,9 @@ bool GuiSession::Update() {
   }
   StepResult r;
   try {
-    r = plan_->SolveWith(targets);
+    // The shown step's design basis (its skew load factors) holds while references move; a
+    // step added from here gets its own, computed as `solve` computes it.
+    r = plan_->SolveWith(targets, &basis_);
   } catch (const std::invalid_argument& e) {
     diagnosis_ = e.what();
     return true;

@@ -5,9 +5,10 @@
 //
 // Everything is computed by the planner's public interfaces, the ones `solve` runs: a plan step
 // is StaticPlan::Run up to it, a moved controller is StaticPlan::SolveWith from the last
-// equilibrium (warm), the checks are the StepChecker's. An edited plan is recompiled from the
-// very text that `save` writes, so a step of the timeline is what `solve` of the saved file
-// gives.
+// equilibrium (warm) with the step's design basis (its skew load factors, which a plan step
+// computes by solving the lift once more per sling) held, the checks are the StepChecker's. An
+// edited plan is recompiled from the very text that `save` writes, so a step of the timeline is
+// what `solve` of the saved file gives.
 #pragma once
 
 #include <memory>
@@ -121,6 +122,7 @@ class GuiSession {
   bool dirty_ = false;
   bool moved_ = false;
   StepResult result_;
+  std::vector<LiftBasis> basis_;  // the shown step's design basis, kept while references move
   std::string diagnosis_;
   std::vector<GuiStep> steps_;
 };
