@@ -11,7 +11,7 @@
 #include "planner/gui/gui.h"
 #include "planner/gui/script.h"
 #include "planner/gui/session.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

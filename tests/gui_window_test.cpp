@@ -9,7 +9,7 @@
 
 #include "engine/base/numbers.h"
 #include "planner/gui/window.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {

@@ -62,6 +62,26 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
 }
 BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)->Unit(benchmark::kMillisecond)->Iterations(200);
 
+// The same drag without the window: the warm re-solve with the checks alone, to tell the
+// frame's solve from its drawing.
+void BM_SheerLegReSolveAndChecks(benchmark::State& state) {
+  std::string error;
+  std::unique_ptr<GuiSession> session = GuiSession::Open(
+      std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/sheer_leg_platform.yaml", {}, error);
+  if (!session || !session->ShowStep(3)) {
+    state.SkipWithError("the sheer leg's luff-back has no equilibrium");
+    return;
+  }
+  const int luff = session->model().FindController("sheer_leg.aframe_luff");
+  int i = 0;
+  for (auto _ : state) {
+    session->SetReference(luff, (76.0 + 0.5 * std::sin(0.05 * i++)) * kPi / 180.0, error);
+    session->Update();
+    if (!session->diagnosis().empty()) state.SkipWithError(session->diagnosis().c_str());
+  }
+}
+BENCHMARK(BM_SheerLegReSolveAndChecks)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace liftplan
 
