@@ -27,9 +27,10 @@ struct GuiControl {
   bool angle = false;  // rad (shown in deg), else m
   // The slider's range, SI. Slew angles and actuator controllers take their actuators' range
   // (a full turn, or 0 to 100 m for a winch, when the scene gives none); luff angles 0 to 90 deg;
-  // hook heights, depths below the tip and outreaches 60 m about where the scene starts (never
-  // below 0 for outreach and depth). The statics and the actuator_range check say when a
-  // reference is more than the crane can do.
+  // spreader yaws half a turn either way; hook heights, depths below the tip and outreaches
+  // 30 m either side of where the shown step left them (never below 0 for outreach and depth).
+  // The statics and the actuator_range check say when a reference is more than the crane can
+  // do.
   double min = 0.0;
   double max = 0.0;
   double value = 0.0;      // SI: the reference in force, else where the state has it
