@@ -47,17 +47,13 @@ add_dependencies(liftplan_tests liftplan)
 gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The interactive window under a virtual display (Debian's xvfb, with xauth for xvfb-run): the
-# window tests of gui_window_test.cpp, which skip themselves where there is no display. Mesa and
-# X11 keep allocations until exit that LeakSanitizer reports; tests/gui/lsan.supp names only
-# those libraries, and only this test uses it.
+# window tests of gui_window_test.cpp, which skip themselves where there is no display.
 find_program(LIFTPLAN_XVFB_RUN xvfb-run)
 if(LIFTPLAN_XVFB_RUN)
   add_test(NAME gui.window_under_xvfb
            COMMAND ${LIFTPLAN_XVFB_RUN} -a -s "-screen 0 1280x800x24"
                    $<TARGET_FILE:liftplan_tests> --gtest_filter=GuiWindow*
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(gui.window_under_xvfb PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
 endif()
 
 # The installed command itself, as a user runs it.
