@@ -1,6 +1,7 @@
 // The real window (planner/gui/window.h) under a display, driven by action scripts frame by
 // frame: its framebuffer is read back and looked at. CTest runs these under Xvfb
 // (tests/CMakeLists.txt, gui.window_under_xvfb); without a display they are skipped.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -17,12 +18,28 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kE4 = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple_crane.yaml";
 
+// GLFW loads Mesa's GLX libraries at run time and glfwTerminate unloads them; what they still
+// hold is then reported by LeakSanitizer (the suite runs with detect_leaks=1) from an "unknown
+// module" that no suppression can name. The tests keep them loaded (RTLD_NODELETE), so that
+// their allocations stay reachable: measured under Xvfb with Debian 12's Mesa 22.3.6, a GLFW and
+// ImGui program then reports no leak. Missing libraries are skipped.
+void KeepGlxLibrariesLoaded() {
+  static const bool kept = [] {
+    for (const char* lib :
+         {"libGL.so.1", "libGLX_mesa.so.0", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"})
+      dlopen(lib, RTLD_NOW | RTLD_NODELETE);
+    return true;
+  }();
+  (void)kept;
+}
+
 class GuiWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const char* display = std::getenv("DISPLAY");
     if (display == nullptr || *display == '\0')
       GTEST_SKIP() << "no display (CTest runs it under Xvfb)";
+    KeepGlxLibrariesLoaded();
     std::string error;
     session_ = GuiSession::Open(kE4, {}, error);
     ASSERT_TRUE(session_) << error;
@@ -223,6 +240,7 @@ TEST_F(GuiWindowTest, MouseDragOrbitsAndAPresetFramesTheViewAgain) {
 TEST(GuiWindowCli, ScriptRunsTheCommandAndQuits) {
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0') GTEST_SKIP() << "no display";
+  KeepGlxLibrariesLoaded();
   const fs::path dir = fs::temp_directory_path() / "liftplan_gui_cli_script";
   fs::remove_all(dir);
   fs::create_directories(dir);
