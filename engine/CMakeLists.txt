@@ -23,6 +23,7 @@ add_library(liftplan_compile STATIC
   compile/compiler.cpp
   compile/controllers.cpp
   compile/engine_limits.cpp
+  compile/environment.cpp
   compile/load_charts.cpp
   compile/plan.cpp
   compile/ropes.cpp
@@ -84,6 +85,7 @@ target_link_libraries(liftplan_physics PRIVATE PkgConfig::BULLET)
 # rotations; nothing of statics or physics.
 add_library(liftplan_waves STATIC
   waves/box_barge.cpp
+  waves/environment.cpp
   waves/rao.cpp
   waves/sea_state.cpp
   waves/spectrum.cpp

@@ -12,6 +12,8 @@ add_library(liftplan_planner STATIC
   report_sections.cpp
   results.cpp
   simulate.cpp
+  simulate_compensation.cpp
+  simulate_dynamics.cpp
   static_plan.cpp
   summary.cpp
   version.cpp

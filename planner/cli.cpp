@@ -10,6 +10,7 @@
 #include "engine/compile/units.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
+#include "engine/waves/environment.h"
 #include "planner/expect.h"
 #include "planner/output_files.h"
 #include "planner/report.h"
@@ -333,6 +334,7 @@ std::optional<SceneModel> Compile(const Options& o, std::ostream& err) {
   std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
   if (model) {
     CheckMeshes(*model, diagnostics);
+    CheckEnvironment(*model, diagnostics);  // the RAO file, read as simulate reads it
     if (diagnostics.HasErrors()) model.reset();
   }
   if (!model) {

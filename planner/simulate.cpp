@@ -12,9 +12,11 @@
 #include "engine/io/format.h"
 #include "engine/io/json_writer.h"
 #include "engine/physics/scene_world.h"
+#include "engine/waves/environment.h"
 #include "planner/cli.h"
 #include "planner/output_files.h"
 #include "planner/path_checks.h"
+#include "planner/simulate_compensation.h"
 
 namespace liftplan {
 namespace {
@@ -38,6 +40,7 @@ void CsvHeader(const SceneModel& m, std::ostream& csv) {
     for (const char* f : {"mx", "my", "mz"}) csv << "," << c.name << ".base." << f << "[N*m]";
   }
   for (const auto& [kind, subject] : CheckKeys(m)) csv << "," << subject << "." << kind << "[ok]";
+  if (m.environment.present) DynamicsCsvHeader(m, csv);
   csv << "\n";
 }
 
@@ -45,7 +48,7 @@ using CheckKey = std::pair<std::string, std::string>;  // kind, subject
 
 void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& step,
             const std::vector<CheckKey>& keys, const std::vector<CheckResult>& checks,
-            std::ostream& csv) {
+            const DynamicsRecorder& dynamics, std::ostream& csv) {
   csv << FormatFixed(world.time_sec(), 6) << "," << step;
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     if (!IsReported(m.bodies[b])) continue;
@@ -74,6 +77,7 @@ void CsvRow(const SceneModel& m, const SceneWorld& world, const std::string& ste
       }
     }
   }
+  if (m.environment.present) dynamics.CsvRow(csv);
   csv << "\n";
 }
 
@@ -86,7 +90,33 @@ class Runner {
         sample_every_(sample_every),
         csv_(csv),
         checker_(m),
-        keys_(CheckKeys(m)) {}
+        keys_(CheckKeys(m)),
+        dynamics_(m, world.time_step_sec()),
+        compensation_(m, world) {
+    for (size_t a = 0; a < m.actuators.size(); ++a) {
+      planned_.push_back(world.ActuatorValue(static_cast<int>(a)));
+    }
+  }
+
+  // The plan's target for an actuator; a heave compensator adds to it at every step.
+  void SetTarget(int actuator, double value) {
+    planned_[static_cast<size_t>(actuator)] = value;
+    world_.SetActuatorTarget(actuator, value);
+  }
+  // Whether the plan's move of an actuator is done: at its target, or (compensated) its planned
+  // target fully commanded.
+  bool AtTarget(int actuator) const {
+    if (compensation_.Drives(actuator)) return ramp_ >= 1.0;
+    return world_.ActuatorValue(actuator) == world_.ActuatorTarget(actuator);
+  }
+  void SetRamp(double ramp) { ramp_ = ramp; }
+  double Planned(int actuator) const {
+    return compensation_.Drives(actuator) ? planned_[static_cast<size_t>(actuator)]
+                                          : world_.ActuatorValue(actuator);
+  }
+  void BeginCompensation(const std::vector<Pose>& from, const std::vector<Pose>& to) {
+    compensation_.BeginStep(from, to);
+  }
 
   void Begin(SimulatedStep& step) {
     step_ = &step;
@@ -99,15 +129,31 @@ class Runner {
     worst_.clear();
     severity_.clear();
     last_.clear();
+    dynamics_.Begin(step.statics, from_poses_.empty() ? step.statics.statics.poses : from_poses_,
+                    rope_active_, world_.time_sec());
+    from_poses_ = step.statics.statics.poses;
+  }
+
+  // In a sea state: true once the run has gone past the record's duration (the message in err).
+  bool PastSeaState(std::ostream& err) const {
+    const Environment& e = m_.environment;
+    if (!e.present || !(world_.time_sec() > e.duration + 1e-9)) return false;
+    err << "liftplan: error: simulate: step '" << step_->name
+        << "': the run reaches t = " << FormatFixed(world_.time_sec(), 3)
+        << " s, past the sea state's duration of " << FormatFixed(e.duration, 3)
+        << " s (environment.duration)\n";
+    return true;
   }
 
   void Advance() {
+    compensation_.Apply(world_, planned_, ramp_);
     world_.Step();
     for (size_t r = 0; r < m_.ropes.size(); ++r) {
       double& mx = step_->max_rope_tension[r];
       mx = std::max(mx, world_.RopeLineTension(static_cast<int>(r)));
     }
     if (!world_.Failure().empty()) return;  // a non-finite state is no result to check
+    dynamics_.Record(world_, ramp_);
     // Every check at this instant; the worst instant of each so far is kept.
     last_ = checker_.Check(SampleWorld(m_, world_, rope_active_), lifts_);
     ++step_->checked_instants;
@@ -122,7 +168,7 @@ class Runner {
       worst_[key].worst = {t, 0.0, c.value, c.limit, c.utilisation, c.ok, c.other, c.text};
     }
     if (csv_ && world_.step_count() % sample_every_ == 0) {
-      CsvRow(m_, world_, step_->name, keys_, last_, *csv_);
+      CsvRow(m_, world_, step_->name, keys_, last_, dynamics_, *csv_);
     }
   }
 
@@ -140,6 +186,8 @@ class Runner {
   void Finish() {
     SimulatedStep& s = *step_;
     s.end_sec = world_.time_sec();
+    s.dynamics = dynamics_.Finish(s.end_sec);
+    s.dynamics.saturation = compensation_.Saturation(s.start_sec, s.end_sec);
     s.poses.clear();
     for (size_t b = 0; b < m_.bodies.size(); ++b) {
       s.poses.push_back(world_.BodyPose(static_cast<int>(b)));
@@ -197,6 +245,11 @@ class Runner {
   std::map<CheckKey, CheckResult> worst_;  // the worst instant of each check in the step
   std::map<CheckKey, double> severity_;
   std::vector<CheckResult> last_;  // the checks of the last instant
+  DynamicsRecorder dynamics_;
+  CompensationRunner compensation_;
+  std::vector<double> planned_;   // per actuator, the plan's target now
+  double ramp_ = 1.0;             // the step's ramp parameter (1: the move fully commanded)
+  std::vector<Pose> from_poses_;  // the last step's statics poses
 };
 
 bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) {
@@ -323,9 +376,10 @@ void Settle(Runner& runner, SceneWorld& world, const SimulateOptions& o, Simulat
 
 }  // namespace
 
-int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
-                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
-  steps.clear();
+namespace {
+
+int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<SimulatedStep>& steps,
+            std::ostream* csv, std::ostream& err) {
   if (model.plan.empty()) {
     err << "liftplan: error: simulate: the scene has no plan steps to run\n";
     return kExitBadInput;
@@ -382,11 +436,12 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     const size_t na = model.actuators.size();
     std::vector<double> from(na), to(na);
     for (size_t a = 0; a < na; ++a) {
-      from[a] = world->ActuatorValue(static_cast<int>(a));
+      // A compensated actuator ramps from its planned target, its compensation added on top.
+      from[a] = runner.Planned(static_cast<int>(a));
       to[a] = step.statics.statics.actuator_value[a];
       // A tugger winch holds its new tension at once: it takes no part in the ramp.
       if (!o.synchronised_moves || model.actuators[a].kind == Actuator::Kind::kTuggerWinch) {
-        world->SetActuatorTarget(static_cast<int>(a), to[a]);
+        runner.SetTarget(static_cast<int>(a), to[a]);
       }
     }
     const auto paced = [&](size_t a) {
@@ -401,6 +456,10 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     // Synchronised: the fraction of the move commanded so far (all of it when nothing moves).
     double ramp = 1.0;
     for (size_t a = 0; a < na; ++a) ramp = paced(a) ? 0.0 : ramp;
+    runner.SetRamp(o.synchronised_moves ? ramp : 1.0);
+    runner.BeginCompensation(
+        i == 0 ? step.statics.statics.poses : steps.back().statics.statics.poses,
+        step.statics.statics.poses);
     int64_t advanced = 0;
     for (int64_t n = 0;; ++n) {
       bool done = true;
@@ -420,21 +479,23 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
         ramp = 1.0 - ramp - share < 1e-12 ? 1.0 : ramp + share;
         for (size_t a = 0; a < na; ++a) {
           if (!paced(a)) continue;
-          world->SetActuatorTarget(static_cast<int>(a),
-                                   ramp == 1.0 ? to[a] : from[a] + ramp * (to[a] - from[a]));
+          runner.SetTarget(static_cast<int>(a),
+                           ramp == 1.0 ? to[a] : from[a] + ramp * (to[a] - from[a]));
         }
+        runner.SetRamp(ramp);
         if (pace >= 0) ++moving[pace];
         // An actuator without speed holds the ramp where it is: the move runs into move_max_sec.
         if (ramp < 1.0) done = false;
       }
       for (size_t a = 0; a < na; ++a) {
         const int ai = static_cast<int>(a);
-        if (world->ActuatorValue(ai) != world->ActuatorTarget(ai)) {
+        if (!runner.AtTarget(ai)) {
           done = false;
           if (!o.synchronised_moves) ++moving[a];
         }
       }
       if (done || !world->Failure().empty()) break;
+      if (runner.PastSeaState(err)) return kExitBadInput;
       if (n >= move_limit) {
         err << "liftplan: error: simulate: step '" << step.name << "': the actuators did not "
             << "reach their targets within " << FormatFixed(o.move_max_sec, 0)
@@ -455,11 +516,16 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
 
     // 2. Wait, undamped.
     const int64_t wait_steps = whole_steps(plan_step.wait);
-    for (int64_t n = 0; n < wait_steps; ++n) runner.Advance();
+    for (int64_t n = 0; n < wait_steps; ++n) {
+      if (runner.PastSeaState(err)) return kExitBadInput;
+      runner.Advance();
+    }
     step.wait_sec = static_cast<double>(wait_steps) * h;
 
-    // 3. Settle, damped.
-    Settle(runner, *world, o, step);
+    // 3. Settle, damped; in a sea state nothing comes to rest, and damping would change the
+    // response: the step ends after its wait.
+    if (!model.environment.present) Settle(runner, *world, o, step);
+    if (runner.PastSeaState(err)) return kExitBadInput;
     // A state that became non-finite stops the world (SceneWorld::Failure): say so, never a NaN.
     if (!world->Failure().empty()) {
       err << "liftplan: error: simulate: step '" << step.name << "': " << world->Failure() << "\n";
@@ -470,6 +536,22 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
     steps.push_back(std::move(s));
   }
   return ReportSimulatedChecks(steps, err);
+}
+
+}  // namespace
+
+int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
+                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
+  steps.clear();
+  if (!model.environment.present) return RunPlan(model, o, steps, csv, err);
+  // The sea state's motion drives the prescribed-motion path (engine/waves/environment.h).
+  Diagnostics diagnostics;
+  SceneModel moving;
+  if (!WithEnvironmentMotion(model, kSeaMotionStep, moving, diagnostics)) {
+    err << diagnostics.Format();
+    return kExitBadInput;
+  }
+  return RunPlan(moving, o, steps, csv, err);
 }
 
 std::string SimulatedStepText(const SceneModel& m, int index, const SimulatedStep& s) {
@@ -514,6 +596,7 @@ std::string SimulateText(const SceneModel& model, const SimulateOptions& options
   for (size_t i = 0; i < steps.size(); ++i) {
     const SimulatedStep& s = steps[i];
     out << SimulatedStepText(model, static_cast<int>(i), s) << "\n";
+    if (model.environment.present) out << StepDynamicsText(model, s.dynamics) << "\n";
     int here = 0;
     for (const CheckResult& c : s.checks) {
       here += c.ok ? 0 : 1;
@@ -643,6 +726,8 @@ void SimulatedStepJson(const SceneModel& m, const SimulatedStep& s, JsonWriter& 
     w.EndObject();
   }
   w.EndArray();
+  w.Key("dynamics");
+  StepDynamicsJson(m, s.dynamics, w);
   w.EndObject();
 }
 

@@ -75,6 +75,7 @@
 #include "engine/statics/scene_state.h"
 #include "engine/statics/statics.h"
 #include "planner/checks.h"
+#include "planner/simulate_dynamics.h"
 #include "planner/static_plan.h"
 
 namespace liftplan {
@@ -116,7 +117,12 @@ struct SimulatedStep {
   // the step's duration end_sec - start_sec). ok is false when any instant failed.
   std::vector<CheckResult> checks;
   int64_t checked_instants = 0;  // time steps whose state was checked
+  StepDynamics dynamics;         // hook loads, DAF, slack events, motion (simulate_dynamics.h)
 };
+
+// The largest step of the vessel's motion synthesised from a scene's environment, s: the world
+// runs on the natural cubic spline through these samples.
+inline constexpr double kSeaMotionStep = 0.05;
 
 // The world's state now as a SceneState (scene_state.h): poses, ropes (active as given, per
 // rope; tension, lengths, slack and touched points from the world), coupling and base

@@ -29,6 +29,9 @@ add_executable(liftplan_tests
   mid_simulate_state_test.cpp
   units_test.cpp
   waves_test.cpp
+  waves_scene_test.cpp
+  waves_simulate_test.cpp
+  waves_compensation_test.cpp
   render_test.cpp
   report_test.cpp
 )

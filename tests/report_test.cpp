@@ -291,10 +291,10 @@ TEST(ReportScenes, EveryShippedSceneIsListed) {
   for (const auto& e : fs::directory_iterator(kScenes)) {
     if (e.path().extension() == ".yaml") shipped.insert(e.path().filename().string());
   }
-  EXPECT_EQ(shipped,
-            (std::set<std::string>{"e4_simple_crane.yaml", "fpso_crane.yaml", "knuckle_boom.yaml",
-                                   "sheer_leg_platform.yaml", "spreader_yaw_tuggers.yaml",
-                                   "tandem_heavy_lift.yaml"}));
+  EXPECT_EQ(shipped, (std::set<std::string>{
+                         "e4_simple_crane.yaml", "fpso_boom_swing.yaml", "fpso_crane.yaml",
+                         "fpso_lift_in_waves.yaml", "knuckle_boom.yaml", "sheer_leg_platform.yaml",
+                         "spreader_yaw_tuggers.yaml", "tandem_heavy_lift.yaml"}));
 }
 
 // An earlier report folder (it holds the marker) with a file of its own.

@@ -101,6 +101,7 @@ std::optional<SceneModel> Compiler::Run(const DocNode& root) {
     ReadPositive(n, Dimension::kAcceleration, scene.What("gravity"), model_.gravity);
   }
   ReadVessel(scene.Need("vessel", "the vessel: heel, trim, deck height"));
+  ReadEnvironment(scene.Get("environment"));
 
   // Declarations first, so that any section may name anything.
   const DocNode* cranes = scene.Get("cranes");

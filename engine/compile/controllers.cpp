@@ -35,6 +35,10 @@ void Compiler::ReadControllers(int crane) {
       Error(e.key_loc, context + ": expected a name (letters, digits, '_' or '-')");
       continue;
     }
+    if (IsHeaveCompensation(e.value)) {
+      ReadHeaveCompensation(crane, e, context);
+      continue;
+    }
     MapReader r(*this, &e.value, context);
     if (!r.valid()) continue;
     Controller c;

@@ -1,7 +1,7 @@
-// The scene compiler's internals, shared by its section files (vessel.cpp, bodies.cpp,
-// actuators.cpp, ropes.cpp, controllers.cpp, load_charts.cpp, plan.cpp, validation.cpp,
-// engine_limits.cpp) and the driver (compiler.cpp). Not part of the engine's interface:
-// include it only from engine/compile/*.cpp; the interface is compiler.h.
+// The scene compiler's internals, shared by its section files (vessel.cpp, environment.cpp,
+// bodies.cpp, actuators.cpp, ropes.cpp, controllers.cpp, load_charts.cpp, plan.cpp,
+// validation.cpp, engine_limits.cpp) and the driver (compiler.cpp). Not part of the engine's
+// interface: include it only from engine/compile/*.cpp; the interface is compiler.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +39,10 @@ DocNode KeyAsNode(const DocNode::Entry& e);
 std::string RoleNoun(BodyRole role);
 
 class Compiler;
+
+// Whether a controller's mapping is of `type: heave_compensation` (environment.cpp): such a
+// controller acts only in the time domain and is read apart from the statics controllers.
+bool IsHeaveCompensation(const DocNode& n);
 
 // Reads one mapping: remembers which keys were asked for, so that Finish() can refuse the rest.
 class MapReader {
@@ -167,6 +171,22 @@ class Compiler {
   // Header "t,surge,sway,heave,roll,pitch,yaw", each name optionally with a unit in brackets
   // ("roll[deg]"); without one the column is SI (s, m, rad).
   void ReadMotionCsv(std::istream& in, const std::string& file);
+
+  // --- The environment (environment.cpp): sea state and RAO source
+
+  void ReadEnvironment(const DocNode* n);
+
+  bool ReadWaves(const DocNode* n);
+
+  // DNV-RP-C205's default JONSWAP gamma from Tp / sqrt(Hs).
+  static double DnvGamma(double hs, double tp);
+
+  void ReadRaoSource(const DocNode* n, const DocNode* reference);
+
+  void ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* reference);
+
+  // A crane's `controllers:` entry of `type: heave_compensation` (environment.cpp).
+  void ReadHeaveCompensation(int crane, const DocNode::Entry& e, const std::string& context);
 
   int AddBody(const DocNode& node, const std::string& name, const std::string& short_name,
               int crane, BodyRole role, const std::string& context, const SourceLoc& key_loc);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -255,6 +256,59 @@ struct Vessel {
   SourceLoc loc;
 };
 
+// The sea state the time domain runs in (the scene's `environment:` section), as written: the
+// waves layer (engine/waves) reads the RAO file and synthesises the vessel's motion from it.
+// Statics (solve, sweep, report) are in calm water.
+struct Environment {
+  enum class Waves { kRegular, kJonswap };
+  enum class RaoSource { kWamit4, kCsv, kBoxBarge };
+  bool present = false;
+  Waves waves = Waves::kRegular;
+  double height = 0.0;     // regular: crest to trough, m
+  double period = 0.0;     // regular, s
+  double hs = 0.0;         // JONSWAP: significant wave height, m
+  double tp = 0.0;         // JONSWAP: peak period, s
+  double gamma = 1.0;      // JONSWAP peak enhancement (DNV default when not stated)
+  double spreading = 0.0;  // cos-2s exponent; 0: long-crested
+  double heading = 0.0;    // rad, direction of travel, vessel frame (180 deg: head sea)
+  uint64_t seed = 0;
+  double duration = 0.0;  // s, of the synthesised record
+  double build_up = 0.0;  // s, the motion ramps up from zero over this time
+  RaoSource rao = RaoSource::kBoxBarge;
+  std::string rao_file;  // resolved path (WAMIT .4 or CSV)
+  double ulen = 1.0;     // WAMIT's length scale, m
+  // Box barge (waves/box_barge.h): the hull from vessel.hull, the draft to the waterline z = 0.
+  double kg = 0.0;                                   // m above the keel
+  double roll_gyradius = 0.0, pitch_gyradius = 0.0;  // m; 0: the method's defaults
+  double heave_damping = 0.15, roll_damping = 0.10, pitch_damping = 0.15;
+  // The point the RAOs are given about, vessel frame; the box barge's: its waterplane centre.
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();
+  SourceLoc loc;        // the section
+  SourceLoc waves_loc;  // its `waves`
+  SourceLoc rao_loc;    // its `rao` (the file key for a file)
+  // The period that governs: the regular wave's, or Tp.
+  double GoverningPeriod() const { return waves == Waves::kRegular ? period : tp; }
+};
+
+// Active heave compensation (a crane's `controllers:` entry of `type: heave_compensation`): in
+// `simulate` in a sea state, it holds a hook or load at its planned height in earth axes by
+// adding to the planned target of a winch or luffing cylinder (engine/control/
+// heave_compensator.h; planner/simulate_compensation.h). Statics do not see it.
+struct HeaveCompensation {
+  std::string name;  // qualified: "crane.ahc"
+  int crane = -1;
+  bool active = true;
+  int body = -1;                          // the hook or load whose height is measured
+  int actuator = -1;                      // a winch or a cylinder
+  double kp = 0.8, ti = 0.15, td = 0.08;  // PID: gain, integral and derivative times (s)
+  double delay = 0.2;                     // s, of the command (valve dynamics)
+  double feed_forward = 1.0;              // of the crane tip's heave
+  // d (measured height) / d (actuator value): a winch's -1 / parts; a cylinder's as stated.
+  double conversion = 0.0;
+  double max_power = 0.0;  // W; 0: no limit
+  SourceLoc loc;
+};
+
 // Limits the planner checks every step against (the scene's `checks:` section). The defaults
 // follow GL Noble Denton 0027/ND rev. 11.2; `*_stated` tells whether the scene gave the value.
 struct CheckSettings {
@@ -292,11 +346,13 @@ struct SceneModel {
   std::string name;
   double gravity = 9.80665;  // m/s^2
   Vessel vessel;
+  Environment environment;
   std::vector<Crane> cranes;
   std::vector<Body> bodies;
   std::vector<Actuator> actuators;
   std::vector<Rope> ropes;
   std::vector<Controller> controllers;
+  std::vector<HeaveCompensation> heave_compensators;
   std::vector<LoadChart> load_charts;
   std::vector<PlanStep> plan;
   CheckSettings checks;

@@ -52,6 +52,9 @@ constexpr UnitDef kUnits[] = {
     {"N/m", Dimension::kStiffness, 1.0},
     {"kN/m", Dimension::kStiffness, 1e3},
     {"MN/m", Dimension::kStiffness, 1e6},
+    {"W", Dimension::kPower, 1.0},
+    {"kW", Dimension::kPower, 1e3},
+    {"MW", Dimension::kPower, 1e6},
     {"%", Dimension::kDimensionless, 1e-2},
 };
 
@@ -109,6 +112,8 @@ std::string_view DimensionNoun(Dimension dimension) {
       return "a moment of inertia";
     case Dimension::kStiffness:
       return "a stiffness";
+    case Dimension::kPower:
+      return "a power";
   }
   return "a value";
 }
@@ -143,6 +148,8 @@ std::string_view DimensionExample(Dimension dimension) {
       return "2000 t*m^2";
     case Dimension::kStiffness:
       return "50 kN/m";
+    case Dimension::kPower:
+      return "500 kW";
   }
   return "1";
 }
@@ -177,6 +184,8 @@ double MagnitudeLimit(Dimension dimension) {
       return 1e16;
     case Dimension::kStiffness:
       return 1e13;
+    case Dimension::kPower:
+      return 1e10;  // 10 GW
   }
   return 1e6;
 }
@@ -211,6 +220,8 @@ std::string_view MagnitudeLimitText(Dimension dimension) {
       return "1e16 kg*m^2";
     case Dimension::kStiffness:
       return "1e13 N/m";
+    case Dimension::kPower:
+      return "10 GW";
   }
   return "1e6";
 }

@@ -24,6 +24,7 @@ enum class Dimension {
   kLinearDensity,        // kg/m
   kInertia,              // kg*m^2
   kStiffness,            // N/m
+  kPower,                // W
 };
 
 // A word for messages: "a length", "a mass".

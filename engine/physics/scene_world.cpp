@@ -135,6 +135,15 @@ void SceneWorld::Step() {
 const std::string& SceneWorld::Failure() const { return impl_->failure; }
 double SceneWorld::time_sec() const { return impl_->Time(); }
 double SceneWorld::time_step_sec() const { return impl_->time_step; }
+std::array<double, 6> SceneWorld::VesselMotion() const {
+  std::array<double, 6> q{};
+  if (!impl_->model.vessel.has_motion) return q;
+  for (size_t i = 0; i < 6; ++i) {
+    double rate = 0.0, accel = 0.0;
+    impl_->motion[i].Eval(impl_->Time(), q[i], rate, accel);
+  }
+  return q;
+}
 int64_t SceneWorld::step_count() const { return impl_->step_count; }
 const SceneModel& SceneWorld::model() const { return impl_->model; }
 

@@ -105,6 +105,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -136,6 +137,9 @@ class SceneWorld {
   // "the state became non-finite at t = 12.345000 s (body 'crane.hook': velocity)".
   const std::string& Failure() const;
   double time_sec() const;
+  // The vessel's prescribed motion now (surge, sway, heave in m; roll, pitch, yaw in rad), as
+  // the world takes it from its spline; zeros without a motion.
+  std::array<double, 6> VesselMotion() const;
   double time_step_sec() const;
   int64_t step_count() const;
   const SceneModel& model() const;

@@ -35,3 +35,10 @@ add_executable(report_benchmark report_benchmark.cpp)
 target_link_libraries(report_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
 target_compile_definitions(report_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Runs in a sea state: synthesis, the FPSO crane's world for 3 hours, simulate with its checks.
+add_executable(waves_benchmark waves_benchmark.cpp)
+target_link_libraries(waves_benchmark PRIVATE liftplan_planner benchmark::benchmark
+                      liftplan_options)
+liftplan_include_view(waves_benchmark PRIVATE tests/benchmarks)
+target_compile_definitions(waves_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
