@@ -96,7 +96,11 @@ std::string DesignBasisText(const SceneModel& m) {
          (c.daf_offshore ? std::string("offshore rule (0027/ND 5.5)") : FormatFixed(c.daf, 2)) +
          ", safety factors rope " + FormatFixed(c.rope_safety_factor, 2) + ", sling " +
          FormatFixed(c.sling_safety_factor, 2) + ", tugger " +
-         FormatFixed(c.tugger_safety_factor, 2) + "\n";
+         FormatFixed(c.tugger_safety_factor, 2) + "\n" +
+         (m.environment.present
+              ? "  in calm water: the environment's sea state acts in simulate only; statics "
+                "take the DAF above\n"
+              : "");
 }
 
 // "at 12.3 s (45 % of the move)"
