@@ -378,6 +378,28 @@ void Settle(Runner& runner, SceneWorld& world, const SimulateOptions& o, Simulat
 
 namespace {
 
+// The actuator that was on its way longest (the first of equals), or -1 when none moved.
+int Governing(const std::vector<int64_t>& moving) {
+  int governing = -1;
+  int64_t longest = 0;
+  for (size_t a = 0; a < moving.size(); ++a) {
+    if (moving[a] > longest) {
+      longest = moving[a];
+      governing = static_cast<int>(a);
+    }
+  }
+  return governing;
+}
+
+// A step's wait: false (the message in err) if it runs past the sea state's record.
+bool Wait(Runner& runner, int64_t steps, std::ostream& err) {
+  for (int64_t n = 0; n < steps; ++n) {
+    if (runner.PastSeaState(err)) return false;
+    runner.Advance();
+  }
+  return true;
+}
+
 int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<SimulatedStep>& steps,
             std::ostream* csv, std::ostream& err) {
   if (model.plan.empty()) {
@@ -505,21 +527,13 @@ int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<Simul
       runner.Advance();
       ++advanced;
     }
-    int64_t longest = 0;
-    for (size_t a = 0; a < na; ++a) {
-      if (moving[a] > longest) {
-        longest = moving[a];
-        step.governing = static_cast<int>(a);
-      }
-    }
+    step.governing = Governing(moving);
+    const int64_t longest = step.governing >= 0 ? moving[static_cast<size_t>(step.governing)] : 0;
     step.move_sec = static_cast<double>(o.synchronised_moves ? advanced : longest) * h;
 
     // 2. Wait, undamped.
     const int64_t wait_steps = whole_steps(plan_step.wait);
-    for (int64_t n = 0; n < wait_steps; ++n) {
-      if (runner.PastSeaState(err)) return kExitBadInput;
-      runner.Advance();
-    }
+    if (!Wait(runner, wait_steps, err)) return kExitBadInput;
     step.wait_sec = static_cast<double>(wait_steps) * h;
 
     // 3. Settle, damped; in a sea state nothing comes to rest, and damping would change the
