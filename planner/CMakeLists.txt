@@ -13,6 +13,7 @@ add_library(liftplan_planner STATIC
   report_sections.cpp
   results.cpp
   simulate.cpp
+  simulate_output.cpp
   simulate_compensation.cpp
   simulate_dynamics.cpp
   static_plan.cpp

@@ -74,6 +74,25 @@ std::vector<double> NiceTicks(double& lo, double& hi, int target_count) {
   return ticks;
 }
 
+namespace {
+
+// A legend entry at (lx, ly): the series' line or point, and its name.
+std::string LegendEntry(const ChartSeries& s, const std::string& colour, double lx, double ly) {
+  std::string o;
+  if (s.style == ChartSeries::Style::kPoints) {
+    o += "<circle cx=\"" + Num(lx + 11) + "\" cy=\"" + Num(ly - 4) + "\" r=\"4.5\" fill=\"" +
+         colour + "\"/>\n";
+  } else {
+    o += "<line x1=\"" + Num(lx) + "\" y1=\"" + Num(ly - 4) + "\" x2=\"" + Num(lx + 22) +
+         "\" y2=\"" + Num(ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
+         (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
+  }
+  o += "<text x=\"" + Num(lx + 28) + "\" y=\"" + Num(ly) + "\">" + EscapeXml(s.name) + "</text>\n";
+  return o;
+}
+
+}  // namespace
+
 std::string SvgLineChart(const LineChart& c) {
   const double left = 78, right = 16, top = 34, bottom = 52;
   const double legend_h = 20.0 * ((c.series.size() + 2) / 3);
@@ -213,16 +232,7 @@ std::string SvgLineChart(const LineChart& c) {
     // Legend: three entries a row below the plot.
     const double lx = left + (k % 3) * (plot_w / 3.0);
     const double ly = c.height + 20.0 * (k / 3) - 6.0;
-    if (s.style == ChartSeries::Style::kPoints) {
-      o += "<circle cx=\"" + Num(lx + 11) + "\" cy=\"" + Num(ly - 4) + "\" r=\"4.5\" fill=\"" +
-           colour + "\"/>\n";
-    } else {
-      o += "<line x1=\"" + Num(lx) + "\" y1=\"" + Num(ly - 4) + "\" x2=\"" + Num(lx + 22) +
-           "\" y2=\"" + Num(ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
-           (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>\n";
-    }
-    o +=
-        "<text x=\"" + Num(lx + 28) + "\" y=\"" + Num(ly) + "\">" + EscapeXml(s.name) + "</text>\n";
+    o += LegendEntry(s, colour, lx, ly);
   }
   o += "</svg>\n";
   return o;
