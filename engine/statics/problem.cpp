@@ -285,6 +285,17 @@ void Problem::SetReferences(const std::vector<double>& from, double fraction) {
   }
 }
 
+bool Problem::ReferencesMove(const std::vector<double>& from) const {
+  for (size_t i = 0; i < equations_.size() && i < from.size(); ++i) {
+    double d = target_[i] - from[i];
+    if (model_.controllers[equations_[i].controller].kind == Controller::Kind::kSpreaderYaw) {
+      d = std::remainder(d, 2.0 * kPi);
+    }
+    if (!(std::abs(d) <= settings_.constraint_tolerance)) return true;
+  }
+  return false;
+}
+
 std::vector<double> Problem::ControllerValues(const State& state) const {
   Configuration config = state.config;
   kin_.ApplyActuators(config);
@@ -594,38 +605,51 @@ double Problem::StepLimit(int j) const {
   return 0.0;
 }
 
+void Problem::StepOne(State& state, int j, double h) const {
+  const Unknown& u = unknowns_[j];
+  switch (u.kind) {
+    case Unknown::Kind::kTranslation:
+      state.config.translation[u.body][u.axis] += h;
+      break;
+    case Unknown::Kind::kAngle:
+      state.config.angles[u.body][u.axis] += h;
+      break;
+    case Unknown::Kind::kBall: {
+      Vector3d w = Vector3d::Zero();
+      w[u.axis] = h;
+      Matrix3d& R = state.config.ball[u.body];
+      R = Eigen::Quaterniond(R * ExpRotation(w)).normalized().toRotationMatrix();
+      break;
+    }
+    case Unknown::Kind::kActuator: {
+      // The controller's actuators move together. A winch cannot pay out less than nothing.
+      const std::vector<int>& acts = model_.controllers[u.controller].actuators;
+      double d = h;
+      for (int a : acts) {
+        if (model_.actuators[a].kind == Actuator::Kind::kWinch) {
+          d = std::max(d, 1e-3 - state.config.actuator[a]);
+        }
+      }
+      for (int a : acts) state.config.actuator[a] += d;
+      break;
+    }
+    case Unknown::Kind::kLambda:
+      state.lambda[u.lambda] += h;
+      break;
+  }
+}
+
 void Problem::Step(State& state, const VectorXd& dx) const {
   for (int i = 0; i < size(); ++i) {
+    if (dx[i] == 0.0 && unknowns_[i].kind != Unknown::Kind::kActuator) continue;
     const Unknown& u = unknowns_[i];
-    switch (u.kind) {
-      case Unknown::Kind::kTranslation:
-        state.config.translation[u.body][u.axis] += dx[i];
-        break;
-      case Unknown::Kind::kAngle:
-        state.config.angles[u.body][u.axis] += dx[i];
-        break;
-      case Unknown::Kind::kBall: {
-        Vector3d w = Vector3d::Zero();
-        w[u.axis] = dx[i];
-        state.config.ball[u.body] = state.config.ball[u.body] * ExpRotation(w);
-        break;
-      }
-      case Unknown::Kind::kActuator: {
-        // The controller's actuators move together. A winch cannot pay out less than nothing.
-        const std::vector<int>& acts = model_.controllers[u.controller].actuators;
-        double d = dx[i];
-        for (int a : acts) {
-          if (model_.actuators[a].kind == Actuator::Kind::kWinch) {
-            d = std::max(d, 1e-3 - state.config.actuator[a]);
-          }
-        }
-        for (int a : acts) state.config.actuator[a] += d;
-        break;
-      }
-      case Unknown::Kind::kLambda:
-        state.lambda[u.lambda] += dx[i];
-        break;
+    if (u.kind == Unknown::Kind::kBall) {
+      Vector3d w = Vector3d::Zero();
+      w[u.axis] = dx[i];
+      state.config.ball[u.body] = state.config.ball[u.body] * ExpRotation(w);
+      continue;
     }
+    StepOne(state, i, dx[i]);
   }
   // Keep ball rotations orthonormal.
   for (Matrix3d& R : state.config.ball) {

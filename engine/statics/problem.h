@@ -122,6 +122,9 @@ class Problem {
   // Moves the controller references from where the warm start has them (`from`, per equation)
   // to the solve's targets by `fraction` in [0, 1].
   void SetReferences(const std::vector<double>& from, double fraction);
+  // Whether the solve's references differ from `from` (per equation) by more than the
+  // constraint tolerance: else continuing them in parts repeats the direct solve.
+  bool ReferencesMove(const std::vector<double>& from) const;
   std::vector<double> ControllerValues(const State& state) const;
 
   // The balances at `state`. With `frozen` (the evaluation the Jacobian is taken about) every
@@ -138,6 +141,8 @@ class Problem {
   // The largest change of unknown j in one step; 0 for no limit.
   double StepLimit(int j) const;
   void Step(State& state, const Eigen::VectorXd& dx) const;
+  // Step by h along unknown j alone (what a column of the difference Jacobian needs).
+  void StepOne(State& state, int j, double h) const;
 
   // Largest residuals by kind.
   void Measure(const Eigen::VectorXd& F, StaticsResult& r) const;

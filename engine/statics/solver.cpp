@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace liftplan::statics_detail {
 
@@ -73,20 +74,19 @@ bool Newton::Finite(const State& state, const Evaluation& eval, std::string& why
 void Newton::Jacobian(const State& state, const Evaluation& eval, MatrixXd& J) const {
   const int n = problem_.size();
   J.resize(n, n);
+  // The perturbed states reuse their storage from column to column; each moves one unknown.
   Evaluation plus, minus;
-  VectorXd dx = VectorXd::Zero(n);
+  State sp = state, sm = state;
   for (int j = 0; j < n; ++j) {
     const Unknown& u = problem_.unknowns()[j];
     const double h = u.kind == Unknown::Kind::kLambda || problem_.IsTension(j)
                          ? problem_.weight() * 1e-6
                      : problem_.IsRotation(j) ? 1e-7
                                               : 1e-6;
-    State sp = state, sm = state;
-    dx[j] = h;
-    problem_.Step(sp, dx);
-    dx[j] = -h;
-    problem_.Step(sm, dx);
-    dx[j] = 0.0;
+    sp = state;
+    sm = state;
+    problem_.StepOne(sp, j, h);
+    problem_.StepOne(sm, j, -h);
     problem_.Evaluate(sp, plus, &eval);
     problem_.Evaluate(sm, minus, &eval);
     J.col(j) = (plus.residual - minus.residual) / (2.0 * h);
@@ -307,6 +307,18 @@ bool Newton::LevenbergStep(State& state, Evaluation& eval, const MatrixXd& Js) c
   return false;
 }
 
+// Stalled: over the last stall_window iterations the merit has not dropped by 1 % and the energy
+// has not dropped by the weight times 1 mm. The steps still accepted then creep along a kink (a
+// sling or tackle at the edge of going slack) or a valley of the merit without an equilibrium at
+// its end; iterating on only spends time that continuation can use better.
+bool Newton::Stalled(const std::vector<std::pair<double, double>>& progress) const {
+  const size_t window = static_cast<size_t>(std::max(settings_.stall_window, 0));
+  if (window == 0 || progress.size() <= window) return false;
+  const std::pair<double, double>& then = progress[progress.size() - 1 - window];
+  const std::pair<double, double>& now = progress.back();
+  return now.first > 0.99 * then.first && now.second > then.second - 1e-3 * problem_.weight();
+}
+
 NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
   NewtonOutcome out;
   MatrixXd J;
@@ -314,6 +326,8 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
   if (origin_.empty()) {
     for (const Pose& X : eval.poses) origin_.push_back(X.p);
   }
+  // Progress per iteration: the merit and the energy where it began (see Stalled).
+  std::vector<std::pair<double, double>> progress;
   for (; out.iterations < max_iterations; ++out.iterations) {
     if (!Finite(state, eval, out.failure)) {
       out.nonfinite = true;
@@ -321,6 +335,12 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
     }
     if (problem_.Converged(eval.residual, tolerances_)) {
       out.converged = true;
+      return out;
+    }
+    progress.emplace_back(Merit(eval), eval.energy);
+    if (Stalled(progress)) {
+      out.failure = "no step reduces the force balance or the energy any further (" +
+                    std::to_string(settings_.stall_window) + " iterations without progress)";
       return out;
     }
     for (size_t b = 0; b < eval.poses.size() && b < origin_.size(); ++b) {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/statics/problem.h"
@@ -46,6 +47,7 @@ class Newton {
   bool EnergyStep(State& state, Evaluation& eval, const Eigen::MatrixXd& J) const;
   bool LevenbergStep(State& state, Evaluation& eval, const Eigen::MatrixXd& Js) const;
   double LagrangianEnergy(const State& state, const Evaluation& eval) const;
+  bool Stalled(const std::vector<std::pair<double, double>>& progress) const;
 
   const Problem& problem_;
   const StaticsSettings& settings_;

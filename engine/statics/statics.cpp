@@ -225,9 +225,11 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
       SolveWithLumps(problem, newton, result, state, eval, settings_.max_iterations);
 
   // Stage 3: continuation of the references from where the warm start has them.
+  // References that the warm start already meets have no way there to follow: their parts
+  // would each repeat the direct solve.
+  const std::vector<double> from = problem.ControllerValues(start);
   if (!outcome.converged && !outcome.nonfinite && !outcome.runaway &&
-      problem.equation_count() > 0) {
-    const std::vector<double> from = problem.ControllerValues(start);
+      problem.equation_count() > 0 && problem.ReferencesMove(from)) {
     for (int parts : settings_.continuation_parts) {
       State trial = start;
       Evaluation trial_eval;

@@ -35,6 +35,9 @@ struct StaticsSettings {
   double constraint_tolerance = 1e-9;
   double length_scale = 10.0;  // m: moments are compared with forces over this arm
   int max_iterations = 200;    // Newton iterations per solve (each continuation part has its own)
+  // A solve stops as stalled when over this many iterations its scaled residual has not
+  // dropped by 1 % and its energy has not dropped by the weight times 1 mm; 0: never.
+  int stall_window = 20;
   // The largest move of one body in one step: m, rad (a trust region for the energy steps).
   double max_translation_step = 2.0;
   double max_rotation_step = 0.5;
