@@ -16,6 +16,7 @@ add_executable(liftplan_tests
   statics_test.cpp
   statics_energy_test.cpp
   statics_envelope_test.cpp
+  statics_slack_test.cpp
   physics_test.cpp
   scene_world_test.cpp
   scene_world_failure_test.cpp
