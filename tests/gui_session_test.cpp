@@ -104,9 +104,10 @@ TEST(GuiSession, SlewMovedByHandGivesTheEquilibriumSolveGivesForThatSlew) {
 TEST(GuiSession, LoweringTheLoadTowardsTheDeckFailsTheClearanceCheck) {
   auto s = Open(kE4);
   ASSERT_TRUE(s);
-  const CheckResult* before = FindCheck(s->result(), "clearance", "payload");
-  ASSERT_NE(before, nullptr);
-  EXPECT_TRUE(before->ok) << before->text;
+  const CheckResult* found = FindCheck(s->result(), "clearance", "payload");
+  ASSERT_NE(found, nullptr);
+  const CheckResult before = *found;  // Update() replaces the result's checks
+  EXPECT_TRUE(before.ok) << before.text;
   // The payload's bottom hangs 1.2 m above the deck; the margin is 1 m. 0.5 m lower clashes.
   std::string error;
   ASSERT_TRUE(s->SetReference(s->model().FindController("crane.hook_below_tip"), 20.5, error));
@@ -114,7 +115,7 @@ TEST(GuiSession, LoweringTheLoadTowardsTheDeckFailsTheClearanceCheck) {
   const CheckResult* after = FindCheck(s->result(), "clearance", "payload");
   ASSERT_NE(after, nullptr);
   EXPECT_FALSE(after->ok) << after->text;
-  EXPECT_NEAR(after->value, before->value - 0.5, 0.05);
+  EXPECT_NEAR(after->value, before.value - 0.5, 0.05);
 }
 
 TEST(GuiSession, ReferenceOutsideTheSliderIsClampedAndBlockedControllerRefused) {
