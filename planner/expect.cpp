@@ -10,6 +10,7 @@
 #include "engine/base/numbers.h"
 #include "engine/io/format.h"
 #include "engine/io/json_writer.h"
+#include "planner/results.h"
 
 namespace liftplan {
 namespace {
@@ -39,15 +40,8 @@ std::string ExpectationJson(const SceneModel& m, const std::vector<StepResult>& 
       for (size_t b = 0; b < m.bodies.size(); ++b) {
         if (m.bodies[b].role != role) continue;
         const Pose& X = step.statics.poses[b];
-        w.Key(m.bodies[b].name).BeginObject();
-        w.Key("position").BeginArray();
-        for (int i = 0; i < 3; ++i) w.Number(X.p[i]);
-        w.EndArray();
-        w.Key("quaternion").BeginArray();
-        const Eigen::Vector4d q = QuaternionWxyz(X.R);
-        for (int i = 0; i < 4; ++i) w.Number(q[i]);
-        w.EndArray();
-        w.EndObject();
+        w.Key(m.bodies[b].name);
+        PoseJson(w, X);
       }
       w.EndObject();
     }

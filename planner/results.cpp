@@ -16,6 +16,8 @@ void Vec(JsonWriter& w, const Eigen::Vector3d& v) {
   w.EndArray();
 }
 
+}  // namespace
+
 void PoseJson(JsonWriter& w, const Pose& X) {
   w.BeginObject();
   w.Key("position");
@@ -26,6 +28,8 @@ void PoseJson(JsonWriter& w, const Pose& X) {
   w.EndArray();
   w.EndObject();
 }
+
+namespace {
 
 void WrenchJson(JsonWriter& w, const Wrench& x) {
   w.BeginObject();

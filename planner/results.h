@@ -11,6 +11,9 @@
 
 namespace liftplan {
 
+// A pose as JSON: {"position": [x, y, z] m, "quaternion": [w, x, y, z]} (vessel frame).
+void PoseJson(JsonWriter& w, const Pose& X);
+
 // One step as a JSON object: name, converged, residual, bodies, hooks, loads, ropes, reactions,
 // couplings, actuators, warnings, checks. Poses are vessel-frame position (m) and quaternion
 // (w, x, y, z, w >= 0).

@@ -6,6 +6,7 @@
 #include "engine/io/format.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/kinematics.h"
+#include "planner/results.h"
 #include "planner/simulate.h"
 #include "planner/simulate_dynamics.h"
 
@@ -80,18 +81,6 @@ std::string SimulateText(const SceneModel& model, const SimulateOptions& options
 }
 
 namespace {
-
-void PoseJson(JsonWriter& w, const Pose& X) {
-  w.BeginObject();
-  w.Key("position").BeginArray();
-  for (int i = 0; i < 3; ++i) w.Number(X.p[i]);
-  w.EndArray();
-  w.Key("quaternion").BeginArray();
-  const Eigen::Vector4d q = QuaternionWxyz(X.R);
-  for (int i = 0; i < 4; ++i) w.Number(q[i]);
-  w.EndArray();
-  w.EndObject();
-}
 
 void SimulatedStepJson(const SceneModel& m, const SimulatedStep& s, JsonWriter& w) {
   w.BeginObject();
