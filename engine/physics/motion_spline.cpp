@@ -27,6 +27,11 @@ void Spline::Fit(const std::vector<double>& times, const std::vector<double>& va
 }
 
 void Spline::Eval(double x, double& value, double& rate, double& accel) const {
+  size_t hint = 0;
+  Eval(x, hint, value, rate, accel);
+}
+
+void Spline::Eval(double x, size_t& hint, double& value, double& rate, double& accel) const {
   const size_t n = t.size();
   rate = accel = 0.0;
   if (n == 0) {
@@ -41,7 +46,17 @@ void Spline::Eval(double x, double& value, double& rate, double& accel) const {
     value = y.back();
     return;
   }
-  const size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+  // The interval i with t[i] <= x < t[i + 1] (what upper_bound gives): from the hint when x is in
+  // it or the next one, else by binary search.
+  size_t i = hint;
+  if (!(i + 1 < n && t[i] <= x && x < t[i + 1])) {
+    if (i + 2 < n && t[i + 1] <= x && x < t[i + 2]) {
+      ++i;
+    } else {
+      i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+    }
+  }
+  hint = i;
   const double h = t[i + 1] - t[i];
   const double A = (t[i + 1] - x) / h, B = (x - t[i]) / h;
   value =

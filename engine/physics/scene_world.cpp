@@ -27,8 +27,8 @@ SceneWorld::Impl::~Impl() {
   }
   for (auto& m : multis) {
     for (auto& c : m.link_colliders) world.removeCollisionObject(c.get());
-    world.removeCollisionObject(m.base_collider.get());
-    world.removeMultiBody(m.mb.get());
+    if (m.base_collider) world.removeCollisionObject(m.base_collider.get());
+    world.removeMultiBody(m.mb.get());  // a no-op for the vessel when it was never added
   }
 }
 

@@ -85,7 +85,15 @@ void SceneWorld::Impl::BuildVessel() {
   m.mb->setWorldToBaseRot(btQuaternion::getIdentity());
   multis.push_back(std::move(m));
   vessel_multi = static_cast<int>(multis.size()) - 1;
-  Finish(multis.back());
+  // Into the world only when a closed loop to the vessel needs it as the constraint's other body
+  // (AddVesselToWorld): a fixed base without links has no motion, but Bullet would still run its
+  // articulated-body pass, integration and islands every step.
+}
+
+void SceneWorld::Impl::AddVesselToWorld() {
+  if (vessel_in_world) return;
+  vessel_in_world = true;
+  Finish(multis[static_cast<size_t>(vessel_multi)]);
 }
 
 void SceneWorld::Impl::BuildCrane(int crane, const Configuration& config) {
@@ -373,6 +381,7 @@ void SceneWorld::Impl::BuildCoupling(int child, int index) {
   loop.rotation = RotationZYX(k.rotation);
   const Eigen::Matrix3d frame_a = R_BLOf(parent).transpose() * loop.rotation;
   const Eigen::Matrix3d frame_b = R_BLOf(child).transpose();
+  if (parent == kVessel) AddVesselToWorld();
   loop.constraint = std::make_unique<btMultiBodyFixedConstraint>(
       MultiOf(parent), LinkOf(parent), MultiOf(child), LinkOf(child), pivot_a, pivot_b,
       ToBt(frame_a), ToBt(frame_b));

@@ -43,7 +43,10 @@ void SceneWorld::Impl::BodyStates(std::vector<BodyState>& out) const {
 
 void SceneWorld::Impl::UpdateJointWrenches() {
   const double h = time_step;
-  std::vector<Eigen::Vector3d> f = load_force, m = load_moment;
+  std::vector<Eigen::Vector3d>& f = scratch_f;
+  std::vector<Eigen::Vector3d>& m = scratch_m;
+  f = load_force;  // copies into kept buffers: no allocation per step
+  m = load_moment;
   const auto add_row = [&](PathRow& row) {
     const double force = row.Force(h);
     if (force == 0.0) return;

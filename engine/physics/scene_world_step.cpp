@@ -167,7 +167,7 @@ void SceneWorld::Impl::UpdateVessel(double t) {
     return;
   }
   double q[6], qd[6], qdd[6];
-  for (int i = 0; i < 6; ++i) motion[static_cast<size_t>(i)].Eval(t, q[i], qd[i], qdd[i]);
+  for (size_t i = 0; i < 6; ++i) motion[i].Eval(t, motion_hint[i], q[i], qd[i], qdd[i]);
   const Eigen::Matrix3d R_MV = RotationZYX(Eigen::Vector3d(q[3], q[4], q[5]));
   const Eigen::Vector3d a_O(qdd[0], qdd[1], qdd[2]);
   gravity_V = R_MV.transpose() * (g_M - a_O);
@@ -349,27 +349,31 @@ void SceneWorld::Impl::PrepareRopes() {
 void SceneWorld::Impl::AddInertialLoads() {
   const bool rotating = omega_V.squaredNorm() > 0 || alpha_V.squaredNorm() > 0;
   if (rotating || settling_rate > 0) {
-    std::vector<Eigen::Vector3d> v, w;
-    Velocities(v, w);
+    // Velocities and inertias at the start of the step: state_before holds them (the world's
+    // state has not moved since it was taken), except a driven part's rates, which
+    // MoveDrivenCranes has just set for this step.
     for (size_t b = 0; b < model.bodies.size(); ++b) {
       const int bi = static_cast<int>(b);
-      const bool floating = !bodies[b].kinematic && multis[bodies[b].multi].floating;
-      if (!bodies[b].kinematic && bodies[b].link < 0 && !floating) continue;
+      const bool kinematic = bodies[b].kinematic;
+      const bool floating = !kinematic && multis[bodies[b].multi].floating;
+      if (!kinematic && bodies[b].link < 0 && !floating) continue;
       const double m = bodies[b].mass;
       const Eigen::Vector3d r = poses[b].Apply(bodies[b].cog_B);
-      const Eigen::Matrix3d I = InertiaV(bi);
+      const Eigen::Matrix3d& I = state_before[b].I;
+      const Eigen::Vector3d& v = kinematic ? kin_v[b] : state_before[b].v;
+      const Eigen::Vector3d& w = kinematic ? kin_w[b] : state_before[b].w;
       if (rotating) {
         const Eigen::Vector3d& om = omega_V;
         const Eigen::Vector3d f =
-            -m * (alpha_V.cross(r) + om.cross(om.cross(r)) + 2.0 * om.cross(v[b]));
-        const Eigen::Vector3d tau = -I * alpha_V - I * om.cross(w[b]) - om.cross(I * om) -
-                                    om.cross(I * w[b]) - w[b].cross(I * om);
+            -m * (alpha_V.cross(r) + om.cross(om.cross(r)) + 2.0 * om.cross(v));
+        const Eigen::Vector3d tau =
+            -I * alpha_V - I * om.cross(w) - om.cross(I * om) - om.cross(I * w) - w.cross(I * om);
         AddForce(bi, r, f);
         AddTorque(bi, tau);
       }
       if (settling_rate > 0 && floating) {
-        AddForce(bi, r, -m * settling_rate * v[b]);
-        AddTorque(bi, -settling_rate * (I * w[b]));
+        AddForce(bi, r, -m * settling_rate * v);
+        AddTorque(bi, -settling_rate * (I * w));
       }
     }
   }

@@ -67,7 +67,9 @@ void BM_FpsoWorldThreeHours(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * steps);
   state.counters["simulated_s"] = static_cast<double>(steps) * 1e-3;
 }
+// The first minute alone: a quick per-step figure (and a short run to profile).
 BENCHMARK(BM_FpsoWorldThreeHours)
+    ->Arg(60 * 1000)
     ->Arg(3 * 3600 * 1000)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)

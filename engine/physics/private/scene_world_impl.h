@@ -141,6 +141,7 @@ struct SceneWorld::Impl {
 
   std::vector<Multi> multis;
   int vessel_multi = -1;
+  bool vessel_in_world = false;  // see AddVesselToWorld
   std::vector<BodyMap> bodies;
   // A fixed coupling that closes a loop or joins a body to a crane part or the vessel.
   struct FixedLoop {
@@ -174,6 +175,7 @@ struct SceneWorld::Impl {
   Eigen::Vector3d omega_V = Eigen::Vector3d::Zero();
   Eigen::Vector3d alpha_V = Eigen::Vector3d::Zero();
   std::array<Spline, 6> motion;
+  std::array<size_t, 6> motion_hint{};  // each spline's last interval
   double settling_rate = 0;
 
   // Base reactions (see scene_world.h): per crane, the loads on its parts from everything but
@@ -193,6 +195,7 @@ struct SceneWorld::Impl {
   std::vector<BodyState> state_after;   // scratch
   mutable std::vector<btVector3> scratch_omega, scratch_vel;
   mutable std::vector<Eigen::Vector3d> scratch_v, scratch_w;
+  std::vector<Eigen::Vector3d> scratch_f, scratch_m;  // UpdateJointWrenches' sums
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
@@ -214,6 +217,7 @@ struct SceneWorld::Impl {
   void Finish(Multi& m);
 
   void BuildVessel();
+  void AddVesselToWorld();
 
   void BuildCrane(int crane, const Configuration& config);
 
