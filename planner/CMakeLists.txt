@@ -11,6 +11,7 @@ add_library(liftplan_planner STATIC
   report_charts.cpp
   report_hash.cpp
   report_sections.cpp
+  report_waves.cpp
   results.cpp
   simulate.cpp
   simulate_output.cpp

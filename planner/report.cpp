@@ -19,6 +19,7 @@
 #include "planner/report_data.h"
 #include "planner/report_hash.h"
 #include "planner/report_sections.h"
+#include "planner/report_waves.h"
 #include "planner/results.h"
 #include "render/png.h"
 #include "render/renderer.h"
@@ -196,14 +197,14 @@ std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& step
 std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
                        const std::vector<RenderState>& states,
                        const std::vector<std::vector<View>>& views, const ReportOptions& options,
-                       const std::vector<FileHash>& inputs) {
+                       const std::vector<FileHash>& inputs, const WavesRun& waves) {
   std::ostringstream o;
   const std::string title = m.name.empty() ? fs::path(m.file).filename().string() : m.name;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<title>Lift report: " << EscapeXml(title) << "</title>\n<style>" << kCss
     << "</style>\n</head>\n<body>\n";
   o << "<h1>Lift report: " << EscapeXml(title) << "</h1>\n";
-  o << CoverSheetHtml(m, steps, options, inputs);
+  o << CoverSheetHtml(m, steps, options, inputs, &waves);
   o << "<p class=\"meta\">Positions in the vessel frame (x bow, y port, z up); base reactions "
     << "are what the vessel exerts on the crane, about the crane base point, in vessel "
     << "axes.</p>\n";
@@ -222,6 +223,7 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
   o << "<h2>Plots</h2>\n<div class=\"charts\">\n"
     << StepUtilisationChart(steps) << LoadChartPlots(m, steps) << PlanTensionTimeChart(m, steps)
     << StepTensionChart(m, steps) << StepReactionCharts(m, steps) << "</div>\n";
+  o << WavesHtml(m, waves);
 
   // Steps.
   o << "<h2>Steps</h2>\n";
@@ -352,6 +354,13 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
     const StepResult& last = steps.back();
     return fail(NoEquilibriumText(last), kExitNotConverged);
   }
+  // In a sea state, the plan in time as well (report_waves.h): a run that cannot be made is no
+  // report; failed checks are in it.
+  WavesRun waves;
+  const int waves_code = RunReportWaves(model, waves, err);
+  if (waves_code != kExitOk && waves_code != kExitCheckFailed) {
+    return fail("the plan in the sea state (simulate) stopped", waves_code);
+  }
 
   // Snapshots: per step the isometric view with its labels, a side elevation and a plan view,
   // each with the step's dimensions drawn over it. Only these frames are rendered.
@@ -426,7 +435,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   if (!WriteText(folder.path() / "results.json", w.str() + "\n", error) ||
       !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
       !WriteText(folder.path() / "index.html",
-                 ReportHtml(model, steps, states, views, report_options, inputs), error)) {
+                 ReportHtml(model, steps, states, views, report_options, inputs, waves), error)) {
     return fail(error, kExitBadInput);
   }
   if (!folder.Commit(error)) return fail(error, kExitBadInput);
@@ -434,7 +443,8 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   progress << "report: wrote " << folder.target().string() << "/index.html (" << steps.size()
            << (steps.size() == 1 ? " step)" : " steps)") << "\n";
   // The report shows failed checks; the exit code says so too.
-  return ReportFailedChecks(steps, err) ? kExitCheckFailed : kExitOk;
+  const bool failed = ReportFailedChecks(steps, err);
+  return failed || waves_code == kExitCheckFailed ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace liftplan

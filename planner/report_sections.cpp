@@ -32,9 +32,15 @@ std::string PassFail(bool ok) {
 const char* ReportVersion() { return kVersion; }
 
 std::string CoverSheetHtml(const SceneModel& m, const std::vector<StepResult>& steps,
-                           const ReportOptions& options, const std::vector<FileHash>& inputs) {
+                           const ReportOptions& options, const std::vector<FileHash>& inputs,
+                           const WavesRun* waves) {
   std::ostringstream o;
   const Governing g = FindGoverning(steps);
+  const bool in_waves = waves != nullptr && waves->ran;
+  std::string waves_failure;
+  const bool waves_failed = in_waves && WavesFailure(m, *waves, waves_failure);
+  const bool go = g.go && !waves_failed;
+  const std::string detail = !g.go || !waves_failed ? GoverningDetail(steps, g) : waves_failure;
   o << "<section id=\"cover\">\n<table class=\"cover\">\n";
   o << "<tr><th>Scene file</th><td id=\"scene-file\">" << EscapeXml(m.file) << "</td></tr>\n";
   o << "<tr><th>SHA-256 of the scene file</th><td id=\"scene-sha256\"><code>"
@@ -60,19 +66,24 @@ std::string CoverSheetHtml(const SceneModel& m, const std::vector<StepResult>& s
                              : options.date)
     << "</td></tr>\n";
   o << "<tr><th>Made with</th><td id=\"version\">liftplan " << ReportVersion()
-    << ", statics of every plan step</td></tr>\n";
+    << ", statics of every plan step"
+    << (in_waves ? "; the plan in time in the sea state (1 ms step)" : "") << "</td></tr>\n";
   o << "<tr><th>Vessel</th><td>" << EscapeXml(m.vessel.name) << ", heel "
     << FormatAngle(m.vessel.heel) << ", trim " << FormatAngle(m.vessel.trim) << "</td></tr>\n";
   o << "<tr><th>Plan</th><td>" << steps.size() << (steps.size() == 1 ? " step" : " steps")
     << "</td></tr>\n";
   o << "<tr><th>Prepared / checked / approved</th><td class=\"sign\">&nbsp;</td></tr>\n";
   o << "</table>\n";
-  o << "<div id=\"banner\" class=\"banner " << (g.go ? "go" : "nogo")
-    << "\"><span class=\"verdict\">" << (g.go ? "GO" : "NO-GO") << "</span> "
-    << EscapeXml(GoverningDetail(steps, g)) << "</div>\n";
+  o << "<div id=\"banner\" class=\"banner " << (go ? "go" : "nogo") << "\"><span class=\"verdict\">"
+    << (go ? "GO" : "NO-GO") << "</span> " << EscapeXml(detail) << "</div>\n";
   o << "<h2>Design basis</h2>\n<table id=\"design-basis\">\n<tr>" << Th("Item") << Th("Value")
     << Th("Basis") << "</tr>\n";
-  for (const BasisRow& r : DesignBasis(m, steps)) {
+  std::vector<BasisRow> basis = DesignBasis(m, steps);
+  if (in_waves) {
+    basis.push_back({"Sea state (time domain)", SeaStateText(m.environment),
+                     "scene environment; statics and the tables of the steps are in calm water"});
+  }
+  for (const BasisRow& r : basis) {
     o << "<tr>" << Td(EscapeXml(r.item)) << Td(EscapeXml(r.value)) << Td(EscapeXml(r.basis))
       << "</tr>\n";
   }

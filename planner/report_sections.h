@@ -12,6 +12,7 @@
 #include "engine/model/kinematics.h"
 #include "planner/report_data.h"
 #include "planner/report_hash.h"
+#include "planner/report_waves.h"
 #include "planner/static_plan.h"
 #include "render/camera.h"
 
@@ -23,9 +24,12 @@ const char* ReportVersion();
 // <section id="cover">: title, scene file and its SHA-256 (`inputs` front), every other input
 // file with its SHA-256 (includes, motion file, meshes: <td id="input-files">), the --set
 // overrides, the date, the liftplan version, the banner (<div id="banner">) and the design basis
-// (<table id="design-basis">).
+// (<table id="design-basis">). With `waves` (a scene in a sea state, report_waves.h) the banner
+// counts the time domain's checks too (statics first: a failed statics check governs), and the
+// design basis names the sea state.
 std::string CoverSheetHtml(const SceneModel& model, const std::vector<StepResult>& steps,
-                           const ReportOptions& options, const std::vector<FileHash>& inputs);
+                           const ReportOptions& options, const std::vector<FileHash>& inputs,
+                           const WavesRun* waves = nullptr);
 
 // <table id="weights">: per lift its loads and rigging with mass, COG and contingency, the
 // static hook load they add up to; and <table id="hook-loads">: per step the statics hook load

@@ -297,6 +297,9 @@ StepDynamics DynamicsRecorder::Finish(double end_sec) {
   for (size_t a = 0; a < actuator_peak_.size(); ++a) {
     d.actuators.push_back({static_cast<int>(a), actuator_peak_[a]});
   }
+  d.sample_times = times_;
+  d.hook_load_samples = load_samples_;
+  d.heave_samples = heave_samples_;
   return d;
 }
 

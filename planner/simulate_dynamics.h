@@ -83,6 +83,12 @@ struct StepDynamics {
   std::vector<SlackResult> slack;
   std::vector<ActuatorPeak> actuators;
   std::vector<CompensationSaturation> saturation;
+  // The samples behind the statistics (every kStatisticsSampleSec): their times (s of the run),
+  // each hook's load (N) in the order of `hooks`, each motion's earth height (m) in the order of
+  // `motions`. For the report's plots; not in the JSON.
+  std::vector<double> sample_times;
+  std::vector<std::vector<double>> hook_load_samples;
+  std::vector<std::vector<double>> heave_samples;
 };
 
 // A point of the vessel frame in earth axes now: the world's vessel motion (its spline through

@@ -35,6 +35,7 @@ add_executable(liftplan_tests
   waves_compensation_test.cpp
   render_test.cpp
   report_test.cpp
+  report_waves_test.cpp
   gui_session_test.cpp
   gui_window_test.cpp
 )
@@ -67,7 +68,8 @@ set(LIFTPLAN_LONG_TESTS
   RenderPresets.EveryPresetFramesTheCraneOfEveryShippedScene
   PlanSteps.ALoadIsSetDownUntilItsSlingsHangSlack
   ReportTables.HookLoadsAddUpToTheWeights
-  ReportTables.RiggingRowsFollowTheEquilibrium)
+  ReportTables.RiggingRowsFollowTheEquilibrium
+  ReportWaves.TheFpsoLiftInWavesIsNoGoByTheTimeDomainAlone)
 list(JOIN LIFTPLAN_LONG_TESTS ":" liftplan_long_filter)
 gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER "-${liftplan_long_filter}")
