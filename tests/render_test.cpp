@@ -346,6 +346,12 @@ TEST(RenderSvg, PointsLinesLabelsAndMarks) {
   svg = SvgLineChart(c);
   EXPECT_EQ(Count(svg, "<path"), 1u);
   EXPECT_EQ(Count(svg, "<circle"), 0u);
+  // Marks at one x (a set-up step of no duration and the step after it) share a line and label.
+  c.marks = {{0.0, "1"}, {0.0, "2"}, {10.0, "3"}};
+  svg = SvgLineChart(c);
+  EXPECT_EQ(Count(svg, "stroke-dasharray=\"2 3\""), 2u);
+  EXPECT_NE(svg.find(">1,2</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">3</text>"), std::string::npos);
 }
 
 // Writes review images of every shipped scene when LIFTPLAN_RENDER_REVIEW names a folder.

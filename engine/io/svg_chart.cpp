@@ -173,7 +173,17 @@ std::string SvgLineChart(const LineChart& c) {
            "\" text-anchor=\"middle\">" +
            TickText(t, x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : x_hi - x_lo) + "</text>\n";
     }
+    // Marks at the same x (a step of no duration and the next) share one line, their labels
+    // joined by commas.
+    std::vector<LineChart::Mark> marks;
     for (const LineChart::Mark& mark : c.marks) {
+      if (!marks.empty() && marks.back().x == mark.x) {
+        marks.back().label += "," + mark.label;
+      } else {
+        marks.push_back(mark);
+      }
+    }
+    for (const LineChart::Mark& mark : marks) {
       if (!(mark.x >= x_lo && mark.x <= x_hi)) continue;
       const double x = X(mark.x);
       o += "<line x1=\"" + Num(x) + "\" y1=\"" + Num(top) + "\" x2=\"" + Num(x) + "\" y2=\"" +
