@@ -89,14 +89,20 @@ MoveChecker::MoveChecker(const SceneModel& model, const StaticsSolver& solver,
 int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
                        const std::vector<LiftBasis>& lifts, std::vector<CheckResult>& checks,
                        std::vector<MoveSample>* path) const {
-  const auto sample = [&](const StaticsResult& at, double s) {
+  const auto sample = [&](const StaticsResult& at, double s, const std::vector<CheckResult>& here) {
     if (path == nullptr) return;
-    MoveSample m{s * in.move_duration, {}};
+    MoveSample m;
+    m.time = s * in.move_duration;
     for (const RopeState& r : at.ropes) m.line_tension.push_back(r.active ? r.line_tension : NAN);
+    if (record_states_) {
+      m.statics = at;
+      m.checks = here;
+    }
     path->push_back(std::move(m));
   };
   if (path != nullptr) path->clear();
-  sample(*in.start, 0.0);
+  const std::vector<CheckResult> at_start = checker_.Check(StateOf(*in.start), lifts);
+  sample(*in.start, 0.0, at_start);
   const double margin = model_.checks.clearance;
   const double bound = margin > 0.0 ? margin : 0.5;
   const double resolution = std::max(0.01, margin / 100.0);
@@ -130,8 +136,7 @@ int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
     }
     return out;
   };
-  std::map<std::string, double> previous_clearance =
-      clearances(checker_.Check(StateOf(*in.start), lifts));
+  std::map<std::string, double> previous_clearance = clearances(at_start);
   std::vector<Pose> previous_poses = in.start->poses;
   Configuration config = in.start_config;
   std::vector<double> forces = in.start_constraint_forces;
@@ -202,7 +207,7 @@ int MoveChecker::Check(const MoveInputs& in, const StaticsResult& end,
       fold(here, next);
       ++instants;
     }
-    sample(at, next);
+    sample(at, next, here);
     previous_clearance = clearance;
     previous_poses = at.poses;
     config = trial;

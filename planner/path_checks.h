@@ -58,6 +58,10 @@ struct MoveInputs {
 struct MoveSample {
   double time = 0.0;
   std::vector<double> line_tension;
+  // With MoveChecker::RecordStates: the instant's equilibrium and every check at it (the end's
+  // are the step's own). Empty otherwise.
+  StaticsResult statics;
+  std::vector<CheckResult> checks;
 };
 
 // Largest distance of a body's shape from its origin, m (0: no shape).
@@ -81,12 +85,16 @@ class MoveChecker {
   // receives every solved instant from the start (0 s) to the end, in order.
   int Check(const MoveInputs& in, const StaticsResult& end, const std::vector<LiftBasis>& lifts,
             std::vector<CheckResult>& checks, std::vector<MoveSample>* path = nullptr) const;
+  // Makes `path` keep each instant's whole equilibrium and checks (MoveSample), for a window
+  // that plays the move; off by default (a few kB per instant).
+  void RecordStates(bool on) { record_states_ = on; }
 
  private:
   const SceneModel& model_;
   const StaticsSolver& solver_;
   const StepChecker& checker_;
   std::vector<double> reach_;  // per body
+  bool record_states_ = false;
 };
 
 }  // namespace liftplan

@@ -66,6 +66,10 @@ class StaticPlan {
   StepResult SolveWith(const std::vector<StaticsTarget>& extra,
                        const std::vector<LiftBasis>* basis = nullptr);
 
+  // Steps run from now keep every instant of their move's path whole (MoveSample's statics and
+  // checks), for the window's play along the move.
+  void RecordPathStates(bool on) { mover_.RecordStates(on); }
+
  private:
   void ApplyStep(const PlanStep& step);
   StaticsResult SolveTowards(const std::vector<StaticsTarget>& previous);

@@ -248,6 +248,65 @@ TEST(GuiSession, OverridesOutsideThePlanAreRepeatedInTheSavedFile) {
             "includes the scene; write the value into a copy of the scene instead");
 }
 
+// Playing a move: slewing the tandem module from 120 to 220 deg ends clear of the aft jib but
+// swings through it on the way. The window shows every solved instant of the path the checks
+// solved: at the worst instant the module's clearance fails and is the path's own value; the
+// instants run in time order from the step before's end to this step's end.
+TEST(GuiSession, PlayingTheMoveShowsTheClashTheStepEndHides) {
+  const std::string scene = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/tandem_heavy_lift.yaml";
+  const std::vector<Override> slew = {Override{"plan.3.set.aft.slew=220deg"},
+                                      Override{"plan.3.set.fwd.slew=220deg"}};
+  auto s = Open(scene, slew);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->move().empty());  // the set-up step has no move
+  EXPECT_FALSE(s->ShowInstant(0));
+  ASSERT_TRUE(s->ShowStep(3));
+  const StepResult end = s->result();
+  const CheckResult* along = FindCheck(end, "clearance", "module");
+  ASSERT_NE(along, nullptr);
+  ASSERT_FALSE(along->ok);  // failed along the move
+  const std::vector<MoveSample>& move = s->move();
+  ASSERT_GT(move.size(), 60u);
+  EXPECT_EQ(move.front().time, 0.0);
+  EXPECT_DOUBLE_EQ(move.back().time, end.duration);
+  for (size_t i = 1; i < move.size(); ++i) EXPECT_GT(move[i].time, move[i - 1].time);
+  // The instant of the worst clearance, found by time.
+  const int worst = s->InstantAt(along->worst.time);
+  ASSERT_GE(worst, 0);
+  EXPECT_EQ(move[static_cast<size_t>(worst)].time, along->worst.time);
+  ASSERT_TRUE(s->ShowInstant(worst));
+  EXPECT_EQ(s->shown_instant(), worst);
+  const CheckResult* at = FindCheck(s->result(), "clearance", "module");
+  ASSERT_NE(at, nullptr);
+  EXPECT_FALSE(at->ok);
+  EXPECT_EQ(at->value, along->worst.value);
+  EXPECT_EQ(at->other, "aft.jib");
+  EXPECT_FALSE(at->along_move);  // the instant's own check
+  // Its poses are the path's, and the module is elsewhere than at the step's end.
+  const int module = s->model().FindBody("module");
+  EXPECT_EQ(s->result().statics.poses[static_cast<size_t>(module)].p,
+            move[static_cast<size_t>(worst)].statics.poses[static_cast<size_t>(module)].p);
+  EXPECT_GT((s->result().statics.poses[static_cast<size_t>(module)].p -
+             end.statics.poses[static_cast<size_t>(module)].p)
+                .norm(),
+            5.0);
+  // The last instant is the step's end itself; -1 shows it with its checks along the move.
+  ASSERT_TRUE(s->ShowInstant(static_cast<int>(move.size()) - 1));
+  EXPECT_EQ(s->result().statics.poses[static_cast<size_t>(module)].p,
+            end.statics.poses[static_cast<size_t>(module)].p);
+  EXPECT_TRUE(FindCheck(s->result(), "clearance", "module")->ok);  // clear at the end
+  ASSERT_TRUE(s->ShowInstant(-1));
+  EXPECT_FALSE(FindCheck(s->result(), "clearance", "module")->ok);
+  EXPECT_FALSE(s->ShowInstant(static_cast<int>(move.size())));
+  // A reference moved by hand is no plan step: nothing to play.
+  std::string error;
+  ASSERT_TRUE(s->SetReference(s->model().FindController("aft.slew"), 200.0 * kPi / 180.0, error))
+      << error;
+  s->Update();
+  EXPECT_TRUE(s->move().empty());
+  EXPECT_EQ(s->shown_instant(), -1);
+}
+
 TEST(GuiScript, BadActionsAreRefusedWithTheirLineAndColumn) {
   const fs::path dir = TempDir("script");
   const std::string path = (dir / "bad.txt").string();

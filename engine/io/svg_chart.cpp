@@ -91,6 +91,20 @@ std::string LegendEntry(const ChartSeries& s, const std::string& colour, double 
   return o;
 }
 
+// Marks at the same x (a step of no duration and the next) share one line, their labels joined
+// by commas.
+std::vector<LineChart::Mark> MergedMarks(const std::vector<LineChart::Mark>& in) {
+  std::vector<LineChart::Mark> marks;
+  for (const LineChart::Mark& mark : in) {
+    if (!marks.empty() && marks.back().x == mark.x) {
+      marks.back().label += "," + mark.label;
+    } else {
+      marks.push_back(mark);
+    }
+  }
+  return marks;
+}
+
 }  // namespace
 
 std::string SvgLineChart(const LineChart& c) {
@@ -173,17 +187,7 @@ std::string SvgLineChart(const LineChart& c) {
            "\" text-anchor=\"middle\">" +
            TickText(t, x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : x_hi - x_lo) + "</text>\n";
     }
-    // Marks at the same x (a step of no duration and the next) share one line, their labels
-    // joined by commas.
-    std::vector<LineChart::Mark> marks;
-    for (const LineChart::Mark& mark : c.marks) {
-      if (!marks.empty() && marks.back().x == mark.x) {
-        marks.back().label += "," + mark.label;
-      } else {
-        marks.push_back(mark);
-      }
-    }
-    for (const LineChart::Mark& mark : marks) {
+    for (const LineChart::Mark& mark : MergedMarks(c.marks)) {
       if (!(mark.x >= x_lo && mark.x <= x_hi)) continue;
       const double x = X(mark.x);
       o += "<line x1=\"" + Num(x) + "\" y1=\"" + Num(top) + "\" x2=\"" + Num(x) + "\" y2=\"" +

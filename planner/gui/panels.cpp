@@ -121,9 +121,11 @@ void GuiWindow::PlanPanel() {
   }
   if (clicked >= 0) {
     selected_step_ = clicked;
+    playing_ = false;
     if (!session_.ShowStep(clicked)) StatusLine(session_.diagnosis(), true);
     view_dirty_ = true;
   }
+  MoveControls();
   ImGui::Separator();
   ImGui::SetNextItemWidth(200.0f);
   ImGui::InputText("##name", &new_step_name_);
@@ -185,6 +187,72 @@ void GuiWindow::PlanPanel() {
   }
   Remember("Snapshot");
   ImGui::End();
+}
+
+// The shown step's move: an instant slider, play and pause at a speed factor, back to the end.
+void GuiWindow::MoveControls() {
+  const std::vector<MoveSample>& move = session_.move();
+  if (move.size() < 2) return;
+  ImGui::Separator();
+  const int last = static_cast<int>(move.size()) - 1;
+  int instant = session_.shown_instant() < 0 ? last : session_.shown_instant();
+  ImGui::Text("Move: %.1f s, %d solved instants", move.back().time, last + 1);
+  ImGui::SetNextItemWidth(kLeftWidth - 150.0f);
+  if (ImGui::SliderInt("##instant", &instant, 0, last, "instant %d")) {
+    playing_ = false;
+    session_.ShowInstant(instant);
+    view_dirty_ = true;
+  }
+  Remember("instant");
+  ImGui::SameLine();
+  ImGui::Text("t = %.1f s", move[static_cast<size_t>(instant)].time);
+  if (ImGui::Button(playing_ ? "Pause" : "Play")) {
+    playing_ = !playing_;
+    if (playing_) {
+      // From the instant shown, or from the start when the end is shown.
+      play_time_ = session_.shown_instant() < 0 ? 0.0 : move[static_cast<size_t>(instant)].time;
+      session_.ShowInstant(std::max(0, session_.InstantAt(play_time_)));
+      view_dirty_ = true;
+    }
+  }
+  Remember(playing_ ? "Pause" : "Play");
+  ImGui::SameLine();
+  // Moves of heavy lifts take minutes: up to a hundred times real time.
+  static const float kSpeeds[] = {1.0f, 5.0f, 20.0f, 50.0f, 100.0f};
+  static const char* kSpeedNames[] = {"x1", "x5", "x20", "x50", "x100"};
+  ImGui::SetNextItemWidth(70.0f);
+  ImGui::Combo("speed", &speed_index_, kSpeedNames, 5);
+  play_speed_ = kSpeeds[std::clamp(speed_index_, 0, 4)];
+  ImGui::SameLine();
+  if (ImGui::Button("Step end")) {
+    playing_ = false;
+    session_.ShowInstant(-1);
+    view_dirty_ = true;
+  }
+  Remember("Step end");
+}
+
+// Playing: the instant at the time reached, the step's end (its checks along the whole move)
+// when the move is over.
+void GuiWindow::AdvancePlay(double dt) {
+  if (!playing_) return;
+  const std::vector<MoveSample>& move = session_.move();
+  if (move.size() < 2) {
+    playing_ = false;
+    return;
+  }
+  play_time_ += dt * play_speed_;
+  if (play_time_ >= move.back().time) {
+    playing_ = false;
+    session_.ShowInstant(-1);
+    view_dirty_ = true;
+    return;
+  }
+  const int i = std::max(0, session_.InstantAt(play_time_));
+  if (i != session_.shown_instant()) {
+    session_.ShowInstant(i);
+    view_dirty_ = true;
+  }
 }
 
 void GuiWindow::ViewPanel() {

@@ -280,6 +280,9 @@ bool GuiSession::ShowStep(int k) {
   if (model_->plan.empty()) return false;
   k = std::clamp(k, 0, static_cast<int>(model_->plan.size()) - 1);
   plan_ = std::make_unique<StaticPlan>(*model_);
+  plan_->RecordPathStates(true);
+  move_.clear();
+  instant_ = -1;
   std::vector<StepResult> run;
   try {
     run = plan_->Run(k);
@@ -302,10 +305,13 @@ bool GuiSession::ShowStep(int k) {
     // Shown: the last step that converged (the plan must be run again to stand there).
     const int last = static_cast<int>(run.size()) - 1;
     plan_ = std::make_unique<StaticPlan>(*model_);
+    plan_->RecordPathStates(true);
     run = plan_->Run(last);
     k = last;
   }
   result_ = run.back();
+  step_end_ = result_;
+  move_ = result_.path;
   basis_ = result_.lifts;
   shown_ = k;
   ResetControls();
@@ -401,10 +407,36 @@ bool GuiSession::Update() {
     result_ = std::move(r);
     diagnosis_.clear();
     moved_ = true;
+    move_.clear();  // a moved reference is no step of the plan: no move to play
+    instant_ = -1;
   } else {
     diagnosis_ = NoEquilibriumText(r);  // the last good state stays shown
   }
   return true;
+}
+
+bool GuiSession::ShowInstant(int i) {
+  if (i < 0) {
+    if (instant_ >= 0) result_ = step_end_;
+    instant_ = -1;
+    return true;
+  }
+  if (moved_ || i >= static_cast<int>(move_.size())) return false;
+  const MoveSample& at = move_[static_cast<size_t>(i)];
+  if (at.statics.poses.empty()) return false;  // recorded without states
+  result_ = step_end_;
+  result_.statics = at.statics;
+  result_.checks = at.checks;
+  instant_ = i;
+  return true;
+}
+
+int GuiSession::InstantAt(double t) const {
+  int found = -1;
+  for (int i = 0; i < static_cast<int>(move_.size()); ++i) {
+    if (move_[static_cast<size_t>(i)].time <= t) found = i;
+  }
+  return found;
 }
 
 std::string GuiSession::NewStepName() const {

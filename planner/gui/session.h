@@ -84,6 +84,18 @@ class GuiSession {
   // True when result() comes from references moved in the window.
   bool moved() const { return moved_; }
 
+  // The move that led to the shown step's end (the path the checks solved, path_checks.h): its
+  // instants from the start (0 s) to the end, each with its equilibrium and checks. Empty for a
+  // step without a move (the set-up) and once a reference was moved.
+  const std::vector<MoveSample>& move() const { return move_; }
+  // Shows instant i of the move: result() is that instant's equilibrium with the checks at it.
+  // -1 shows the step's end again, with its checks along the whole move. False for an instant
+  // the move does not have.
+  bool ShowInstant(int i);
+  int shown_instant() const { return instant_; }  // -1: the step's end
+  // The last instant at or before t s into the move (-1 before the first), for playing it.
+  int InstantAt(double t) const;
+
   const std::vector<GuiStep>& steps() const { return steps_; }
   // Inserts the references in force as a step after the step shown (its `set` holds those that
   // differ from the shown step's) and shows it, solved from the start of the plan. False (and
@@ -124,6 +136,9 @@ class GuiSession {
   bool moved_ = false;
   StepResult result_;
   std::vector<LiftBasis> basis_;  // the shown step's design basis, kept while references move
+  StepResult step_end_;           // the shown step's end, as solved
+  std::vector<MoveSample> move_;  // its move's instants
+  int instant_ = -1;
   std::string diagnosis_;
   std::vector<GuiStep> steps_;
 };

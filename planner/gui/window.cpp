@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "engine/compile/units.h"
+#include "engine/io/format.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
 #include "planner/output_files.h"
@@ -142,6 +143,9 @@ std::string GuiWindow::Title() const {
                       ": " + session_.result().name;
   if (session_.moved()) {
     title += ", moved by hand";
+  } else if (session_.shown_instant() >= 0) {
+    const double t = session_.move()[static_cast<size_t>(session_.shown_instant())].time;
+    title += ", t = " + FormatFixed(t, 1) + " s into the move";
   }
   return title;
 }
@@ -336,6 +340,7 @@ bool GuiWindow::Frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGuiIO& io = ImGui::GetIO();
+  AdvancePlay(io.DeltaTime);
   if (script_mouse_) {
     io.MousePos = ImVec2(mouse_x_, mouse_y_);
     io.MouseDown[0] = mouse_down_;

@@ -85,6 +85,8 @@ class GuiWindow {
   void ChecksPanel();
   void ResultsPanel();
   void ViewPanel();
+  void MoveControls();
+  void AdvancePlay(double dt);
   void StatusLine(const std::string& text, bool error);
   // Records where a clickable item was drawn, for `click LABEL` of a script.
   void Remember(const std::string& label);
@@ -111,6 +113,11 @@ class GuiWindow {
   std::string save_path_;
   std::string snapshot_path_;
   int selected_step_ = 0;
+  // Playing the shown step's move: the time into it (s), the speed factor.
+  bool playing_ = false;
+  double play_time_ = 0.0;
+  int speed_index_ = 0;
+  float play_speed_ = 1.0f;
   // Item rectangles of the last frame, by label: x0, y0, x1, y1.
   std::map<std::string, std::vector<float>> items_;
   // Scripted mouse: when set, replaces the pointer GLFW reports.
