@@ -169,7 +169,14 @@ StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
 }
 
 StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra,
-                                 const std::vector<LiftBasis>* basis) {
+                                 const std::vector<LiftBasis>* basis,
+                                 const std::vector<double>* tugger_tension) {
+  std::vector<double> tuggers = tugger_tension_;
+  if (tugger_tension != nullptr) {
+    for (size_t r = 0; r < tuggers.size() && r < tugger_tension->size(); ++r) {
+      if (std::isfinite((*tugger_tension)[r])) tuggers[r] = (*tugger_tension)[r];
+    }
+  }
   std::vector<StaticsTarget> targets = targets_;
   for (const StaticsTarget& e : extra) {
     bool replaced = false;
@@ -185,17 +192,16 @@ StepResult StaticPlan::SolveWith(const std::vector<StaticsTarget>& extra,
   r.name = last_name_;
   r.targets = targets;
   const Configuration last_good = config_;
-  r.statics = solver_.Solve(config_, targets, rope_active_, tugger_tension_, constraint_forces_,
-                            support_height_);
+  r.statics =
+      solver_.Solve(config_, targets, rope_active_, tuggers, constraint_forces_, support_height_);
   if (r.statics.converged) {
     constraint_forces_ = r.statics.constraint_forces;
     if (basis != nullptr) {
       r.lifts = *basis;
     } else {
       r.lifts = lifts_;
-      const SolveInputs in{
-          &config_,        &targets, &rope_active_, &tugger_tension_, &constraint_forces_,
-          &support_height_};
+      const SolveInputs in{&config_,        &targets, &rope_active_, &tuggers, &constraint_forces_,
+                           &support_height_};
       ApplySkewLoadFactors(model_, r.statics, in, r.lifts);
     }
     r.checks = checker_.Check(StateOf(r.statics), r.lifts);

@@ -63,8 +63,11 @@ class StaticPlan {
   // lifts' design basis is taken as given (a plan step's, skew load factors included) instead
   // of computed again at the new equilibrium: a computed skew load factor solves its lift once
   // more per sling, which a dragged slider cannot wait for.
+  // With `tugger_tension` (per rope, N; NaN keeps the plan's), the tugger lines pull so for this
+  // solve (the window's tugger sliders).
   StepResult SolveWith(const std::vector<StaticsTarget>& extra,
-                       const std::vector<LiftBasis>* basis = nullptr);
+                       const std::vector<LiftBasis>* basis = nullptr,
+                       const std::vector<double>* tugger_tension = nullptr);
 
   // Steps run from now keep every instant of their move's path whole (MoveSample's statics and
   // checks), for the window's play along the move.

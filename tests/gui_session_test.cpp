@@ -307,6 +307,66 @@ TEST(GuiSession, PlayingTheMoveShowsTheClashTheStepEndHides) {
   EXPECT_EQ(s->shown_instant(), -1);
 }
 
+// Tugger sliders: a tugger line's tension moved in the window is solved as `solve` solves the
+// same tension set in the plan, and an added step writes it under `tuggers:`. A tugger whose
+// winch a spreader_yaw controller in force drives has its tension solved: no slider.
+TEST(GuiSession, TuggerTensionsMoveTheLoadAsSolveDoes) {
+  const std::string scene = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/sheer_leg_platform.yaml";
+  auto s = Open(scene);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(s->ShowStep(1));  // lift-off: tuggers at 80 kN
+  const int ps = s->model().FindRope("tugger_ps");
+  const GuiTugger* t = nullptr;
+  for (const GuiTugger& g : s->tuggers()) {
+    if (g.rope == ps) t = &g;
+  }
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->value, 80e3);
+  EXPECT_EQ(t->max, 600e3 / 3.0);  // MBL 600 kN over the tugger safety factor 3
+  EXPECT_TRUE(t->driven_by.empty());
+  const int topside = s->model().FindBody("topside");
+  const Eigen::Vector3d before = s->result().statics.poses[static_cast<size_t>(topside)].p;
+  std::string error;
+  ASSERT_TRUE(s->SetTuggerTension(ps, 150e3, error)) << error;
+  ASSERT_TRUE(s->Update());
+  ASSERT_TRUE(s->result().statics.converged) << s->diagnosis();
+  EXPECT_EQ(s->result().statics.ropes[static_cast<size_t>(ps)].line_tension, 150e3);
+  const Eigen::Vector3d after = s->result().statics.poses[static_cast<size_t>(topside)].p;
+  EXPECT_GT((after - before).norm(), 1e-3);
+  // As solve finds it with the tension in the plan (warm against cold: to the solver's
+  // tolerance).
+  Diagnostics diag;
+  const std::optional<SceneModel> m =
+      CompileScene(scene, {Override{"plan.1.tuggers.tugger_ps=150kN"}}, diag);
+  ASSERT_TRUE(m) << diag.Format();
+  StaticPlan plan(*m);
+  const StepResult solved = plan.Run(1).back();
+  ASSERT_TRUE(solved.statics.converged);
+  EXPECT_LT((solved.statics.poses[static_cast<size_t>(topside)].p - after).norm(), 1e-6);
+  EXPECT_FALSE(s->SetTuggerTension(ps, NAN, error));
+  // The added step writes the tension it was moved to.
+  ASSERT_TRUE(s->AddStep("pull-harder", error)) << error;
+  std::string text;
+  ASSERT_TRUE(s->PlanFileText(TempDir("tuggers").string() + "/plan.yaml", text, error)) << error;
+  EXPECT_NE(text.find("tugger_ps: 150000 N"), std::string::npos) << text;
+  EXPECT_EQ(s->result().name, "pull-harder");
+  EXPECT_EQ(s->result().statics.ropes[static_cast<size_t>(ps)].line_tension, 150e3);
+
+  auto y = Open(std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/spreader_yaw_tuggers.yaml");
+  ASSERT_TRUE(y);
+  ASSERT_TRUE(y->ShowStep(2));  // turn-to-port-20deg: the yaw controller drives tugger_aft
+  const int aft = y->model().FindRope("tugger_aft");
+  bool found = false;
+  for (const GuiTugger& g : y->tuggers()) {
+    if (g.rope != aft) continue;
+    found = true;
+    EXPECT_EQ(g.driven_by, "crane.module_yaw");
+  }
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(y->SetTuggerTension(aft, 30e3, error));
+  EXPECT_EQ(error, "tugger_aft: its tension is solved by crane.module_yaw, which is in force");
+}
+
 TEST(GuiScript, BadActionsAreRefusedWithTheirLineAndColumn) {
   const fs::path dir = TempDir("script");
   const std::string path = (dir / "bad.txt").string();

@@ -255,7 +255,8 @@ TEST(GuiWindowCli, ScriptRunsTheCommandAndQuits) {
   std::ofstream(script) << "slider crane.nothing 15 deg\nquit\n";
   const CliRun bad = Cli({"gui", kE4, "--script", script});
   EXPECT_EQ(bad.code, kExitBadInput);
-  EXPECT_EQ(bad.err, script + ":1: error: slider: no controller 'crane.nothing' in the scene\n");
+  EXPECT_EQ(bad.err,
+            script + ":1: error: slider: no controller or tugger 'crane.nothing' in the scene\n");
   fs::remove_all(dir);
 }
 

@@ -78,6 +78,7 @@ void GuiWindow::ControlsPanel() {
       if (!session_.SetReference(g.controller, shown / scale, error)) StatusLine(error, true);
     }
   }
+  TuggerSliders();
   ImGui::Separator();
   if (!session_.diagnosis().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
@@ -95,6 +96,35 @@ void GuiWindow::ControlsPanel() {
     if (status_error_) ImGui::PopStyleColor();
   }
   ImGui::End();
+}
+
+// The shown step's tugger lines: their tensions in kN, up to MBL over the safety factor.
+void GuiWindow::TuggerSliders() {
+  const SceneModel& m = session_.model();
+  for (const GuiTugger& t : session_.tuggers()) {
+    const std::string& name = m.ropes[static_cast<size_t>(t.rope)].name;
+    double shown = t.value / 1e3;
+    const double lo = 0.0, hi = t.max / 1e3;
+    ImGui::PushID(1000 + t.rope);
+    const bool driven = !t.driven_by.empty();
+    if (driven) ImGui::BeginDisabled();
+    ImGui::SetNextItemWidth(kLeftWidth - 170.0f);
+    const bool changed =
+        ImGui::SliderScalar("##t", ImGuiDataType_Double, &shown, &lo, &hi, "%.1f kN");
+    Remember("tugger:" + name);
+    if (driven) ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (!t.moved) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.6f, 0.6f, 1.0f));
+    ImGui::TextUnformatted(name.c_str());
+    if (!t.moved) ImGui::PopStyleColor();
+    if (driven && ImGui::IsItemHovered())
+      ImGui::SetTooltip("its tension is solved by %s, which is in force", t.driven_by.c_str());
+    ImGui::PopID();
+    if (changed) {
+      std::string error;
+      if (!session_.SetTuggerTension(t.rope, shown * 1e3, error)) StatusLine(error, true);
+    }
+  }
 }
 
 void GuiWindow::PlanPanel() {

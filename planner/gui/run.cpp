@@ -85,9 +85,18 @@ bool GuiWindow::RunScript(const std::vector<ScriptAction>& actions, const std::s
       double n = 0;
       if (!number(a.args[0], n) || n < 0 || n > 100000) return fail("expected a frame count");
       for (int i = 0; i < static_cast<int>(n); ++i) Frame();
+    } else if (a.verb == "slider" && session_.model().FindRope(a.args[0]) >= 0) {
+      // A tugger line's tension slider.
+      const QuantityResult q = ParseQuantity(a.args[1], Dimension::kForce);
+      if (!q.ok) return fail(q.error);
+      std::string why;
+      if (!session_.SetTuggerTension(session_.model().FindRope(a.args[0]), q.value, why)) {
+        return fail(why);
+      }
+      Frame();
     } else if (a.verb == "slider") {
       const int c = session_.model().FindController(a.args[0]);
-      if (c < 0) return fail("no controller '" + a.args[0] + "' in the scene");
+      if (c < 0) return fail("no controller or tugger '" + a.args[0] + "' in the scene");
       const QuantityResult q =
           ParseQuantity(a.args[1], IsAngleController(session_.model(), c) ? Dimension::kAngle
                                                                           : Dimension::kLength);

@@ -3,7 +3,8 @@
 //
 //   frames N              run N frames with no action
 //   slider NAME VALUE     set controller NAME's slider to VALUE (units as in a scene: 30 deg,
-//                         12.5 m), as dragging it there does
+//                         12.5 m), as dragging it there does; for a tugger line NAME, its
+//                         tension (50 kN)
 //   click LABEL           move the mouse to the centre of the button, step or tab LABEL as the
 //                         last frame drew it, press the left button for one frame, release it
 //   mouse X Y             move the mouse to window pixel (X, Y)

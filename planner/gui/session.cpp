@@ -215,6 +215,16 @@ std::string ReferenceText(double value, bool angle) {
   return buf;
 }
 
+std::string TensionText(double newtons) {
+  char buf[64] = "";
+  for (int digits = 12; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g N", digits, newtons);
+    const QuantityResult q = ParseQuantity(buf, Dimension::kForce);
+    if (q.ok && q.value == newtons) break;
+  }
+  return buf;
+}
+
 GuiSession::~GuiSession() = default;
 
 std::unique_ptr<GuiSession> GuiSession::Open(const std::string& scene,
@@ -340,6 +350,63 @@ void GuiSession::ResetControls() {
     controls_.push_back(g);
   }
   UpdateBlocked();
+  ResetTuggers();
+}
+
+void GuiSession::ResetTuggers() {
+  tuggers_.clear();
+  const StaticsResult& s = result_.statics;
+  for (int r = 0; r < static_cast<int>(model_->ropes.size()); ++r) {
+    const Rope& rope = model_->ropes[static_cast<size_t>(r)];
+    if (rope.kind != Rope::Kind::kTugger || static_cast<size_t>(r) >= s.ropes.size() ||
+        !s.ropes[static_cast<size_t>(r)].active) {
+      continue;
+    }
+    GuiTugger t;
+    t.rope = r;
+    t.value = s.ropes[static_cast<size_t>(r)].line_tension;
+    const double sf = model_->checks.tugger_safety_factor;
+    t.max = rope.mbl > 0.0 && sf > 0.0 ? rope.mbl / sf : std::max(1e5, 2.0 * t.value);
+    tuggers_.push_back(t);
+  }
+  UpdateTuggerDrivers();
+}
+
+// A tugger whose winch a spreader_yaw controller in force drives has its tension solved.
+void GuiSession::UpdateTuggerDrivers() {
+  for (GuiTugger& t : tuggers_) {
+    t.driven_by.clear();
+    for (const GuiControl& g : controls_) {
+      if (!g.in_force) continue;
+      for (int a : model_->controllers[static_cast<size_t>(g.controller)].actuators) {
+        if (model_->actuators[static_cast<size_t>(a)].rope == t.rope) {
+          t.driven_by = model_->controllers[static_cast<size_t>(g.controller)].name;
+        }
+      }
+    }
+    if (!t.driven_by.empty()) t.moved = false;
+  }
+}
+
+bool GuiSession::SetTuggerTension(int rope, double tension, std::string& error) {
+  for (GuiTugger& t : tuggers_) {
+    if (t.rope != rope) continue;
+    if (!t.driven_by.empty()) {
+      error = model_->ropes[static_cast<size_t>(rope)].name + ": its tension is solved by " +
+              t.driven_by + ", which is in force";
+      return false;
+    }
+    if (!std::isfinite(tension)) {
+      error = "a tension must be finite";
+      return false;
+    }
+    t.value = std::clamp(tension, 0.0, t.max);
+    t.moved = true;
+    dirty_ = true;
+    return true;
+  }
+  error = "no tugger line " + std::to_string(rope) + " in the shown step";
+  return false;
 }
 
 void GuiSession::UpdateBlocked() {
@@ -381,6 +448,7 @@ bool GuiSession::SetReference(int controller, double value, std::string& error) 
     g.value = v;
     g.in_force = true;
     UpdateBlocked();
+    UpdateTuggerDrivers();
     return true;
   }
   error = "no controller " + std::to_string(controller);
@@ -398,7 +466,11 @@ bool GuiSession::Update() {
   try {
     // The shown step's design basis (its skew load factors) holds while references move; a
     // step added from here gets its own, computed as `solve` computes it.
-    r = plan_->SolveWith(targets, &basis_);
+    std::vector<double> tension(model_->ropes.size(), NAN);
+    for (const GuiTugger& t : tuggers_) {
+      if (t.moved) tension[static_cast<size_t>(t.rope)] = t.value;
+    }
+    r = plan_->SolveWith(targets, &basis_, &tension);
   } catch (const std::invalid_argument& e) {
     diagnosis_ = e.what();
     return true;
@@ -475,12 +547,21 @@ bool GuiSession::AddStep(const std::string& name, std::string& error) {
       set.Append(MakeEntry(model_->controllers[g.controller].name,
                            Scalar(ReferenceText(g.value, g.angle))));
   }
+  DocNode tuggers;
+  tuggers.kind = DocNode::Kind::kMap;
+  for (const GuiTugger& t : tuggers_) {
+    if (t.moved) {
+      tuggers.Append(
+          MakeEntry(model_->ropes[static_cast<size_t>(t.rope)].name, Scalar(TensionText(t.value))));
+    }
+  }
   GuiStep step;
   step.name = name;
   step.added = true;
   step.node.kind = DocNode::Kind::kMap;
   step.node.Append(MakeEntry("name", Scalar(name)));
   if (!set.entries.empty()) step.node.Append(MakeEntry("set", std::move(set)));
+  if (!tuggers.entries.empty()) step.node.Append(MakeEntry("tuggers", std::move(tuggers)));
   std::vector<GuiStep> steps = steps_;
   const int at = steps.empty() ? 0 : shown_ + 1;
   steps.insert(steps.begin() + at, std::move(step));

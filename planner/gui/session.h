@@ -38,6 +38,17 @@ struct GuiControl {
   std::string blocked_by;  // a controller in force that drives one of its actuators
 };
 
+// A tugger line of the shown step as the window offers it: a slider of its tension. A plan step
+// sets tugger tensions (`tuggers:`); a spreader_yaw controller in force solves them instead.
+struct GuiTugger {
+  int rope = -1;
+  double value = 0.0;     // N: the tension set in the window, else the shown state's
+  double max = 0.0;       // N: the slider's top, the line's MBL over the tugger safety factor
+                          // (twice its tension, at least 100 kN, when it has no MBL)
+  bool moved = false;     // set in the window since the step was shown
+  std::string driven_by;  // a spreader_yaw controller in force that solves its tension
+};
+
 // A step of the edited plan, as the scene file writes it.
 struct GuiStep {
   std::string name;
@@ -74,6 +85,10 @@ class GuiSession {
   // Sets a controller's reference (SI), clamped to the control's range; Update() solves it.
   // False (and why) for a controller blocked by another in force.
   bool SetReference(int controller, double value, std::string& error);
+  const std::vector<GuiTugger>& tuggers() const { return tuggers_; }
+  // Sets a tugger line's tension (N), clamped to 0 and the slider's top; Update() solves it.
+  // False (and why) for a rope that is no tugger of the shown step or one a controller drives.
+  bool SetTuggerTension(int rope, double tension, std::string& error);
   // Solves the references set since the last call, warm from the last equilibrium found.
   // Returns true when it solved something (converged or not).
   bool Update();
@@ -98,8 +113,9 @@ class GuiSession {
 
   const std::vector<GuiStep>& steps() const { return steps_; }
   // Inserts the references in force as a step after the step shown (its `set` holds those that
-  // differ from the shown step's) and shows it, solved from the start of the plan. False (and
-  // why) for a name that is empty or taken, or when the plan with it does not compile.
+  // differ from the shown step's, its `tuggers` the tensions moved in the window) and shows it,
+  // solved from the start of the plan. False (and why) for a name that is empty or taken, or
+  // when the plan with it does not compile.
   bool AddStep(const std::string& name, std::string& error);
   bool RenameStep(int index, const std::string& name, std::string& error);
   // Moves step `index` to position `to`; refused when the plan then does not compile.
@@ -122,6 +138,8 @@ class GuiSession {
   bool PlanFileText(const std::string& path, const std::vector<GuiStep>& steps, std::string& text,
                     std::string& error) const;
   void ResetControls();
+  void ResetTuggers();
+  void UpdateTuggerDrivers();
   void UpdateBlocked();
 
   std::string scene_;
@@ -132,6 +150,7 @@ class GuiSession {
   int shown_ = 0;
   std::vector<StepResult> plan_results_;
   std::vector<GuiControl> controls_;
+  std::vector<GuiTugger> tuggers_;
   bool dirty_ = false;
   bool moved_ = false;
   StepResult result_;
@@ -151,5 +170,7 @@ double MeasureController(const SceneModel& model, int controller, const std::vec
 // A reference as a plan step writes it: "41.5 deg", "40.3 m": 12 significant digits, more
 // where the reader needs them to give back the same double.
 std::string ReferenceText(double value, bool angle);
+// A tension so: "52500 N".
+std::string TensionText(double newtons);
 
 }  // namespace liftplan

@@ -86,6 +86,7 @@ class GuiWindow {
   void ResultsPanel();
   void ViewPanel();
   void MoveControls();
+  void TuggerSliders();
   void AdvancePlay(double dt);
   void StatusLine(const std::string& text, bool error);
   // Records where a clickable item was drawn, for `click LABEL` of a script.
