@@ -4,6 +4,11 @@ add_library(liftplan_planner STATIC
   cli.cpp
   expect.cpp
   lifts.cpp
+  operability.cpp
+  operability_cli.cpp
+  operability_files.cpp
+  operability_heatmap.cpp
+  operability_tables.cpp
   output_files.cpp
   path_checks.cpp
   report.cpp

@@ -13,6 +13,7 @@
 #include "engine/waves/environment.h"
 #include "planner/expect.h"
 #include "planner/gui/gui.h"
+#include "planner/operability_cli.h"
 #include "planner/output_files.h"
 #include "planner/report.h"
 #include "planner/results.h"
@@ -40,6 +41,10 @@ constexpr const char* kUsage =
     "  report SCENE --out DIR\n"
     "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n"
     "  gui SCENE       the interactive window: controllers, live checks, the plan by hand\n"
+    "  operability SCENE --hs A:B:S --tp A:B:S --heading A:B:S --out DIR\n"
+    "                  every plan step in a grid of sea states, on every core (--jobs N) or\n"
+    "                  a shard of them (--shard K/N): GO / NO-GO tables and heatmaps\n"
+    "  merge DIR...    the operability tables from the folders of a study's shards\n"
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -183,9 +188,14 @@ struct Command {
   const char* name;
   const char* usage;
 };
-constexpr Command kCommands[] = {{"check", kCheckUsage},   {"solve", kSolveUsage},
-                                 {"sweep", kSweepUsage},   {"simulate", kSimulateUsage},
-                                 {"report", kReportUsage}, {"gui", kGuiUsage}};
+constexpr Command kCommands[] = {{"check", kCheckUsage},
+                                 {"solve", kSolveUsage},
+                                 {"sweep", kSweepUsage},
+                                 {"simulate", kSimulateUsage},
+                                 {"report", kReportUsage},
+                                 {"gui", kGuiUsage},
+                                 {"operability", kOperabilityUsage},
+                                 {"merge", kMergeUsage}};
 
 const Command* FindCommand(const std::string& name) {
   for (const Command& c : kCommands) {
@@ -543,6 +553,9 @@ int Simulate(const SceneModel& model, const Options& o, std::ostream& out, std::
 }  // namespace
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  // operability and merge parse their own options (planner/operability_cli.h).
+  if (!args.empty() && (args[0] == "operability" || args[0] == "merge"))
+    return RunOperabilityCommand(args, out, err);
   Options o;
   const int parsed = ParseArgs(args, o, out, err);
   if (parsed == -1) return kExitOk;

@@ -116,6 +116,7 @@ void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>&
   heave_samples_.assign(nm, {});
   heave_max_.assign(nm, 0.0);
   heave_min_.assign(nm, 0.0);
+  tip_wave_max_.assign(tips_.size(), 0.0);
   dx_.assign(hooks_.size() + loads_.size(), {});
   dy_.assign(hooks_.size() + loads_.size(), {});
   times_.clear();
@@ -190,6 +191,10 @@ void DynamicsRecorder::Record(const SceneWorld& world, double ramp) {
   }
   for (const Eigen::Vector3d& p : hanging) heave(p);
   for (const Eigen::Vector3d& p : tip_V) heave(p);
+  for (size_t j = 0; j < tip_V.size(); ++j) {
+    const double wave = EarthPoint(world, tip_V[j]).z() - tip_V[j].z();
+    tip_wave_max_[j] = std::max(tip_wave_max_[j], std::abs(wave));
+  }
   if (sample) {
     for (size_t i = 0; i < hanging.size(); ++i) {
       int tip = -1;
@@ -290,9 +295,10 @@ StepDynamics DynamicsRecorder::Finish(double end_sec) {
   int i = 0;
   for (int h : hooks_) motion(m_.bodies[static_cast<size_t>(h)].name, i++);
   for (int l : loads_) motion(m_.bodies[static_cast<size_t>(l)].name, i++);
-  for (const Tip& tip : tips_) {
-    const Body& b = m_.bodies[static_cast<size_t>(tip.body)];
-    motion(b.name + "." + b.sheaves[static_cast<size_t>(tip.sheave)].name, -1);
+  for (size_t j = 0; j < tips_.size(); ++j) {
+    const Body& b = m_.bodies[static_cast<size_t>(tips_[j].body)];
+    motion(b.name + "." + b.sheaves[static_cast<size_t>(tips_[j].sheave)].name, -1);
+    d.motions.back().tip_wave_heave = tip_wave_max_[j];
   }
   for (size_t a = 0; a < actuator_peak_.size(); ++a) {
     d.actuators.push_back({static_cast<int>(a), actuator_peak_[a]});

@@ -55,6 +55,9 @@ struct MotionResult {
   SeriesStatistics heave;        // earth z, m
   double heave_amplitude = 0.0;  // (max - min) / 2, m
   double swing = -1.0;           // m; -1: not a hanging body with a tip
+  // Crane tips: the largest magnitude of what the vessel's motion adds to the tip's earth height
+  // (TipWaveHeave), m; the plan's own moves of the tip are not in it.
+  double tip_wave_heave = 0.0;
   // Hooks and loads: the earth height less the planned one (residual heave), m.
   double residual_sigma = 0.0, residual_max = 0.0;  // standard deviation; largest magnitude
   bool has_residual = false;
@@ -133,6 +136,7 @@ class DynamicsRecorder {
   std::vector<std::vector<double>> heave_samples_;  // hooks, loads, tips
   std::vector<std::vector<double>> dx_, dy_;        // hooks, loads: offset from their tip
   std::vector<double> heave_max_, heave_min_;
+  std::vector<double> tip_wave_max_;  // per tip
   std::vector<bool> active_;
   std::vector<double> times_;  // of the samples
   // Slack spans per rope, found as they happen.

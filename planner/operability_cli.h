@@ -1,0 +1,27 @@
+// The commands `liftplan operability` and `liftplan merge` (docs/operability.md).
+//
+// operability: checks every input before anything is written (exit 2 with the reason), writes
+// DIR/study.json, then runs the cases of the study (or of its shard) that DIR does not hold yet,
+// each in a process of its own: the command executes itself (/proc/self/exe) with `--case I`,
+// keeping at most --jobs of them running (default: the CPUs this process may run on). A worker
+// dies with the command (PR_SET_PDEATHSIG), so a killed run leaves only whole case files; the
+// next run skips them. A progress bar goes to standard output when it is a terminal. Without
+// --shard the tables are written once every case is done (operability_tables.h).
+// merge: the tables of one study from the folders of its shards.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace liftplan {
+
+// args[0] is "operability" or "merge". Returns an exit code of cli.h.
+int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& out,
+                          std::ostream& err);
+
+// The help texts of the two commands.
+extern const char kOperabilityUsage[];
+extern const char kMergeUsage[];
+
+}  // namespace liftplan
