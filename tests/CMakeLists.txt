@@ -10,6 +10,7 @@ add_executable(liftplan_tests
   document_limits_test.cpp
   malformed_test.cpp
   model_test.cpp
+  operability_test.cpp
   output_files_test.cpp
   planner_test.cpp
   path_checks_test.cpp
@@ -46,6 +47,8 @@ target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The command itself, for the tests that run it as a process (concurrent runs, kills).
 set_source_files_properties(output_files_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
+set_source_files_properties(operability_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
 add_dependencies(liftplan_tests liftplan)
 # Tests labelled `long`: whole sheer-leg plans run in the time domain or re-solved over a sweep,
