@@ -95,6 +95,19 @@ add_test(NAME cli.bad_scene_exits_2
          COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed_bad_yaml.yaml; test $? -eq 2"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Operability studies on a cluster: a one-node Slurm on localhost running
+# tools/slurm/operability.sbatch (needs root, slurm-wlm and munge), and
+# tools/parallel/operability.sh through GNU parallel on this machine; each compares the merged
+# tables with a single-process run. Exit 77: skipped, with the reason.
+add_test(NAME operability.slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_slurm.sh $<TARGET_FILE:liftplan>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME operability.parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_parallel.sh $<TARGET_FILE:liftplan>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(operability.slurm operability.parallel PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # Every shipped scene against its reviewed regression expectation, as an engineer runs it.
 file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
 foreach(scene ${shipped_scenes})
