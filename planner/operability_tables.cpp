@@ -351,6 +351,12 @@ int WriteOperabilityTables(const std::vector<std::string>& dirs, const std::stri
     return kExitBadInput;
   }
   const OperabilityTables t = MakeOperabilityTables(info, cases);
+  std::error_code ec;
+  fs::create_directory(out_dir, ec);  // a new --out of merge; its parent must exist
+  if (ec) {
+    err << who << out_dir << ": " << ec.message() << "\n";
+    return kExitBadInput;
+  }
   for (const auto& [name, text] :
        {std::pair<const char*, const std::string*>{"operability.json", &t.json},
         {"operability.csv", &t.csv},

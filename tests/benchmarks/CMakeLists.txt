@@ -47,3 +47,11 @@ target_link_libraries(waves_benchmark PRIVATE liftplan_planner benchmark::benchm
                       liftplan_options)
 liftplan_include_view(waves_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(waves_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# An operability study on 1 and 2 worker processes (planner/operability_cli.cpp): the command
+# itself, run as a process.
+add_executable(operability_benchmark operability_benchmark.cpp)
+target_link_libraries(operability_benchmark PRIVATE benchmark::benchmark liftplan_options)
+target_compile_definitions(operability_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
+add_dependencies(operability_benchmark liftplan)
