@@ -108,7 +108,8 @@ std::string SvgHeatmap(const Heatmap& m) {
       s += "<rect x=\"" + std::to_string(cell_x(ix)) + "\" y=\"" + std::to_string(cell_y(iy)) +
            "\" width=\"" + std::to_string(m.cell_width) + "\" height=\"" +
            std::to_string(m.cell_height) + "\" fill=\"" + Colour(v, m.limit) +
-           "\" stroke=\"#FFFFFF\"/>\n";
+           "\" stroke=\"#FFFFFF\">" +
+           (k < m.notes.size() ? "<title>" + EscapeXml(m.notes[k]) + "</title>" : "") + "</rect>\n";
       s += "<text x=\"" + std::to_string(cell_x(ix) + m.cell_width / 2) + "\" y=\"" +
            std::to_string(cell_y(iy) + m.cell_height / 2 + 4) + "\" text-anchor=\"middle\"" +
            (bold ? " font-weight=\"bold\"" : "") + ">" + (std::isfinite(v) ? Num(v, 2) : "-") +

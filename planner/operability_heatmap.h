@@ -15,7 +15,8 @@ struct Heatmap {
   std::vector<double> x, y;      // cell centres, increasing
   // values[iy * x.size() + ix]; a non-finite value is a cell without a value.
   std::vector<double> values;
-  std::vector<bool> marked;  // optional, per cell: drawn with a bold label (NO-GO)
+  std::vector<bool> marked;        // optional, per cell: drawn with a bold label (NO-GO)
+  std::vector<std::string> notes;  // optional, per cell: its tooltip (the governing criterion)
   double limit = 1.0;
   int cell_width = 44, cell_height = 26;  // px
 };

@@ -234,6 +234,17 @@ std::string TablesHtml(const StudyInfo& info, const std::vector<Cell>& cells) {
           const Cell* c = At(cells, info, st, ih, ihs, it);
           m.values.push_back(c != nullptr && c->has_result ? c->worst : std::nan(""));
           m.marked.push_back(c != nullptr && !c->Go());
+          std::string note = "Hs " + GridText(s.hs[ihs]) + " m, Tp " + GridText(s.tp[it]) + " s: ";
+          if (c == nullptr || !c->has_result) {
+            note += "no result";
+          } else {
+            note += std::string(c->Result()) + ", " +
+                    (c->governing >= 0 ? info.criteria[static_cast<size_t>(c->governing)]
+                                       : std::string("no criterion")) +
+                    " " + FormatFixed(c->worst, 2) + " (seed " + std::to_string(c->worst_seed) +
+                    ")";
+          }
+          m.notes.push_back(note);
         }
       }
       h += SvgHeatmap(m);

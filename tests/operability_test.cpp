@@ -22,7 +22,7 @@
 
 #include "engine/base/numbers.h"
 #include "planner/operability_heatmap.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 extern char** environ;
 
