@@ -248,8 +248,20 @@ bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const Ope
 namespace {
 
 // The criteria of one simulated step.
-void Evaluate(const SceneModel& m, const OperabilityStudy& study, const SimulatedStep& s,
-              CaseResult& r) {
+// Whether a load rests on its supports at the start (`before`, the held start state) or the end
+// of the step: a landing or a lift-off, in which lines going slack is the plan.
+bool OnSupports(const SimulatedStep& before, const SimulatedStep& s) {
+  for (const std::vector<double>* reactions :
+       {&before.statics.statics.support_reaction, &s.statics.statics.support_reaction}) {
+    for (double f : *reactions) {
+      if (f > 0.0) return true;
+    }
+  }
+  return false;
+}
+
+void Evaluate(const SceneModel& m, const OperabilityStudy& study, const SimulatedStep& before,
+              const SimulatedStep& s, CaseResult& r) {
   const std::vector<std::string> names = OperabilityCriteria(m);
   r.utilisation.assign(names.size(), 0.0);
   const auto raise = [&](const char* name, double u) {
@@ -263,6 +275,9 @@ void Evaluate(const SceneModel& m, const OperabilityStudy& study, const Simulate
     if (c.kind == "slack_rope" && !c.worst.ok) slack_check_failed = true;
     if (c.kind == "clearance") raise("clearance", c.worst.limit / std::max(c.worst.value, 1e-3));
   }
+  // Landing or lifting off, the hook loads fall to or rise from the hook's own weight by plan:
+  // the time domain's slack check, which knows when a load rests on its supports, judges it.
+  const bool landing = OnSupports(before, s);
   // The static hook load with the computed DAF, against the chart at the step's end.
   const StepChecker checker(m);
   const std::vector<CheckResult> statics =
@@ -275,10 +290,11 @@ void Evaluate(const SceneModel& m, const OperabilityStudy& study, const Simulate
       if (c.kind == "load_chart" && c.subject == m.bodies[static_cast<size_t>(h.hook)].name)
         raise("hook_load", c.utilisation * daf);
     }
-    if (h.static_load > 0.0) raise("slack", (h.static_load - h.min) / (0.9 * h.static_load));
+    if (h.static_load > 0.0 && !landing)
+      raise("slack", (h.static_load - h.min) / (0.9 * h.static_load));
   }
   r.slack_events = static_cast<int>(s.dynamics.slack.size());
-  if (r.slack_events > 0 || slack_check_failed) raise("slack", 1.0 / 0.9);
+  if ((r.slack_events > 0 && !landing) || slack_check_failed) raise("slack", 1.0 / 0.9);
   // Swing: of the loads when there are any, else of the hooks.
   bool loads = false;
   for (const Body& b : m.bodies) loads = loads || b.role == BodyRole::kLoad;
@@ -322,7 +338,7 @@ int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
   const int code = SimulatePlan(m, options, steps, nullptr, messages);
   if (steps.size() == 2) {
     result.simulated = true;
-    Evaluate(model, study, steps[1], result);
+    Evaluate(model, study, steps[0], steps[1], result);
     return kExitOk;
   }
   // The first line of what the time domain said, without its "liftplan: error: simulate: ".

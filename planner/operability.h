@@ -24,6 +24,9 @@
 // - rope: line tension against MBL / safety factor and rigging against its SWL (checks.h).
 // - slack: (static - minimum) / (0.9 static) of every hook load (DNV-RP-H103 4.7.2: the dynamic
 //   part may take at most 90 % of the static); a slack span of a line counts as a minimum of 0.
+//   In a step that starts or ends with a load on its supports (a landing, a lift-off) the hook
+//   loads go to or come from nothing by plan: there only the time domain's slack-rope check,
+//   which knows when a load rests on its supports, counts.
 // - clearance: the required clearance over the smallest one met.
 // - swing: the load's (else the hook's) largest horizontal swing over max_swing.
 // - crane_tip: the largest heave the vessel's motion gives a crane tip over max_tip_heave.
