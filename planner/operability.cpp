@@ -359,10 +359,9 @@ int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
 
 std::string CheckStudyAgainstScene(const SceneModel& model, const OperabilityStudy& study) {
   if (!model.environment.present) {
-    return model.file +
-           ": error: operability: the scene has no 'environment' section, so no RAOs for the "
-           "vessel's motion; expected an environment with 'rao: {method: box_barge, ...}' or an "
-           "RAO file";
+    return "liftplan: error: operability: " + model.file +
+           " has no 'environment' section, so no RAOs for the vessel's motion; expected an "
+           "environment with 'rao: {method: box_barge, ...}' or an RAO file";
   }
   RaoTable table;
   Diagnostics diag;

@@ -247,8 +247,10 @@ TEST(OperabilityRefusals, BadInputIsRefusedAndNothingIsWritten) {
   const CliRun no_raos = Cli({"operability", e4, "--hs", "1m:2m:1m", "--tp", "8s:10s:2s",
                               "--heading", "0deg:90deg:90deg", "--out", out});
   EXPECT_EQ(no_raos.code, kExitBadInput);
-  EXPECT_EQ(no_raos.err, e4 + ": error: operability: the scene has no 'environment' section, so "
-                              "no RAOs for the vessel's motion; expected an environment with "
+  EXPECT_EQ(no_raos.err, "liftplan: error: operability: " + e4 +
+                             " has no 'environment' section, so no RAOs for the vessel's motion; "
+                             "expected an environment with 'rao: {method: box_barge, ...}' or an "
+                             "RAO file\n"); expected an environment with "
                               "'rao: {method: box_barge, ...}' or an RAO file\n");
   EXPECT_FALSE(fs::exists(out));
   // A folder of something else is not written into.
