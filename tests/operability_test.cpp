@@ -250,8 +250,7 @@ TEST(OperabilityRefusals, BadInputIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(no_raos.err, "liftplan: error: operability: " + e4 +
                              " has no 'environment' section, so no RAOs for the vessel's motion; "
                              "expected an environment with 'rao: {method: box_barge, ...}' or an "
-                             "RAO file\n"); expected an environment with "
-                              "'rao: {method: box_barge, ...}' or an RAO file\n");
+                             "RAO file\n");
   EXPECT_FALSE(fs::exists(out));
   // A folder of something else is not written into.
   fs::create_directories(out);
