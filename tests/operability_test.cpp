@@ -481,6 +481,56 @@ TEST(OperabilityPhysics, TheSeaStateScalesTheResponse) {
   EXPECT_DOUBLE_EQ(results[0].utilisation[tip], results[0].tip_heave / study.max_tip_heave);
 }
 
+// The plan a case runs: the static state at the step's start (every earlier step's references
+// in force, the last value of each), held while the waves build up, then the step, held until
+// the duration has passed; the environment is the case's sea state.
+TEST(OperabilityCases, ACaseRunsItsStepFromTheStaticStateAtItsStart) {
+  const SceneModel model = Compile(kScene);
+  OperabilityStudy study;
+  study.duration = 100.0;
+  study.gamma = 0.0;
+  OperabilityCase c;
+  c.step = 2;  // hold: wait 30 s after lift-15m
+  c.hs = 4.0;
+  c.tp = 9.0;
+  c.heading = kPi;
+  c.seed = 4;
+  SceneModel m;
+  std::ostringstream err;
+  ASSERT_TRUE(CaseModel(model, study, c, m, err)) << err.str();
+  ASSERT_EQ(m.plan.size(), 2u);
+  EXPECT_EQ(m.plan[0].name, "start of lift-15m");
+  EXPECT_EQ(m.plan[0].wait, 18.0);  // two peak periods
+  const int luff = model.FindController("crane.luff");
+  ASSERT_GE(luff, 0);
+  int settings = 0;
+  for (const PlanStep::Setting& s : m.plan[0].set) {
+    ++settings;
+    if (s.controller == luff) {
+      EXPECT_NEAR(s.value, 24.7 * kPi / 180.0, 1e-12);  // lift-15m's
+    }
+  }
+  EXPECT_EQ(settings, 3);  // slew, luff, hook below the tip: each once
+  EXPECT_EQ(m.plan[1].name, "hold");
+  EXPECT_EQ(m.plan[1].wait, 100.0);  // nothing moves: held for the whole duration
+  const Environment& e = m.environment;
+  EXPECT_EQ(e.waves, Environment::Waves::kJonswap);
+  EXPECT_EQ(e.hs, 4.0);
+  EXPECT_EQ(e.tp, 9.0);
+  EXPECT_EQ(e.heading, kPi);
+  EXPECT_EQ(e.seed, 4u);
+  EXPECT_EQ(e.build_up, 9.0);
+  EXPECT_NEAR(e.gamma, std::exp(5.75 - 1.15 * 4.5), 1e-12);  // DNV, Tp / sqrt(Hs) = 4.5
+  EXPECT_GE(e.duration, 18.0 + 100.0);
+  EXPECT_EQ(m.checks.hs, 4.0);
+  // A step shorter than its move: run whole.
+  study.duration = 1.0;
+  c.step = 1;  // lift-15m: 25 s of luffing
+  ASSERT_TRUE(CaseModel(model, study, c, m, err)) << err.str();
+  EXPECT_EQ(m.plan[0].name, "start of hang-5deg");
+  EXPECT_EQ(m.plan[1].wait, model.plan[1].wait);
+}
+
 // The heatmap's limit contour through a linear field crosses where the field is 1.
 TEST(OperabilityHeatmap, TheLimitContourFollowsTheLinearInterpolation) {
   Heatmap m;
