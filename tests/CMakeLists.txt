@@ -107,6 +107,10 @@ add_test(NAME operability.parallel
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(operability.slurm operability.parallel PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Under AddressSanitizer the Slurm test's 16 cases (4 shards and the single run) and the
+# daemons' start take about 90 s: `long`, outside the sanitizer suite's `ctest -LE long`; the
+# same workers and merge run under the sanitizers in OperabilityRuns.*.
+set_tests_properties(operability.slurm PROPERTIES LABELS long)
 
 # Every shipped scene against its reviewed regression expectation, as an engineer runs it.
 file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
