@@ -10,6 +10,7 @@ add_executable(liftplan_tests
   document_limits_test.cpp
   malformed_test.cpp
   model_test.cpp
+  operability_test.cpp
   output_files_test.cpp
   planner_test.cpp
   path_checks_test.cpp
@@ -47,6 +48,8 @@ target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The command itself, for the tests that run it as a process (concurrent runs, kills).
 set_source_files_properties(output_files_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
+set_source_files_properties(operability_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
 add_dependencies(liftplan_tests liftplan)
 # Tests labelled `long`: whole sheer-leg plans run in the time domain or re-solved over a sweep,
@@ -93,6 +96,23 @@ add_test(NAME cli.check_e4_scene
 add_test(NAME cli.bad_scene_exits_2
          COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed_bad_yaml.yaml; test $? -eq 2"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Operability studies on a cluster: a one-node Slurm on localhost running
+# tools/slurm/operability.sbatch (needs root, slurm-wlm and munge), and
+# tools/parallel/operability.sh through GNU parallel on this machine; each compares the merged
+# tables with a single-process run. Exit 77: skipped, with the reason.
+add_test(NAME operability.slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_slurm.sh $<TARGET_FILE:liftplan>
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME operability.parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_parallel.sh $<TARGET_FILE:liftplan>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(operability.slurm operability.parallel PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Under AddressSanitizer the Slurm test's 16 cases (4 shards and the single run) and the
+# daemons' start take about 90 s: `long`, outside the sanitizer suite's `ctest -LE long`; the
+# same workers and merge run under the sanitizers in OperabilityRuns.*.
+set_tests_properties(operability.slurm PROPERTIES LABELS long)
 
 # Every shipped scene against its reviewed regression expectation, as an engineer runs it.
 file(GLOB shipped_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
