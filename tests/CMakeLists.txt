@@ -74,6 +74,28 @@ gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISC
 gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER "${liftplan_long_filter}" PROPERTIES LABELS long)
 
+# The MuJoCo model of the benchmark (tests/benchmarks/mujoco_lift.cpp) against liftplan's
+# statics. Built only where MuJoCo 2.2 is installed (Debian: libmujoco-dev).
+find_path(LIFTPLAN_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(LIFTPLAN_MUJOCO_LIBRARY mujoco)
+if(LIFTPLAN_MUJOCO_INCLUDE_DIR AND LIFTPLAN_MUJOCO_LIBRARY)
+  add_executable(mujoco_equivalence_test mujoco_equivalence_test.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/benchmarks/mujoco_lift.cpp)
+  target_link_libraries(mujoco_equivalence_test PRIVATE liftplan_planner GTest::gtest_main
+                        ${LIFTPLAN_MUJOCO_LIBRARY} liftplan_options)
+  target_include_directories(mujoco_equivalence_test SYSTEM PRIVATE
+                             ${LIFTPLAN_MUJOCO_INCLUDE_DIR})
+  liftplan_include_view(mujoco_equivalence_test PRIVATE tests)
+  liftplan_include_view(mujoco_equivalence_test PRIVATE tests/benchmarks)
+  target_compile_definitions(mujoco_equivalence_test PRIVATE
+                             LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(mujoco_equivalence_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "MuJoCo (mujoco/mujoco.h, libmujoco) not found: mujoco_equivalence_test is "
+                 "not built (Debian: libmujoco-dev)")
+endif()
+
 # The interactive window under a virtual display (Debian's xvfb, with xauth for xvfb-run): the
 # window tests of gui_window_test.cpp, which skip themselves where there is no display.
 find_program(LIFTPLAN_XVFB_RUN xvfb-run)

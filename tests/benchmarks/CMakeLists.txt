@@ -47,3 +47,19 @@ target_link_libraries(waves_benchmark PRIVATE liftplan_planner benchmark::benchm
                       liftplan_options)
 liftplan_include_view(waves_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(waves_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# liftplan against MuJoCo 2.2 (Debian's libmujoco-dev) on the same sheer-leg lift, side by side;
+# the MJCF model is written from the scene (mujoco_lift.cpp). Not built without MuJoCo.
+find_path(LIFTPLAN_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(LIFTPLAN_MUJOCO_LIBRARY mujoco)
+if(LIFTPLAN_MUJOCO_INCLUDE_DIR AND LIFTPLAN_MUJOCO_LIBRARY)
+  add_executable(mujoco_benchmark mujoco_benchmark.cpp mujoco_lift.cpp)
+  target_link_libraries(mujoco_benchmark PRIVATE liftplan_planner benchmark::benchmark
+                        ${LIFTPLAN_MUJOCO_LIBRARY} liftplan_options)
+  target_include_directories(mujoco_benchmark SYSTEM PRIVATE ${LIFTPLAN_MUJOCO_INCLUDE_DIR})
+  liftplan_include_view(mujoco_benchmark PRIVATE tests/benchmarks)
+  target_compile_definitions(mujoco_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "MuJoCo (mujoco/mujoco.h, libmujoco) not found: mujoco_benchmark is not built "
+                 "(Debian: libmujoco-dev)")
+endif()
