@@ -7,11 +7,7 @@
 namespace liftplan {
 namespace {
 
-struct SheaveGeometry {
-  Eigen::Vector3d center;
-  Eigen::Vector3d axis;  // unit
-  double radius;
-};
+using SheaveGeometry = RopePathScratch::Sheave;
 
 Eigen::Vector3d ProjectToPlane(const SheaveGeometry& s, const Eigen::Vector3d& p) {
   return p - s.axis * s.axis.dot(p - s.center);
@@ -78,6 +74,15 @@ double UnstretchedLength(const Rope& rope, double winch_payout) {
 
 RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const Rope& rope,
                          const std::vector<Pose>& poses, const std::vector<bool>& touched_hint) {
+  RopePath path;
+  RopePathScratch scratch;
+  ComputeRopePath(model, kin, rope, poses, touched_hint, path, scratch);
+  return path;
+}
+
+void ComputeRopePath(const SceneModel& model, const Kinematics& kin, const Rope& rope,
+                     const std::vector<Pose>& poses, const std::vector<bool>& touched_hint,
+                     RopePath& path, RopePathScratch& scratch) {
   const size_t n = rope.path.size();
   const auto body_of = [&](const RopePoint& p) {
     return p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
@@ -89,11 +94,20 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
     }
     return kin.VertexPosition(poses, p.body, p.index);
   };
+  // The hint may be the path's own contacts (a caller that finds its path again).
+  if (touched_hint.size() != n) {
+    path.touched.assign(n, true);
+  } else if (&touched_hint != &path.touched) {
+    path.touched = touched_hint;
+  }
+  path.spans.clear();
+  path.wrap_length = 0.0;
+  path.tackle_wrap = 0.0;
+  path.length = 0.0;
+  path.parts = rope.parts;
   // A sling or tugger: one straight span between its two ends.
   if (n == 2 && rope.path[0].kind != RopePoint::Kind::kSheave &&
       rope.path[1].kind != RopePoint::Kind::kSheave) {
-    RopePath path;
-    path.parts = rope.parts;
     path.touched.assign(2, true);
     RopeSpan& span = path.spans.emplace_back();
     span.body_a = body_of(rope.path[0]);
@@ -102,10 +116,12 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
     span.p_b = end_point(rope.path[1]);
     span.multiplicity = rope.parts;
     path.length = span.multiplicity * span.Length();
-    return path;
+    return;
   }
-  std::vector<Eigen::Vector3d> fixed(n);  // end points
-  std::vector<SheaveGeometry> sheave(n);
+  std::vector<Eigen::Vector3d>& fixed = scratch.fixed;  // end points
+  std::vector<SheaveGeometry>& sheave = scratch.sheave;
+  fixed.resize(n);
+  sheave.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const RopePoint& p = rope.path[i];
     switch (p.kind) {
@@ -128,13 +144,12 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
     }
   }
 
-  RopePath path;
-  path.parts = rope.parts;
-  path.touched.assign(n, true);
-  if (touched_hint.size() == n) path.touched = touched_hint;
   path.touched.front() = path.touched.back() = true;
 
-  std::vector<Eigen::Vector3d> arrival(fixed), departure(fixed);
+  std::vector<Eigen::Vector3d>& arrival = scratch.arrival;
+  std::vector<Eigen::Vector3d>& departure = scratch.departure;
+  arrival = fixed;
+  departure = fixed;
   const auto is_sheave = [&](size_t i) { return rope.path[i].kind == RopePoint::Kind::kSheave; };
   // Tangent points of the touched sheaves: Gauss-Seidel sweeps, each sheave's tangents from its
   // neighbours' current contact points. Spans are long against the radii, so a few sweeps do.
@@ -185,7 +200,8 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
   }
 
   // Spans between consecutive touched points; the last span carries the parts of line.
-  std::vector<size_t> points;
+  std::vector<size_t>& points = scratch.points;
+  points.clear();
   for (size_t i = 0; i < n; ++i) {
     if (path.touched[i]) points.push_back(i);
   }
@@ -222,7 +238,6 @@ RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kin, const R
       path.length += path.tackle_wrap;
     }
   }
-  return path;
 }
 
 }  // namespace liftplan

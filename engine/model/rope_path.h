@@ -49,6 +49,23 @@ struct RopePath {
 RopePath ComputeRopePath(const SceneModel& model, const Kinematics& kinematics, const Rope& rope,
                          const std::vector<Pose>& poses, const std::vector<bool>& touched_hint);
 
+// Working space of ComputeRopePath, kept by a caller that finds paths over and over (SceneWorld,
+// every step), so that finding one allocates nothing once the vectors have grown.
+struct RopePathScratch {
+  struct Sheave {
+    Eigen::Vector3d center;
+    Eigen::Vector3d axis;  // unit
+    double radius;
+  };
+  std::vector<Eigen::Vector3d> fixed, arrival, departure;
+  std::vector<Sheave> sheave;
+  std::vector<size_t> points;
+};
+// The same path written into `path` (its vectors reused); `touched_hint` may be path.touched.
+void ComputeRopePath(const SceneModel& model, const Kinematics& kinematics, const Rope& rope,
+                     const std::vector<Pose>& poses, const std::vector<bool>& touched_hint,
+                     RopePath& path, RopePathScratch& scratch);
+
 // Unstretched total length of a rope for a winch payout or a sling length: the length of rope
 // between its ends over all parts, m.
 double UnstretchedLength(const Rope& rope, double winch_payout);

@@ -34,8 +34,25 @@ void SceneWorld::Impl::MoveDrivenCranes() {
   if (kinematic_parts.empty()) return;
   const double h = time_step;
   for (size_t a = 0; a < actuators.size(); ++a) kin_config.actuator[a] = actuators[a].value;
-  kin.ApplyActuators(kin_config);
-  kin.Poses(kin_config, kin_poses);
+  bool moved = kin_poses_from.empty();
+  if (moved) {
+    pose_actuators.clear();
+    for (const Body& body : model.bodies) {
+      for (const DofMode& d : body.primary.dofs) {
+        if (d.kind == DofMode::Kind::kActuated) pose_actuators.push_back(d.actuator);
+      }
+    }
+  }
+  for (int a : pose_actuators) {
+    const double was = kin_poses_from.empty() ? 0.0 : kin_poses_from[a];
+    const double now = kin_config.actuator[a];
+    moved = moved || !(now == was) || std::signbit(now) != std::signbit(was);
+  }
+  if (moved) {
+    kin.ApplyActuators(kin_config);
+    kin.Poses(kin_config, kin_poses);
+    kin_poses_from = kin_config.actuator;
+  }
   for (int b : kinematic_parts) {
     const Eigen::Vector3d& cog = bodies[b].cog_B;
     kin_v[b] = (kin_poses[b].Apply(cog) - poses[b].Apply(cog)) / h;
@@ -87,7 +104,7 @@ void SceneWorld::Impl::UpdatePaths() {
   UpdatePoses();
   for (size_t r = 0; r < model.ropes.size(); ++r) {
     RopeState& s = ropes[r];
-    s.path = ComputeRopePath(model, kin, model.ropes[r], poses, s.path.touched);
+    ComputeRopePath(model, kin, model.ropes[r], poses, s.path.touched, s.path, path_scratch);
   }
 }
 
@@ -304,15 +321,14 @@ void SceneWorld::Impl::PrepareRopes() {
       }
     }
     if (rope.weight > 0 && s.path.wrap_length > 0) {
-      std::vector<int> sheaves;
+      size_t sheaves = 0;
+      for (size_t i = 1; i + 1 < rope.path.size(); ++i) sheaves += s.path.touched[i] ? 1 : 0;
       for (size_t i = 1; i + 1 < rope.path.size(); ++i) {
-        if (s.path.touched[i]) sheaves.push_back(static_cast<int>(i));
-      }
-      for (int i : sheaves) {
-        const RopePoint& p = rope.path[static_cast<size_t>(i)];
+        if (!s.path.touched[i]) continue;
+        const RopePoint& p = rope.path[i];
         const Sheave& sh = model.bodies[p.body].sheaves[p.index];
         AddForce(p.body, poses[p.body].Apply(sh.p_B),
-                 rope.weight * s.path.wrap_length / sheaves.size() * gravity_V);
+                 rope.weight * s.path.wrap_length / sheaves * gravity_V);
       }
     }
     if (rope.kind == Rope::Kind::kTugger) {

@@ -164,6 +164,11 @@ struct SceneWorld::Impl {
   std::vector<int> kinematic_parts;  // in coupling order
   Configuration kin_config;
   std::vector<Pose> kin_poses;  // at the end of the current step
+  // The actuator values kin_poses were last computed from (empty: not yet), and the actuators
+  // that place bodies (the actuated DOF): the poses are a function of those values alone, so a
+  // step that moves none of them keeps the poses.
+  std::vector<double> kin_poses_from;
+  std::vector<int> pose_actuators;
   std::vector<Eigen::Vector3d> kin_v, kin_w;
   std::vector<std::vector<bool>> tree_edge;  // per body and coupling index: a tree joint
   std::vector<ActuatorState> actuators;
@@ -196,6 +201,7 @@ struct SceneWorld::Impl {
   mutable std::vector<btVector3> scratch_omega, scratch_vel;
   mutable std::vector<Eigen::Vector3d> scratch_v, scratch_w;
   std::vector<Eigen::Vector3d> scratch_f, scratch_m;  // UpdateJointWrenches' sums
+  RopePathScratch path_scratch;                       // UpdatePaths' working space
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
