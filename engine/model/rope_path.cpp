@@ -56,6 +56,20 @@ bool Bends(const SheaveGeometry& s, const Eigen::Vector3d& p, const Eigen::Vecto
   return side < s.radius;
 }
 
+// The body carrying a winch or thimble point, and where the point is.
+int PointBody(const SceneModel& model, const RopePoint& p) {
+  return p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
+}
+
+Eigen::Vector3d EndPoint(const SceneModel& model, const Kinematics& kin,
+                         const std::vector<Pose>& poses, const RopePoint& p) {
+  if (p.kind == RopePoint::Kind::kWinch) {
+    const Actuator& a = model.actuators[p.index];
+    return kin.VertexPosition(poses, a.body, a.vertex);
+  }
+  return kin.VertexPosition(poses, p.body, p.index);
+}
+
 }  // namespace
 
 int RopePath::LastTouchedSheave(const Rope& rope) const {
@@ -84,16 +98,8 @@ void ComputeRopePath(const SceneModel& model, const Kinematics& kin, const Rope&
                      const std::vector<Pose>& poses, const std::vector<bool>& touched_hint,
                      RopePath& path, RopePathScratch& scratch) {
   const size_t n = rope.path.size();
-  const auto body_of = [&](const RopePoint& p) {
-    return p.kind == RopePoint::Kind::kWinch ? model.actuators[p.index].body : p.body;
-  };
-  const auto end_point = [&](const RopePoint& p) {
-    if (p.kind == RopePoint::Kind::kWinch) {
-      const Actuator& a = model.actuators[p.index];
-      return kin.VertexPosition(poses, a.body, a.vertex);
-    }
-    return kin.VertexPosition(poses, p.body, p.index);
-  };
+  const auto body_of = [&](const RopePoint& p) { return PointBody(model, p); };
+  const auto end_point = [&](const RopePoint& p) { return EndPoint(model, kin, poses, p); };
   // The hint may be the path's own contacts (a caller that finds its path again).
   if (touched_hint.size() != n) {
     path.touched.assign(n, true);

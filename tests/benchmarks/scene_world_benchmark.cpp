@@ -1,6 +1,6 @@
 // Steps per second of SceneWorld on shipped scenes at a 1 ms step (items_per_second = simulated
-// steps per wall second). The bar: MuJoCo 2.2 runs an equivalent four-hook lift at about 86,000
-// steps per second.
+// steps per wall second). liftplan against MuJoCo 2.2 on the same four-hook lift, side by side in
+// one run: mujoco_benchmark.cpp.
 //
 // Each scene starts from the equilibrium of a plan step (statics), the state a simulated lift is
 // in, and every winch then hoists at its speed limit and lowers again, so the ropes, sheave
