@@ -11,11 +11,12 @@
 // settles where liftplan's statics put it.
 //
 // BM_SheerLegAgainstMuJoCo runs 1,000 steps of each in turn per iteration, so both see the same
-// load of a shared machine, and times only the stepping loops (liftplan's Step(), mj_step).
-// Counters: liftplan and MuJoCo steps per wall second and their ratio (liftplan / MuJoCo).
+// load of a shared machine, and times only the stepping loops (liftplan's Step(), mj_step), by
+// the CPU time of the thread (time spent waiting for a core on a busy machine is not counted).
+// Counters: liftplan and MuJoCo steps per CPU second and their ratio (liftplan / MuJoCo).
 #include <benchmark/benchmark.h>
+#include <time.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +76,13 @@ void Excite(const SideBySide& s, int64_t n, SetTarget set_target) {
   for (size_t i = 0; i < s.winches.size(); ++i) set_target(s.winches[i], s.payout[i] + delta);
 }
 
+// CPU time of this thread, s.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void BM_SheerLegAgainstMuJoCo(benchmark::State& state) {
   std::string error;
   std::unique_ptr<SideBySide> s = Build(error);
@@ -82,25 +90,24 @@ void BM_SheerLegAgainstMuJoCo(benchmark::State& state) {
     state.SkipWithError(error.c_str());
     return;
   }
-  using Clock = std::chrono::steady_clock;
   constexpr int kChunk = 1000;
   int64_t n_liftplan = 0, n_mujoco = 0;
   double t_liftplan = 0, t_mujoco = 0;
   for (auto _ : state) {
-    const Clock::time_point t0 = Clock::now();
+    const double t0 = ThreadSeconds();
     for (int i = 0; i < kChunk; ++i, ++n_liftplan) {
       Excite(*s, n_liftplan, [&](int a, double v) { s->world->SetActuatorTarget(a, v); });
       s->world->Step();
     }
-    const Clock::time_point t1 = Clock::now();
+    const double t1 = ThreadSeconds();
     for (int i = 0; i < kChunk; ++i, ++n_mujoco) {
       Excite(*s, n_mujoco, [&](int a, double v) { s->mujoco->SetWinchTarget(a, v); });
       s->mujoco->Step();
     }
-    const Clock::time_point t2 = Clock::now();
-    t_liftplan += std::chrono::duration<double>(t1 - t0).count();
-    t_mujoco += std::chrono::duration<double>(t2 - t1).count();
-    state.SetIterationTime(std::chrono::duration<double>(t2 - t0).count());
+    const double t2 = ThreadSeconds();
+    t_liftplan += t1 - t0;
+    t_mujoco += t2 - t1;
+    state.SetIterationTime(t2 - t0);
   }
   if (!s->world->Failure().empty()) state.SkipWithError(s->world->Failure().c_str());
   int load = 0;
@@ -118,7 +125,7 @@ void BM_SheerLegAgainstMuJoCo(benchmark::State& state) {
 }
 BENCHMARK(BM_SheerLegAgainstMuJoCo)->UseManualTime()->MinTime(3.0)->Unit(benchmark::kMillisecond);
 
-// MuJoCo alone (for profiling it): items_per_second = mj_step calls per second.
+// MuJoCo alone (for profiling it): items_per_second = mj_step calls per CPU second.
 void BM_MuJoCoSheerLeg(benchmark::State& state) {
   std::string error;
   std::unique_ptr<SideBySide> s = Build(error);
