@@ -252,7 +252,7 @@ MujocoLiftModel WriteMujocoLift(const SceneModel& model, const MujocoLiftState& 
   }
 
   const Eigen::Vector3d g = GravityInVessel(model);
-  std::string xml = "<mujoco model=\"" + model.name + "\">\n";
+  std::string xml = "<mujoco model=\"liftplan\">\n";
   xml += "  <option timestep=\"" + Num(time_step) + "\" gravity=\"" + Vec(g) +
          "\" integrator=\"Euler\"/>\n";
   xml += "  <worldbody>\n" + w.world_sites;

@@ -60,23 +60,25 @@ MujocoLiftState MujocoLiftStateOf(const StaticsResult& r);
 // One rope as a tendon.
 struct MujocoTendon {
   int rope = -1;
-  int winch = -1;                // actuator index of its winch, or -1 (a sling)
-  int multiplicity = 1;          // parts along the moving span
-  double fixed = 0.0;            // c: the rest of the path, m
-  double stiffness = 0;          // k = EA / L0, N/m of the line
-  double unstretched = 0;        // L0, m
-  int body_a = -1, body_b = -1;  // MuJoCo body ids of the span's ends (0: the world)
-  double half_weight = 0.0;      // N/m of span length at each end: 0.5 weight parts g
+  int winch = -1;          // actuator index of its winch, or -1 (a sling)
+  int multiplicity = 1;    // parts along the moving span
+  double fixed = 0.0;      // c: the rest of the path, m
+  double stiffness = 0;    // k = EA / L0, N/m of the line
+  double unstretched = 0;  // L0, m
+  // The span's ends: scene body indices as WriteMujocoLift writes them, MuJoCo body ids (0: the
+  // world) once MujocoLift has compiled the model.
+  int body_a = -1, body_b = -1;
+  double half_weight = 0.0;  // kg/m of span length at each end: 0.5 x weight/m x parts
 };
 
 struct MujocoTugger {
   int rope = -1;
-  int body = -1;  // MuJoCo body id of the moving end
-  int site = -1;  // MuJoCo site id of the moving end
+  int body = -1;  // the moving end's body, as MujocoTendon::body_a
+  int site = -1;  // MuJoCo site id of the moving end, once compiled
   std::string site_name;
   Eigen::Vector3d anchor;    // the fixed end, V frame
   double tension = 0.0;      // N
-  double half_weight = 0.0;  // N/m (0.5 weight g)
+  double half_weight = 0.0;  // kg/m of line length (0.5 x weight/m x parts)
 };
 
 // The MJCF text and what the callbacks need to know about it.
@@ -116,8 +118,8 @@ class MujocoLift {
   void SetSettlingDamping(double rate_per_sec);
   // Velocity of every free joint's translation (m/s): a disturbance to settle from.
   void PushRoots(const Eigen::Vector3d& v);
-  // Writes MuJoCo's default solreflimit back (the stiffness not rescaled): for the test that
-  // shows the rescaling matters.
+  // Writes MuJoCo's default solreflimit and solimplimit back (the stiffness not rescaled): for
+  // the test that shows the rescaling matters.
   void UseDefaultSolref();
 
   const mjModel* mj_model() const { return m_; }
