@@ -2,8 +2,8 @@
 // sling goes slack from a taut start, and comes taut again from a slack one, each in at most 30
 // Newton iterations and equal to an independent minimisation of the potential energy
 // (tests/statics_four_hook_energy.h). The sheer leg's hanging bodies, each displaced 5 m and
-// turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m (three
-// of the seven so far: the others are held as a known gap below).
+// turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m (five
+// of the seven so far: the other two are held as a known gap below).
 // Each fixture solves its reference once; under the sanitizers (Debug, -O1) the displaced
 // starts are those of the topside, one hook and one spreader bar only.
 #include <gtest/gtest.h>
@@ -199,13 +199,13 @@ class SheerLegDisplaced : public testing::Test {
 };
 SheerLegDisplaced::Reference* SheerLegDisplaced::ref_ = nullptr;
 
-// A known gap: displaced from the hook that is not the bar's parent (the pin to the other hook
-// then starts 5 m apart), or the topside or main bar displaced, Newton does not find the way
-// back within 200 iterations (the slings go slack and the hook-height controllers lose their
+// A known gap: displaced from the hook that is not the main bar's parent (the pin to the other
+// hook then starts 5 m apart), or the main bar itself, Newton does not find the way back within
+// 200 iterations (the main slings go slack and the main hooks' height controllers lose their
 // tackles on the way). Such a start must still end in a failure that names the topside; once
 // it solves, this test fails and the body joins the others.
 bool KnownGap(const std::string& body) {
-  for (const char* gap : {"sheer_leg.main_sb", "sheer_leg.top_sb", "topside", "spreader_main"}) {
+  for (const char* gap : {"sheer_leg.main_sb", "spreader_main"}) {
     if (body == gap) return true;
   }
   return false;
@@ -241,7 +241,7 @@ TEST_F(SheerLegDisplaced, EveryHangingBodyComesBackToTheSameEquilibrium) {
     EXPECT_LT(worst, 1e-6) << name;
   }
   EXPECT_EQ(tried, kCoarse ? 3 : 7);
-  EXPECT_EQ(solved, kCoarse ? 2 : 3);
+  EXPECT_EQ(solved, kCoarse ? 3 : 5);
 }
 
 }  // namespace

@@ -75,9 +75,11 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
     if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied += f.force;
   }
   bool slides = false, stands = false;
+  int sliding = 0;
   for (Contact c : eval.contact[worst]) {
     stands = stands || c != Contact::kOpen;
     slides = slides || c == Contact::kSlip;
+    sliding += c == Contact::kSlip ? 1 : 0;
   }
   bool held = false;
   for (size_t r = 0; r < model.ropes.size(); ++r) {
@@ -93,9 +95,9 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
   result.runaway_body = worst;
   result.runaway_direction = net.norm() > 0.0 ? Vector3d(net.normalized()) : Vector3d::Zero();
   std::string what;
-  if (slides) {
-    const double weight = body.mass * problem.gravity().norm();
-    const double side = std::hypot(applied.x(), applied.y()) / std::max(weight, 1e-300);
+  const double weight = body.mass * problem.gravity().norm();
+  const double side = std::hypot(applied.x(), applied.y()) / std::max(weight, 1e-300);
+  if (slides && side > settings.support_friction) {
     Vector3d side_dir(applied.x(), applied.y(), 0.0);
     std::snprintf(text, sizeof text,
                   "%s slides off its supports toward %s: friction %.2f cannot hold the %.3g g "
@@ -104,7 +106,18 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
     if (side_dir.norm() > 0.0) result.runaway_direction = side_dir.normalized();
     // More sideways load than friction holds on the body's own weight: no equilibrium to find
     // in smaller parts.
-    if (side > settings.support_friction) result.infeasible = true;
+    result.infeasible = true;
+    what = text;
+  } else if (slides) {
+    // Some support points slide (those that carry little as the body lands or lifts off one
+    // edge first), but friction on the whole weight would hold the sideways load: the solver
+    // found no settled contact pattern, which is not a load that friction cannot hold.
+    std::snprintf(text, sizeof text,
+                  "%s is left with %.3g kN toward %s on its supports: %d of %zu support points "
+                  "slide as it lands or lifts off, although friction %.2f holds its %.3g g "
+                  "sideways load",
+                  body.name.c_str(), net.norm() / 1000.0, Direction(net).c_str(), sliding,
+                  eval.contact[worst].size(), settings.support_friction, side);
     what = text;
   } else if (!stands && !held) {
     std::snprintf(text, sizeof text, "%s falls toward %s: nothing holds it", body.name.c_str(),

@@ -487,7 +487,9 @@ Vector3d Problem::CoordinateAxis(const Unknown& u, const Configuration& config,
                                  const std::vector<Pose>& poses) const {
   const Matrix3d R_P = kin_.ParentAxes(poses, u.body);
   if (u.kind == Unknown::Kind::kTranslation) return R_P.col(u.axis);
-  if (u.kind == Unknown::Kind::kBall) return poses[u.body].R.col(u.axis);
+  // A ball joint turns its body about the vessel's axes: the balance on those axes does not
+  // turn with the body (see StepOne).
+  if (u.kind == Unknown::Kind::kBall) return Vector3d::Unit(u.axis);
   const Vector3d& a = config.angles[u.body];
   if (u.axis == 2) return R_P * Vector3d::UnitZ();
   if (u.axis == 1) {
@@ -617,8 +619,7 @@ void Problem::StepOne(State& state, int j, double h) const {
     case Unknown::Kind::kBall: {
       Vector3d w = Vector3d::Zero();
       w[u.axis] = h;
-      Matrix3d& R = state.config.ball[u.body];
-      R = Eigen::Quaterniond(R * ExpRotation(w)).normalized().toRotationMatrix();
+      TurnBall(state.config, u.body, w, ParentRotation(state.config, u.body));
       break;
     }
     case Unknown::Kind::kActuator: {
@@ -639,17 +640,47 @@ void Problem::StepOne(State& state, int j, double h) const {
   }
 }
 
+Matrix3d Problem::ParentRotation(const Configuration& config, int body) const {
+  Matrix3d R = Matrix3d::Identity();
+  for (int p = model_.bodies[body].primary.parent; p != kVessel;
+       p = model_.bodies[p].primary.parent) {
+    const Coupling& c = model_.bodies[p].primary;
+    R = (IsBall(c) ? config.ball[p] : RotationZYX(config.angles[p])) * R;
+  }
+  return R;
+}
+
+// The body turns by w (vessel axes) about its coupling point: R_P R_PC becomes
+// exp(w) R_P R_PC.
+void Problem::TurnBall(Configuration& config, int body, const Vector3d& w,
+                       const Matrix3d& R_P) const {
+  Matrix3d& R = config.ball[body];
+  R = Eigen::Quaterniond(R_P.transpose() * ExpRotation(w) * R_P * R)
+          .normalized()
+          .toRotationMatrix();
+}
+
 void Problem::Step(State& state, const VectorXd& dx) const {
+  // Each ball turns by its part of the step about the vessel's axes, as its parent stood
+  // before the step (what the Jacobian's columns did, one at a time).
+  std::vector<Vector3d> turn(model_.bodies.size(), Vector3d::Zero());
+  std::vector<bool> turns(model_.bodies.size(), false);
+  std::vector<Matrix3d> parent(model_.bodies.size(), Matrix3d::Identity());
+  for (int i = 0; i < size(); ++i) {
+    const Unknown& u = unknowns_[i];
+    if (u.kind == Unknown::Kind::kBall && dx[i] != 0.0) {
+      if (!turns[u.body]) parent[u.body] = ParentRotation(state.config, u.body);
+      turns[u.body] = true;
+      turn[u.body][u.axis] = dx[i];
+    }
+  }
   for (int i = 0; i < size(); ++i) {
     if (dx[i] == 0.0 && unknowns_[i].kind != Unknown::Kind::kActuator) continue;
-    const Unknown& u = unknowns_[i];
-    if (u.kind == Unknown::Kind::kBall) {
-      Vector3d w = Vector3d::Zero();
-      w[u.axis] = dx[i];
-      state.config.ball[u.body] = state.config.ball[u.body] * ExpRotation(w);
-      continue;
-    }
+    if (unknowns_[i].kind == Unknown::Kind::kBall) continue;
     StepOne(state, i, dx[i]);
+  }
+  for (size_t b = 0; b < turn.size(); ++b) {
+    if (turns[b]) TurnBall(state.config, static_cast<int>(b), turn[b], parent[b]);
   }
   // Keep ball rotations orthonormal.
   for (Matrix3d& R : state.config.ball) {

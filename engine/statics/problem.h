@@ -141,6 +141,12 @@ class Problem {
   // The largest change of unknown j in one step; 0 for no limit.
   double StepLimit(int j) const;
   void Step(State& state, const Eigen::VectorXd& dx) const;
+  // The rotation of body's parent in the vessel frame, and a ball's turn by w about the
+  // vessel's axes (ball coordinates are turns about the vessel's axes, so the balance on them
+  // does not turn with the body: a hook's spin about its own axis is then exactly indifferent).
+  Eigen::Matrix3d ParentRotation(const Configuration& config, int body) const;
+  void TurnBall(Configuration& config, int body, const Eigen::Vector3d& w,
+                const Eigen::Matrix3d& R_P) const;
   // Step by h along unknown j alone (what a column of the difference Jacobian needs).
   void StepOne(State& state, int j, double h) const;
 
