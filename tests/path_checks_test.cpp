@@ -94,7 +94,10 @@ TEST(PathChecks, TwoRunsGiveTheSameWorstInstants) {
   ASSERT_EQ(a.code, kExitOk) << a.err;
   EXPECT_EQ(a.out, b.out);
   EXPECT_NE(a.out.find("\"worst\": {"), std::string::npos);
-  EXPECT_NE(a.out.find("\"other\": \"fwd.jib\""), std::string::npos);
+  // The module's worst instant of 'lower-to-the-hatch' is as close to either crane's jib (1.69 m
+  // to 1e-15 m: the lift is symmetric); which one is named falls to the last bit.
+  EXPECT_TRUE(a.out.find("\"other\": \"fwd.jib\"") != std::string::npos ||
+              a.out.find("\"other\": \"aft.jib\"") != std::string::npos);
 }
 
 // The bound between two sub-steps: |dp| + |dtheta| r_max for the hanging bodies plus the same
