@@ -113,12 +113,6 @@ tr.total td { background: #f4f6f8; }
                  background: rgba(255,255,255,0.8); padding: 1px 4px; }
 )";
 
-std::string Td(const std::string& s, bool num = false) {
-  return std::string(num ? "<td class=\"num\">" : "<td>") + s + "</td>";
-}
-
-std::string Th(const std::string& s) { return "<th>" + s + "</th>"; }
-
 // One picture of a step: its file, size and the dimension overlay drawn over it.
 struct View {
   std::string file;

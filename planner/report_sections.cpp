@@ -11,10 +11,6 @@
 namespace liftplan {
 namespace {
 
-std::string Td(const std::string& s, bool num = false) {
-  return std::string(num ? "<td class=\"num\">" : "<td>") + s + "</td>";
-}
-std::string Th(const std::string& s) { return "<th>" + s + "</th>"; }
 std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
 std::string Deg(double rad) { return Fixed(rad * 180.0 / kPi, 1); }
 
@@ -28,6 +24,11 @@ std::string PassFail(bool ok) {
 }
 
 }  // namespace
+
+std::string Td(const std::string& html, bool num) {
+  return std::string(num ? "<td class=\"num\">" : "<td>") + html + "</td>";
+}
+std::string Th(const std::string& html) { return "<th>" + html + "</th>"; }
 
 const char* ReportVersion() { return kVersion; }
 

@@ -18,6 +18,11 @@
 
 namespace liftplan {
 
+// Table cells of the report pages: <td> (class "num": right-aligned figures) and <th>, the text
+// given as HTML.
+std::string Td(const std::string& html, bool num = false);
+std::string Th(const std::string& html);
+
 // The version written on the cover sheet.
 const char* ReportVersion();
 

@@ -7,14 +7,11 @@
 #include "engine/base/numbers.h"
 #include "engine/io/format.h"
 #include "engine/io/svg_chart.h"
+#include "planner/report_sections.h"
 
 namespace liftplan {
 namespace {
 
-std::string Td(const std::string& s, bool num = false) {
-  return std::string(num ? "<td class=\"num\">" : "<td>") + s + "</td>";
-}
-std::string Th(const std::string& s) { return "<th>" + s + "</th>"; }
 std::string Fixed(double v, int decimals) { return FormatFixed(v, decimals); }
 
 std::string StepTitle(const std::vector<SimulatedStep>& steps, size_t i) {

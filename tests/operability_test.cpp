@@ -45,13 +45,6 @@ std::vector<std::string> StudyArgs(const std::string& out) {
           "--out",       out};
 }
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 fs::path TempDir(const std::string& name) {
   const fs::path dir =
       fs::temp_directory_path() / ("liftplan-operability-" + name + "-" + std::to_string(getpid()));
@@ -91,7 +84,7 @@ struct ProcessRun {
 };
 ProcessRun RunLiftplan(const std::vector<std::string>& args, const fs::path& err_path) {
   const int code = Wait(Start(args, err_path.string()));
-  return {code, Read(err_path)};
+  return {code, ReadFile(err_path)};
 }
 
 int CaseFiles(const fs::path& dir) {
@@ -288,7 +281,7 @@ class OperabilityRuns : public ::testing::Test {
     fs::remove_all(*dir_);
     delete dir_;
   }
-  static std::string Table(const std::string& name) { return Read(*dir_ / "single" / name); }
+  static std::string Table(const std::string& name) { return ReadFile(*dir_ / "single" / name); }
   static fs::path* dir_;
   static int single_code_;
   static std::string single_err_;
@@ -357,11 +350,11 @@ TEST_F(OperabilityRuns, FourShardsMergeIntoTheSingleRunsTablesByteForByte) {
   const CliRun r = Cli(merge);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* name : {"operability.json", "operability.csv", "operability.html"}) {
-    EXPECT_EQ(Read(fs::path(merged) / name), Table(name)) << name;
+    EXPECT_EQ(ReadFile(fs::path(merged) / name), Table(name)) << name;
   }
   // A case in two folders with different contents.
   const fs::path copy = fs::path(merge[2]) / "case-000000.json";
-  std::string text = Read(fs::path(merge[1]) / "case-000000.json");
+  std::string text = ReadFile(fs::path(merge[1]) / "case-000000.json");
   text.replace(text.find("\"slack_events\": 0"), 17, "\"slack_events\": 5");
   std::ofstream(copy) << text;
   const CliRun twice = Cli({"merge", merge[1], merge[2], merge[3], merge[4], "--out", merged});
@@ -378,7 +371,7 @@ TEST_F(OperabilityRuns, ShardsOfDifferentScenesAreNotMerged) {
   ASSERT_EQ(single_code_, 0) << single_err_;
   // The same scene with one more comment line: another file, another SHA-256.
   const fs::path scene = *dir_ / "fpso_lift_in_waves.yaml";
-  std::string text = Read(kScene);
+  std::string text = ReadFile(kScene);
   text = "# a copy\n" + text;
   text = std::regex_replace(text, std::regex("\\.\\./assets/"),
                             std::string(LIFTPLAN_SOURCE_DIR) + "/assets/");
@@ -432,13 +425,13 @@ TEST_F(OperabilityRuns, AKilledRunResumesWithTheUnfinishedCasesOnly) {
       << again.err;
   EXPECT_EQ(CaseFiles(out), 8);
   for (const char* name : {"operability.json", "operability.csv", "operability.html"}) {
-    EXPECT_EQ(Read(out / name), Table(name)) << name;
+    EXPECT_EQ(ReadFile(out / name), Table(name)) << name;
   }
   // Everything done: a third run runs nothing and writes the same tables.
   const ProcessRun third = RunLiftplan(args, *dir_ / "third.err");
   ASSERT_EQ(third.code, 0) << third.err;
   EXPECT_NE(third.err.find("8 done before, 0 to run"), std::string::npos) << third.err;
-  EXPECT_EQ(Read(out / "operability.json"), Table("operability.json"));
+  EXPECT_EQ(ReadFile(out / "operability.json"), Table("operability.json"));
 }
 
 // Physics: with the same seed and gamma, the vessel's motion is linear in Hs, so the crane tip's

@@ -2,12 +2,10 @@
 #include "planner/report_waves.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>  // mkdtemp
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -24,29 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes";
 const std::string kData = LIFTPLAN_TEST_DATA_DIR;
-
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TempFolder {
- public:
-  TempFolder() {
-    std::string t = (fs::temp_directory_path() / "liftplan_report_waves.XXXXXX").string();
-    if (mkdtemp(t.data()) != nullptr) path_ = t;
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // The text of the banner <div>.
 std::string Banner(const std::string& html) {
@@ -111,14 +86,14 @@ TEST(ReportWaves, TheFpsoLiftInWavesIsNoGoByTheTimeDomainAlone) {
   const std::vector<StepResult> statics = plan.Run(static_cast<int>(model.plan.size()) - 1);
   ASSERT_TRUE(FindGoverning(statics).go);
 
-  TempFolder tmp;
+  TempFolder tmp("liftplan_report_waves");
   const fs::path out = tmp.path() / "report";
   std::ostringstream progress, err;
   EXPECT_EQ(WriteReport(model, out.string(), progress, err), kExitCheckFailed) << err.str();
   EXPECT_NE(err.str().find("check failed: simulate: step 'hold': load_tilt payload"),
             std::string::npos)
       << err.str();
-  const std::string html = Read(out / "index.html");
+  const std::string html = ReadFile(out / "index.html");
   const std::string banner = Banner(html);
   EXPECT_NE(banner.find("NO-GO"), std::string::npos) << banner;
   EXPECT_NE(banner.find("failed check load_tilt of payload in the sea state (JONSWAP Hs 5.00 m, "
@@ -165,11 +140,11 @@ TEST(ReportWaves, TheFpsoLiftInWavesIsNoGoByTheTimeDomainAlone) {
 
 TEST(ReportWaves, APassingSeaStateIsGoAndNamesTheSeaState) {
   const SceneModel model = Compile(kData + "/waves_regular_heave.yaml");
-  TempFolder tmp;
+  TempFolder tmp("liftplan_report_waves");
   const fs::path out = tmp.path() / "report";
   std::ostringstream progress, err;
   ASSERT_EQ(WriteReport(model, out.string(), progress, err), kExitOk) << err.str();
-  const std::string html = Read(out / "index.html");
+  const std::string html = ReadFile(out / "index.html");
   EXPECT_NE(Banner(html).find(">GO<"), std::string::npos) << Banner(html);
   EXPECT_NE(html.find("<td>Sea state (time domain)</td><td>regular wave H "), std::string::npos);
   EXPECT_NE(html.find("the plan in time in the sea state (1 ms step)"), std::string::npos);

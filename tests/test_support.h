@@ -2,7 +2,10 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <stdlib.h>  // mkdtemp
 
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -32,5 +35,32 @@ inline CliRun Cli(const std::vector<std::string>& args) {
   const int code = RunCli(args, out, err);
   return {code, out.str(), err.str()};
 }
+
+// A whole file's bytes ("" when it cannot be read).
+inline std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh temporary folder named PREFIX.XXXXXX, removed with everything in it at the end.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& prefix = "liftplan_test") {
+    std::string t = (std::filesystem::temp_directory_path() / (prefix + ".XXXXXX")).string();
+    if (mkdtemp(t.data()) != nullptr) path_ = t;
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace liftplan
