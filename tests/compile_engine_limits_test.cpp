@@ -88,10 +88,13 @@ std::string Errors(const std::string& text) {
 }
 
 // `liftplan COMMAND` on the scene text written to a file: exit 2 and `message` (which names
-// the file as scene.yaml) on standard error, with that file's path, and nothing on stdout.
+// the file as scene.yaml) on standard error, with that file's path, and nothing on stdout. The
+// file lies in a folder of its own: CTest runs these tests in parallel processes.
 void ExpectRefusedBy(const std::string& command, const std::string& text,
                      const std::string& message) {
-  const std::string path = ::testing::TempDir() + "compile_engine_limits_scene.yaml";
+  const TempFolder folder("liftplan_engine_limits");
+  ASSERT_FALSE(folder.path().empty());
+  const std::string path = (folder.path() / "scene.yaml").string();
   {
     std::ofstream out(path);
     out << text;
