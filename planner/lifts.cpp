@@ -156,19 +156,21 @@ double ComputedSkewLoadFactor(const SceneModel& m, const LiftBasis& lift,
   }
   double worst = 0.0;
   SceneModel perturbed = m;
+  const std::vector<StaticsTarget> kActuatorsHeld;  // no controller reference is solved
   for (int shortened : lift.slings) {
     const Rope& rope = m.ropes[shortened];
     const double tolerance = m.checks.sling_length_tolerance > 0.0 ? m.checks.sling_length_tolerance
                                                                    : 2.0 * rope.diameter;
     // Shortened in four parts, each solved from the last: one jump of a stiff sling's length
-    // is more than Newton's steps are limited to.
+    // is more than Newton's steps are limited to. The actuators stay where the nominal
+    // equilibrium has them (no controller is solved again): see lifts.h.
     Configuration config = *in.config;
     std::vector<double> forces = *in.constraint_forces;
     StaticsResult s;
     for (int k = 1; k <= 4; ++k) {
       perturbed.ropes[shortened].length = rope.length - tolerance * k / 4.0;
       const StaticsSolver solver(perturbed);
-      s = solver.Solve(config, *in.targets, *in.rope_active, *in.tugger_tension, forces,
+      s = solver.Solve(config, kActuatorsHeld, *in.rope_active, *in.tugger_tension, forces,
                        *in.support_height);
       forces = s.constraint_forces;
       if (!s.converged) break;

@@ -26,6 +26,7 @@ add_executable(liftplan_tests
   scene_world_supports_test.cpp
   simulate_test.cpp
   simulate_checks_test.cpp
+  skew_load_factor_test.cpp
   scenes_test.cpp
   heave_compensator_test.cpp
   mid_simulate_state_test.cpp
