@@ -9,6 +9,7 @@ add_library(liftplan_planner STATIC
   operability_files.cpp
   operability_heatmap.cpp
   operability_tables.cpp
+  outcome.cpp
   output_files.cpp
   path_checks.cpp
   report.cpp

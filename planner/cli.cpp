@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/compile/compiler.h"
@@ -14,6 +15,7 @@
 #include "planner/expect.h"
 #include "planner/gui/gui.h"
 #include "planner/operability_cli.h"
+#include "planner/outcome.h"
 #include "planner/output_files.h"
 #include "planner/report.h"
 #include "planner/results.h"
@@ -26,25 +28,15 @@
 namespace liftplan {
 namespace {
 
-constexpr const char* kUsage =
+// The top of `liftplan --help`; each command's summary lines follow, from kCommands.
+constexpr const char* kUsageHead =
     "usage: liftplan COMMAND SCENE [options]\n"
     "\n"
     "liftplan plans lifts with ship and offshore cranes from a YAML scene file.\n"
     "\n"
-    "commands:\n"
-    "  check SCENE     validate the scene and print a summary of the model\n"
-    "  solve SCENE     the static equilibrium at the end of every plan step\n"
-    "  sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
-    "                  the equilibrium of one step for each value of one controller\n"
-    "  simulate SCENE [--dt SEC] [--csv FILE]\n"
-    "                  the plan run in time, step by step, at the actuators' speed limits\n"
-    "  report SCENE --out DIR\n"
-    "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n"
-    "  gui SCENE       the interactive window: controllers, live checks, the plan by hand\n"
-    "  operability SCENE --hs A:B:S --tp A:B:S --heading A:B:S --out DIR\n"
-    "                  every plan step in a grid of sea states, on every core (--jobs N) or\n"
-    "                  a shard of them (--shard K/N): GO / NO-GO tables and heatmaps\n"
-    "  merge DIR...    the operability tables from the folders of a study's shards\n"
+    "commands:\n";
+
+constexpr const char* kUsageTail =
     "\n"
     "options for every command:\n"
     "  --set PATH=VALUE  override a value of the scene by its dotted path before compiling,\n"
@@ -183,25 +175,151 @@ struct Options {
   std::string script;       // gui --script
 };
 
-// The commands this build runs, each with its help, in the order the help lists them.
+// A value option of one command, `--NAME VALUE` or `--NAME=VALUE`, kept in one field.
+struct ValueOption {
+  const char* name;
+  std::string Options::*field;
+  bool once;          // a second one is refused
+  const char* needs;  // the command does not run without it: what to give; or nullptr
+};
+
+// A command that runs on a compiled scene: its result to `out`, every message through `outcome`.
+using Handler = void (*)(const SceneModel& model, const Options& o, std::ostream& out,
+                         Outcome& outcome);
+// A command that reads its own arguments (operability, merge).
+using OwnParser = int (*)(const std::vector<std::string>& args, std::ostream& out,
+                          std::ostream& err);
+
+// One row per command: everything the command line knows of it.
 struct Command {
   const char* name;
-  const char* usage;
+  const char* summary;  // its lines in 'liftplan --help'
+  const char* usage;    // 'liftplan NAME --help'
+  std::vector<ValueOption> options;
+  bool json;                            // takes --json
+  bool (*prepare)(Options&, Outcome&);  // after parsing: combinations of options; or nullptr
+  bool refuses_for_every_command;       // `check`: refuses what any command would refuse
+  Handler run;                          // or nullptr, and then:
+  OwnParser own;
 };
-constexpr Command kCommands[] = {{"check", kCheckUsage},
-                                 {"solve", kSolveUsage},
-                                 {"sweep", kSweepUsage},
-                                 {"simulate", kSimulateUsage},
-                                 {"report", kReportUsage},
-                                 {"gui", kGuiUsage},
-                                 {"operability", kOperabilityUsage},
-                                 {"merge", kMergeUsage}};
+
+void RunCheck(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunSolve(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunSweep(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunSimulate(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunReport(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunGuiCommand(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+
+bool PrepareSolve(Options& o, Outcome& outcome) {
+  if (o.expect.empty() || o.write_expect.empty()) return true;
+  outcome.Error(Fault::kBadInput, "solve: expected --expect or --write-expect, not both");
+  return false;
+}
+
+bool PrepareReport(Options& o, Outcome& outcome) {
+  std::string error;
+  if (ResolveReportDate(o.date_option, std::getenv("SOURCE_DATE_EPOCH"), o.date, error))
+    return true;
+  outcome.Error(Fault::kBadInput, "report: " + error);
+  return false;
+}
+
+// The commands this build runs, in the order the help lists them.
+const Command kCommands[] = {
+    {"check",
+     "  check SCENE     validate the scene and print a summary of the model\n",
+     kCheckUsage,
+     {},
+     true,
+     nullptr,
+     true,
+     RunCheck,
+     nullptr},
+    {"solve",
+     "  solve SCENE     the static equilibrium at the end of every plan step\n",
+     kSolveUsage,
+     {{"--expect", &Options::expect, false, nullptr},
+      {"--write-expect", &Options::write_expect, false, nullptr}},
+     true,
+     PrepareSolve,
+     false,
+     RunSolve,
+     nullptr},
+    {"sweep",
+     "  sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
+     "                  the equilibrium of one step for each value of one controller\n",
+     kSweepUsage,
+     {{"--vary", &Options::vary, true, "--vary CONTROLLER=START:STOP:STEP"},
+      {"--step", &Options::step, false, nullptr},
+      {"--report", &Options::out, false, nullptr}},
+     true,
+     nullptr,
+     false,
+     RunSweep,
+     nullptr},
+    {"simulate",
+     "  simulate SCENE [--dt SEC] [--csv FILE]\n"
+     "                  the plan run in time, step by step, at the actuators' speed limits\n",
+     kSimulateUsage,
+     {{"--dt", &Options::dt, false, nullptr}, {"--csv", &Options::csv, false, nullptr}},
+     true,
+     nullptr,
+     false,
+     RunSimulate,
+     nullptr},
+    {"report",
+     "  report SCENE --out DIR\n"
+     "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n",
+     kReportUsage,
+     {{"--out", &Options::out, false, "--out DIR"},
+      {"--date", &Options::date_option, false, nullptr}},
+     true,
+     PrepareReport,
+     false,
+     RunReport,
+     nullptr},
+    {"gui",
+     "  gui SCENE       the interactive window: controllers, live checks, the plan by hand\n",
+     kGuiUsage,
+     {{"--script", &Options::script, false, nullptr}},
+     false,
+     nullptr,
+     false,
+     RunGuiCommand,
+     nullptr},
+    {"operability",
+     "  operability SCENE --hs A:B:S --tp A:B:S --heading A:B:S --out DIR\n"
+     "                  every plan step in a grid of sea states, on every core (--jobs N) or\n"
+     "                  a shard of them (--shard K/N): GO / NO-GO tables and heatmaps\n",
+     kOperabilityUsage,
+     {},
+     false,
+     nullptr,
+     false,
+     nullptr,
+     RunOperabilityCommand},
+    {"merge",
+     "  merge DIR...    the operability tables from the folders of a study's shards\n",
+     kMergeUsage,
+     {},
+     false,
+     nullptr,
+     false,
+     nullptr,
+     RunOperabilityCommand},
+};
 
 const Command* FindCommand(const std::string& name) {
   for (const Command& c : kCommands) {
     if (name == c.name) return &c;
   }
   return nullptr;
+}
+
+std::string Usage() {
+  std::string usage = kUsageHead;
+  for (const Command& c : kCommands) usage += c.summary;
+  return usage + kUsageTail;
 }
 
 // "check, solve, sweep, simulate, report" (last_separator ", ") or "... simulate or report".
@@ -215,32 +333,17 @@ std::string CommandList(const char* last_separator) {
   return list;
 }
 
-int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& out,
-              std::ostream& err) {
-  if (args.empty()) {
-    err << kUsage;
-    return kExitBadInput;
-  }
-  if (args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
-    out << kUsage;
-    return -1;
-  }
-  if (args[0] == "--version") {
-    out << "liftplan " << kVersion << " (scene format " << kSceneFormatVersion << ")\n";
-    return -1;
-  }
-  o.command = args[0];
-  if (FindCommand(o.command) == nullptr) {
-    err << "liftplan: error: unknown command '" << o.command << "'; expected "
-        << CommandList(" or ") << " (see 'liftplan --help')\n";
-    return kExitBadInput;
-  }
+// Reads the arguments of `command` into `o`. False when the run ends here: after the help or
+// the version (nothing in `outcome`), or with the error in `outcome`.
+bool ParseArgs(const std::vector<std::string>& args, const Command& command, Options& o,
+               std::ostream& out, Outcome& outcome) {
+  o.command = command.name;
   const auto value_of = [&](size_t& i, const std::string& a, const std::string& name,
                             std::string& value) {
     if (a == name) {
       if (i + 1 >= args.size()) {
-        err << "liftplan: error: " << name << ": expected a value after it, found the end of the "
-            << "command line\n";
+        outcome.Error(Fault::kBadInput,
+                      name + ": expected a value after it, found the end of the command line");
         return false;
       }
       value = args[++i];
@@ -255,79 +358,53 @@ int ParseArgs(const std::vector<std::string>& args, Options& o, std::ostream& ou
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     std::string value;
+    const ValueOption* option = nullptr;
+    for (const ValueOption& v : command.options) {
+      if (is_option(a, v.name)) option = &v;
+    }
     if (a == "-h" || a == "--help") {
       o.help = true;
-    } else if (a == "--json" && o.command != "gui") {
+    } else if (a == "--json" && command.json) {
       o.json = true;
     } else if (is_option(a, "--set")) {
-      if (!value_of(i, a, "--set", value)) return kExitBadInput;
+      if (!value_of(i, a, "--set", value)) return false;
       o.overrides.push_back(Override{value});
-    } else if (o.command == "sweep" && is_option(a, "--vary")) {
-      if (!value_of(i, a, "--vary", value)) return kExitBadInput;
-      if (!o.vary.empty()) {
-        err << "liftplan: error: sweep: expected one --vary, got a second: '" << value << "'\n";
-        return kExitBadInput;
+    } else if (option != nullptr) {
+      if (!value_of(i, a, option->name, value)) return false;
+      std::string& field = o.*(option->field);
+      if (option->once && !field.empty()) {
+        outcome.Error(Fault::kBadInput, o.command + ": expected one " + option->name +
+                                            ", got a second: '" + value + "'");
+        return false;
       }
-      o.vary = value;
-    } else if (o.command == "sweep" && is_option(a, "--step")) {
-      if (!value_of(i, a, "--step", o.step)) return kExitBadInput;
-    } else if (o.command == "sweep" && is_option(a, "--report")) {
-      if (!value_of(i, a, "--report", o.out)) return kExitBadInput;
-    } else if (o.command == "report" && is_option(a, "--out")) {
-      if (!value_of(i, a, "--out", o.out)) return kExitBadInput;
-    } else if (o.command == "report" && is_option(a, "--date")) {
-      if (!value_of(i, a, "--date", o.date_option)) return kExitBadInput;
-    } else if (o.command == "simulate" && is_option(a, "--dt")) {
-      if (!value_of(i, a, "--dt", o.dt)) return kExitBadInput;
-    } else if (o.command == "simulate" && is_option(a, "--csv")) {
-      if (!value_of(i, a, "--csv", o.csv)) return kExitBadInput;
-    } else if (o.command == "gui" && is_option(a, "--script")) {
-      if (!value_of(i, a, "--script", o.script)) return kExitBadInput;
-    } else if (o.command == "solve" && is_option(a, "--expect")) {
-      if (!value_of(i, a, "--expect", o.expect)) return kExitBadInput;
-    } else if (o.command == "solve" && is_option(a, "--write-expect")) {
-      if (!value_of(i, a, "--write-expect", o.write_expect)) return kExitBadInput;
+      field = value;
     } else if (!a.empty() && a[0] == '-') {
-      err << "liftplan: error: " << o.command << ": unknown option '" << a << "' (see 'liftplan "
-          << o.command << " --help')\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kBadInput, o.command + ": unknown option '" + a + "' (see 'liftplan " +
+                                          o.command + " --help')");
+      return false;
     } else if (o.scene.empty()) {
       o.scene = a;
     } else {
-      err << "liftplan: error: " << o.command << ": expected one scene file, got a second: '" << a
-          << "'\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kBadInput,
+                    o.command + ": expected one scene file, got a second: '" + a + "'");
+      return false;
     }
   }
   if (o.help) {
-    out << FindCommand(o.command)->usage;
-    return -1;
+    out << command.usage;
+    return false;
   }
   if (o.scene.empty()) {
-    err << "liftplan: error: " << o.command << ": expected a scene file (see 'liftplan "
-        << o.command << " --help')\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput,
+                  o.command + ": expected a scene file (see 'liftplan " + o.command + " --help')");
+    return false;
   }
-  if (!o.expect.empty() && !o.write_expect.empty()) {
-    err << "liftplan: error: solve: expected --expect or --write-expect, not both\n";
-    return kExitBadInput;
+  for (const ValueOption& v : command.options) {
+    if (v.needs == nullptr || !(o.*(v.field)).empty()) continue;
+    outcome.Error(Fault::kBadInput, o.command + ": expected " + v.needs);
+    return false;
   }
-  if (o.command == "report" && o.out.empty()) {
-    err << "liftplan: error: report: expected --out DIR\n";
-    return kExitBadInput;
-  }
-  if (o.command == "report") {
-    std::string error;
-    if (!ResolveReportDate(o.date_option, std::getenv("SOURCE_DATE_EPOCH"), o.date, error)) {
-      err << "liftplan: error: report: " << error << "\n";
-      return kExitBadInput;
-    }
-  }
-  if (o.command == "sweep" && o.vary.empty()) {
-    err << "liftplan: error: sweep: expected --vary CONTROLLER=START:STOP:STEP\n";
-    return kExitBadInput;
-  }
-  return 0;
+  return command.prepare == nullptr || command.prepare(o, outcome);
 }
 
 // Drawing meshes are read by the renderer, which only `report` runs; a file that exists but
@@ -351,38 +428,35 @@ void CheckMeshes(const SceneModel& model, Diagnostics& diagnostics) {
   }
 }
 
-std::optional<SceneModel> Compile(const Options& o, std::ostream& err) {
+std::optional<SceneModel> Compile(const Options& o, const Command& command, Outcome& outcome) {
   Diagnostics diagnostics;
   std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
   if (model) {
     CheckMeshes(*model, diagnostics);
     CheckEnvironment(*model, diagnostics);  // the RAO file, read as simulate reads it
+    if (command.refuses_for_every_command) CheckWhatCommandsRefuse(*model, diagnostics);
     if (diagnostics.HasErrors()) model.reset();
   }
-  if (!model) {
-    err << diagnostics.Format();
-    const size_t n = diagnostics.errors().size();
-    err << n << (n == 1 ? " error" : " errors") << "; nothing was written\n";
-  }
+  if (!model) outcome.Refuse(diagnostics);
   return model;
 }
 
-void ReportFailure(const StepResult& step, std::ostream& err) {
-  err << "liftplan: error: " << NoEquilibriumText(step) << "\n";
+void RunCheck(const SceneModel& model, const Options& o, std::ostream& out, Outcome&) {
+  out << (o.json ? CheckSummaryJson(model) : CheckSummaryText(model));
 }
 
-int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+void RunSolve(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
   if (model.plan.empty()) {
-    err << "liftplan: error: solve: the scene has no plan steps to solve\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, "solve: the scene has no plan steps to solve");
+    return;
   }
   StaticPlan plan(model);
   std::vector<StepResult> steps;
   try {
     steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
   } catch (const std::invalid_argument& e) {
-    err << "liftplan: error: solve: " << e.what() << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, std::string("solve: ") + e.what());
+    return;
   }
   const bool converged = steps.size() == model.plan.size() && steps.back().statics.converged;
   if (o.json) {
@@ -397,37 +471,33 @@ int Solve(const SceneModel& model, const Options& o, std::ostream& out, std::ost
       out << StepText(model, static_cast<int>(i), steps[i]) << "\n";
   }
   if (!converged) {
-    ReportFailure(steps.back(), err);
-    return kExitNotConverged;
+    outcome.Error(Fault::kNoEquilibrium, NoEquilibriumText(steps.back()));
+    return;
   }
-  int code = kExitOk;
   if (!o.write_expect.empty()) {
     std::string error;
     if (!WriteOutputFile(o.write_expect, ExpectationJson(model, steps), error)) {
-      err << "liftplan: error: solve: --write-expect " << o.write_expect << ": " << error << "\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kIo, "solve: --write-expect " + o.write_expect + ": " + error);
+      return;
     }
   }
   if (!o.expect.empty()) {
     std::string error;
     const std::vector<std::string> diff = CompareWithExpectation(model, steps, o.expect, error);
     if (!error.empty()) {
-      err << error << "\n";
-      return kExitBadInput;
+      outcome.ErrorLine(Fault::kBadInput, error);
+      return;
     }
-    for (const std::string& line : diff)
-      err << "liftplan: differs from " << o.expect << ": " << line << "\n";
-    if (!diff.empty()) code = kExitCheckFailed;
+    for (const std::string& line : diff) outcome.Differs(o.expect, line);
   }
-  if (ReportFailedChecks(steps, err)) code = kExitCheckFailed;
-  return code;
+  ReportFailedChecks(steps, outcome);
 }
 
 bool ParseVary(const SceneModel& model, const std::string& text, int& controller,
-               std::vector<double>& values, std::ostream& err) {
+               std::vector<double>& values, Outcome& outcome) {
   const size_t eq = text.find('=');
   const auto fail = [&](const std::string& why) {
-    err << "liftplan: error: --vary " << text << ": " << why << "\n";
+    outcome.Error(Fault::kBadInput, "--vary " + text + ": " + why);
     return false;
   };
   if (eq == std::string::npos) return fail("expected CONTROLLER=START:STOP:STEP");
@@ -465,14 +535,14 @@ bool ParseVary(const SceneModel& model, const std::string& text, int& controller
   return true;
 }
 
-int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+void RunSweep(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
   if (model.plan.empty()) {
-    err << "liftplan: error: sweep: the scene has no plan steps\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, "sweep: the scene has no plan steps");
+    return;
   }
   int controller = -1;
   std::vector<double> values;
-  if (!ParseVary(model, o.vary, controller, values, err)) return kExitBadInput;
+  if (!ParseVary(model, o.vary, controller, values, outcome)) return;
   int last = static_cast<int>(model.plan.size()) - 1;
   if (!o.step.empty()) {
     last = -1;
@@ -480,8 +550,8 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
       if (model.plan[i].name == o.step) last = static_cast<int>(i);
     }
     if (last < 0) {
-      err << "liftplan: error: --step: the plan has no step '" << o.step << "'\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kBadInput, "--step: the plan has no step '" + o.step + "'");
+      return;
     }
   }
   StaticPlan plan(model);
@@ -489,23 +559,23 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
   try {
     const std::vector<StepResult> before = plan.Run(last);
     if (static_cast<int>(before.size()) != last + 1 || !before.back().statics.converged) {
-      ReportFailure(before.back(), err);
-      return kExitNotConverged;
+      outcome.Error(Fault::kNoEquilibrium, NoEquilibriumText(before.back()));
+      return;
     }
     // A point that fails is marked and the sweep goes on from the last good point.
     for (double v : values) points.push_back(plan.SolveWith({controller, v}));
   } catch (const std::invalid_argument& e) {
-    err << "liftplan: error: sweep: " << e.what() << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, std::string("sweep: ") + e.what());
+    return;
   }
   std::vector<size_t> failed;
   for (size_t i = 0; i < points.size(); ++i) {
     if (!points[i].statics.converged) failed.push_back(i);
   }
   if (!o.out.empty() && failed.empty()) {
-    const int code =
-        WriteSweepReport(model, controller, model.plan[last].name, values, points, o.out, err, err);
-    if (code != kExitOk) return code;
+    WriteSweepReport(model, controller, model.plan[last].name, values, points, o.out,
+                     outcome.stream(), outcome);
+    if (outcome.Failed()) return;
   }
   if (o.json) {
     out << SweepJson(model, controller, values, points);
@@ -515,70 +585,88 @@ int Sweep(const SceneModel& model, const Options& o, std::ostream& out, std::ost
           << StepText(model, last, points[i]) << "\n";
     }
   }
+  const std::string name = model.controllers[controller].name;
   for (size_t i : failed) {
-    err << "liftplan: error: sweep point " << i + 1 << " of " << points.size() << " ("
-        << model.controllers[controller].name << " = " << values[i]
-        << " SI): no equilibrium: " << points[i].statics.failure << "\n";
+    std::ostringstream text;
+    text << "sweep point " << i + 1 << " of " << points.size() << " (" << name << " = " << values[i]
+         << " SI): no equilibrium: " << points[i].statics.failure;
+    outcome.Error(Fault::kNoEquilibrium, text.str());
   }
   if (!failed.empty()) {
-    err << "liftplan: error: sweep: " << failed.size() << " of " << points.size()
-        << " points found no equilibrium" << (o.out.empty() ? "" : "; no report was written")
-        << "\n";
-    return kExitNotConverged;
+    outcome.Error(Fault::kNoEquilibrium, "sweep: " + std::to_string(failed.size()) + " of " +
+                                             std::to_string(points.size()) +
+                                             " points found no equilibrium" +
+                                             (o.out.empty() ? "" : "; no report was written"));
+    return;
   }
-  return ReportFailedChecks(points, err) ? kExitCheckFailed : kExitOk;
+  ReportFailedChecks(points, outcome);
 }
 
-int Simulate(const SceneModel& model, const Options& o, std::ostream& out, std::ostream& err) {
+void RunSimulate(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
   SimulateOptions options;
   if (!o.dt.empty()) {
     const QuantityResult q = ParseQuantity(o.dt, Dimension::kTime);
     if (!q.ok || !(q.value > 0.0)) {
-      err << "liftplan: error: --dt " << o.dt << ": "
-          << (q.ok ? "expected a positive time step such as '0.01 s'" : q.error) << "\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kBadInput,
+                    "--dt " + o.dt + ": " +
+                        (q.ok ? "expected a positive time step such as '0.01 s'" : q.error));
+      return;
     }
     options.dt_sec = q.value;
   }
   if (o.json && IsStandardOutput(o.csv)) {
-    err << "liftplan: error: simulate: --json and --csv " << o.csv
-        << " would both write to standard output; give --csv a file\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, "simulate: --json and --csv " + o.csv +
+                                        " would both write to standard output; give --csv a file");
+    return;
   }
   options.csv_path = o.csv;
   options.json = o.json;
-  return RunSimulate(model, options, out, err);
+  RunSimulate(model, options, out, outcome);
+}
+
+void RunReport(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
+  std::string results_json;
+  WriteReport(model, o.out, outcome.stream(), outcome, o.json ? &results_json : nullptr,
+              ReportOptions{o.overrides, o.date});
+  out << results_json;
+}
+
+// The window compiles the scene itself (GuiSession::Open) and says why it stopped.
+void RunGuiCommand(const SceneModel&, const Options& o, std::ostream& out, Outcome& outcome) {
+  GuiWindowOptions window;
+  window.script = o.script;
+  outcome.Record(RunGui(o.scene, o.overrides, window, out, outcome.stream()));
 }
 
 }  // namespace
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  // operability and merge parse their own options (planner/operability_cli.h).
-  if (!args.empty() && (args[0] == "operability" || args[0] == "merge"))
-    return RunOperabilityCommand(args, out, err);
+  const Command* command = args.empty() ? nullptr : FindCommand(args[0]);
+  if (command != nullptr && command->own != nullptr) return command->own(args, out, err);
+  Outcome outcome(err);
+  if (args.empty()) {
+    const std::string usage = Usage();
+    outcome.ErrorLine(Fault::kBadInput, usage.substr(0, usage.size() - 1));
+    return outcome.ExitCode();
+  }
+  if (args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+    out << Usage();
+    return outcome.ExitCode();
+  }
+  if (args[0] == "--version") {
+    out << "liftplan " << kVersion << " (scene format " << kSceneFormatVersion << ")\n";
+    return outcome.ExitCode();
+  }
+  if (command == nullptr) {
+    outcome.Error(Fault::kBadInput, "unknown command '" + args[0] + "'; expected " +
+                                        CommandList(" or ") + " (see 'liftplan --help')");
+    return outcome.ExitCode();
+  }
   Options o;
-  const int parsed = ParseArgs(args, o, out, err);
-  if (parsed == -1) return kExitOk;
-  if (parsed != 0) return parsed;
-  std::optional<SceneModel> model = Compile(o, err);
-  if (!model) return kExitBadInput;
-  if (o.command == "solve") return Solve(*model, o, out, err);
-  if (o.command == "sweep") return Sweep(*model, o, out, err);
-  if (o.command == "simulate") return Simulate(*model, o, out, err);
-  if (o.command == "gui") {
-    GuiWindowOptions window;
-    window.script = o.script;
-    return RunGui(o.scene, o.overrides, window, out, err);
-  }
-  if (o.command == "report") {
-    std::string results_json;
-    const int code = WriteReport(*model, o.out, err, err, o.json ? &results_json : nullptr,
-                                 ReportOptions{o.overrides, o.date});
-    out << results_json;
-    return code;
-  }
-  out << (o.json ? CheckSummaryJson(*model) : CheckSummaryText(*model));
-  return kExitOk;
+  if (!ParseArgs(args, *command, o, out, outcome)) return outcome.ExitCode();
+  const std::optional<SceneModel> model = Compile(o, *command, outcome);
+  if (model) command->run(*model, o, out, outcome);
+  return outcome.ExitCode();
 }
 
 }  // namespace liftplan

@@ -5,13 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace liftplan {
+#include "planner/outcome.h"  // the exit codes
 
-// Exit codes of DESIGN section 5.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitCheckFailed = 1;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitNotConverged = 3;
+namespace liftplan {
 
 // Runs `liftplan ARGS...` (args without the program name). Results go to `out`, errors and
 // progress to `err`.

@@ -371,65 +371,55 @@ int RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pen
 }
 
 // A worker: one case, its file written whole.
-int RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, std::ostream& err) {
+void RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, Outcome& outcome) {
   const std::vector<OperabilityCase> cases = EnumerateCases(info.study);
   int index = -1;
-  if (!ParseCount("--case", a.case_index, 0, std::max(0, info.cases - 1), index, err))
-    return kExitBadInput;
+  if (!ParseCount("--case", a.case_index, 0, std::max(0, info.cases - 1), index,
+                  outcome.stream())) {
+    return outcome.Record(kExitBadInput);
+  }
   if (FileText(fs::path(a.out) / kStudyFile) != info.text) {
-    err << "liftplan: error: operability: --case: " << a.out << " holds no study.json of this "
-        << "study\n";
-    return kExitBadInput;
+    return outcome.Error(Fault::kBadInput,
+                         "operability: --case: " + a.out + " holds no study.json of this study");
   }
   CaseResult r;
-  const int code = RunOperabilityCase(model, info.study, cases[static_cast<size_t>(index)], r, err);
-  if (code != kExitOk) return code;
+  outcome.Record(RunOperabilityCase(model, info.study, cases[static_cast<size_t>(index)], r,
+                                    outcome.stream()));
+  if (outcome.Failed()) return;
   std::string error;
   if (!WriteOutputFile((fs::path(a.out) / CaseFileName(index)).string(), CaseJson(info, r),
                        error)) {
-    err << "liftplan: error: operability: " << error << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kIo, "operability: " + error);
   }
-  return kExitOk;
 }
 
-int Operability(const Args& a, std::ostream& out, std::ostream& err) {
+void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
+  std::ostream& err = outcome.stream();  // progress, and the messages of the study's parts
   if (a.scene.empty()) {
-    err << "liftplan: error: operability: expected a scene file (see 'liftplan operability "
-           "--help')\n";
-    return kExitBadInput;
+    return outcome.Error(Fault::kBadInput,
+                         "operability: expected a scene file (see 'liftplan operability --help')");
   }
   Diagnostics diagnostics;
   std::optional<SceneModel> model = CompileScene(a.scene, a.overrides, diagnostics);
   if (model) CheckEnvironment(*model, diagnostics);
-  if (!model || diagnostics.HasErrors()) {
-    err << diagnostics.Format();
-    const size_t n = diagnostics.errors().size();
-    err << n << (n == 1 ? " error" : " errors") << "; nothing was written\n";
-    return kExitBadInput;
-  }
+  if (!model || diagnostics.HasErrors()) return outcome.Refuse(diagnostics);
   OperabilityStudy study;
   int jobs = 1, shard_k = 1, shard_n = 1;
-  if (!MakeStudy(a, *model, study, jobs, shard_k, shard_n, err)) return kExitBadInput;
+  if (!MakeStudy(a, *model, study, jobs, shard_k, shard_n, err))
+    return outcome.Record(kExitBadInput);
   StudyInfo info;
   std::string error;
-  if (!MakeStudyInfo(*model, a.overrides, study, info, error)) {
-    err << "liftplan: error: operability: " << error << "\n";
-    return kExitBadInput;
-  }
-  if (!a.case_index.empty()) return RunCase(a, *model, info, err);
-  if (!CheckOutDir(a.out, info, err)) return kExitBadInput;
+  if (!MakeStudyInfo(*model, a.overrides, study, info, error))
+    return outcome.Error(Fault::kBadInput, "operability: " + error);
+  if (!a.case_index.empty()) return RunCase(a, *model, info, outcome);
+  if (!CheckOutDir(a.out, info, err)) return outcome.Record(kExitBadInput);
   std::error_code ec;
   fs::create_directory(a.out, ec);
-  if (ec) {
-    err << "liftplan: error: operability: --out " << a.out << ": " << ec.message() << "\n";
-    return kExitBadInput;
-  }
+  if (ec) return outcome.Error(Fault::kIo, "operability: --out " + a.out + ": " + ec.message());
   const fs::path study_path = fs::path(a.out) / kStudyFile;
   if (FileText(study_path) != info.text &&
       !WriteOutputFile(study_path.string(), info.text, error)) {
-    err << "liftplan: error: operability: " << error << "\n";
-    return kExitBadInput;
+    return outcome.Error(Fault::kIo, "operability: " + error);
   }
   const std::vector<int> mine = ShardCases(info.cases, shard_k, shard_n);
   std::vector<int> pending;
@@ -440,39 +430,43 @@ int Operability(const Args& a, std::ostream& out, std::ostream& err) {
   if (!a.shard.empty()) err << ", shard " << shard_k << "/" << shard_n << ": " << mine.size();
   err << "; " << mine.size() - pending.size() << " done before, " << pending.size() << " to run on "
       << std::min<size_t>(static_cast<size_t>(jobs), pending.size()) << " workers\n";
-  const int code = RunWorkers(a, info, pending, jobs, out, err);
-  if (code != kExitOk) return code;
+  outcome.Record(RunWorkers(a, info, pending, jobs, out, err));
+  if (outcome.Failed()) return;
   if (!a.shard.empty()) {
     err << "operability: shard " << shard_k << "/" << shard_n << " done in " << a.out
         << "; 'liftplan merge' builds the tables from every shard's folder\n";
-    return kExitOk;
+    return;
   }
   const int tables = WriteOperabilityTables({a.out}, a.out, err);
   if (tables == kExitOk || tables == kExitNotConverged)
     err << "operability: tables in " << (fs::path(a.out) / "operability.html").string() << "\n";
-  return tables;
+  outcome.Record(tables);
 }
 
 }  // namespace
 
 int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& out,
                           std::ostream& err) {
+  Outcome outcome(err);
   Args a;
   bool help = false;
-  if (!ParseOptions(args, a, out, err, help)) return kExitBadInput;
-  if (help) return kExitOk;
-  if (args[0] == "operability") return Operability(a, out, err);
+  if (!ParseOptions(args, a, out, err, help)) outcome.Record(kExitBadInput);
+  if (help || outcome.Failed()) return outcome.ExitCode();
+  if (args[0] == "operability") {
+    Operability(a, out, outcome);
+    return outcome.ExitCode();
+  }
   if (a.dirs.empty()) {
-    err << "liftplan: error: merge: expected one or more study folders (see 'liftplan merge "
-           "--help')\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput,
+                  "merge: expected one or more study folders (see 'liftplan merge --help')");
+    return outcome.ExitCode();
   }
-  const int code = WriteOperabilityTables(a.dirs, a.out.empty() ? a.dirs[0] : a.out, err);
-  if (code == kExitOk || code == kExitNotConverged) {
-    err << "merge: tables in "
-        << (fs::path(a.out.empty() ? a.dirs[0] : a.out) / "operability.html").string() << "\n";
-  }
-  return code;
+  const std::string target = a.out.empty() ? a.dirs[0] : a.out;
+  const int code = WriteOperabilityTables(a.dirs, target, err);
+  if (code == kExitOk || code == kExitNotConverged)
+    err << "merge: tables in " << (fs::path(target) / "operability.html").string() << "\n";
+  outcome.Record(code);
+  return outcome.ExitCode();
 }
 
 }  // namespace liftplan

@@ -323,18 +323,17 @@ std::string StepsCsv(const SceneModel& m, const std::vector<StepResult>& steps) 
   return o.str();
 }
 
-int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
-                std::ostream& err, std::string* results_json, const ReportOptions& report_options) {
-  const auto fail = [&](const std::string& why, int code) {
-    err << "liftplan: error: report: " << why << "; nothing was written\n";
-    return code;
+void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
+                 Outcome& outcome, std::string* results_json, const ReportOptions& report_options) {
+  const auto fail = [&](const std::string& why, Fault fault) {
+    outcome.Error(fault, "report: " + why + "; nothing was written");
   };
-  if (model.plan.empty()) return fail("the scene has no plan steps", kExitBadInput);
+  if (model.plan.empty()) return fail("the scene has no plan steps", Fault::kBadInput);
   std::string error;
   std::vector<FileHash> inputs;
-  if (!HashInputFiles(model, inputs, error)) return fail(error, kExitBadInput);
+  if (!HashInputFiles(model, inputs, error)) return fail(error, Fault::kBadInput);
   OutputFolder folder;
-  if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
+  if (!folder.Create(out_dir, error)) return fail(error, Fault::kBadInput);
 
   // Statics.
   StaticPlan plan(model);
@@ -342,18 +341,19 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
   try {
     steps = plan.Run(static_cast<int>(model.plan.size()) - 1);
   } catch (const std::invalid_argument& e) {
-    return fail(e.what(), kExitBadInput);
+    return fail(e.what(), Fault::kBadInput);
   }
   if (steps.size() != model.plan.size() || !steps.back().statics.converged) {
     const StepResult& last = steps.back();
-    return fail(NoEquilibriumText(last), kExitNotConverged);
+    return fail(NoEquilibriumText(last), Fault::kNoEquilibrium);
   }
   // In a sea state, the plan in time as well (report_waves.h): a run that cannot be made is no
   // report; failed checks are in it.
   WavesRun waves;
-  const int waves_code = RunReportWaves(model, waves, err);
+  const int waves_code = RunReportWaves(model, waves, outcome.stream());
   if (waves_code != kExitOk && waves_code != kExitCheckFailed) {
-    return fail("the plan in the sea state (simulate) stopped", waves_code);
+    return fail("the plan in the sea state (simulate) stopped",
+                waves_code == kExitNotConverged ? Fault::kNoEquilibrium : Fault::kBadInput);
   }
 
   // Snapshots: per step the isometric view with its labels, a side elevation and a plan view,
@@ -403,7 +403,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       const Camera camera = renderer.AutoCamera(states.back(), options);
       Image image;
       if (!renderer.Render(states.back(), options, image, error)) {
-        return fail("step '" + steps[i].name + "': " + error, kExitBadInput);
+        return fail("step '" + steps[i].name + "': " + error, Fault::kBadInput);
       }
       View view;
       view.file = base.substr(0, base.size() - 4) + shot.suffix + ".png";
@@ -412,7 +412,7 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       view.height = shot.height;
       view.overlay = OverlaySvg(dims, camera, X_WV, shot.width, shot.height);
       if (!WritePng((folder.path() / view.file).string(), image, error)) {
-        return fail(error, kExitBadInput);
+        return fail(error, Fault::kIo);
       }
       views[i].push_back(view);
     }
@@ -430,31 +430,37 @@ int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostrea
       !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
       !WriteText(folder.path() / "index.html",
                  ReportHtml(model, steps, states, views, report_options, inputs, waves), error)) {
-    return fail(error, kExitBadInput);
+    return fail(error, Fault::kIo);
   }
-  if (!folder.Commit(error)) return fail(error, kExitBadInput);
+  if (!folder.Commit(error)) return fail(error, Fault::kIo);
   if (results_json != nullptr) *results_json = w.str() + "\n";
   progress << "report: wrote " << folder.target().string() << "/index.html (" << steps.size()
            << (steps.size() == 1 ? " step)" : " steps)") << "\n";
   // The report shows failed checks; the exit code says so too.
-  const bool failed = ReportFailedChecks(steps, err);
-  return failed || waves_code == kExitCheckFailed ? kExitCheckFailed : kExitOk;
+  ReportFailedChecks(steps, outcome);
+  outcome.Record(waves_code);  // its failed checks are written
+}
+
+int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
+                std::ostream& err, std::string* results_json, const ReportOptions& options) {
+  Outcome outcome(err);
+  WriteReport(model, out_dir, progress, outcome, results_json, options);
+  return outcome.ExitCode();
 }
 
 }  // namespace liftplan
 
 namespace liftplan {
 
-int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
-                     const std::vector<double>& values, const std::vector<StepResult>& points,
-                     const std::string& out_dir, std::ostream& progress, std::ostream& err) {
-  const auto fail = [&](const std::string& why, int code) {
-    err << "liftplan: error: sweep report: " << why << "; nothing was written\n";
-    return code;
+void WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
+                      const std::vector<double>& values, const std::vector<StepResult>& points,
+                      const std::string& out_dir, std::ostream& progress, Outcome& outcome) {
+  const auto fail = [&](const std::string& why, Fault fault) {
+    outcome.Error(fault, "sweep report: " + why + "; nothing was written");
   };
   std::string error;
   OutputFolder folder;
-  if (!folder.Create(out_dir, error)) return fail(error, kExitBadInput);
+  if (!folder.Create(out_dir, error)) return fail(error, Fault::kBadInput);
   const std::string name = model.controllers[controller].name;
   const bool angle = IsAngleController(model, controller);
   const auto shown = [&](double v) { return angle ? FormatAngle(v) : FormatLength(v); };
@@ -483,10 +489,10 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
     options.width = kImageWidth;
     options.height = kImageHeight;
     Image image;
-    if (!renderer.Render(state, options, image, error)) return fail(error, kExitBadInput);
+    if (!renderer.Render(state, options, image, error)) return fail(error, Fault::kBadInput);
     images.push_back("point_" + std::to_string(i + 1) + ".png");
     if (!WritePng((folder.path() / images.back()).string(), image, error)) {
-      return fail(error, kExitBadInput);
+      return fail(error, Fault::kIo);
     }
     progress << "sweep report: " << name << " = " << shown(values[i]) << ", " << images.back()
              << "\n";
@@ -535,12 +541,19 @@ int WriteSweepReport(const SceneModel& model, int controller, const std::string&
   if (!WriteText(folder.path() / "results.json", SweepJson(model, controller, values, points),
                  error) ||
       !WriteText(folder.path() / "index.html", o.str(), error)) {
-    return fail(error, kExitBadInput);
+    return fail(error, Fault::kIo);
   }
-  if (!folder.Commit(error)) return fail(error, kExitBadInput);
+  if (!folder.Commit(error)) return fail(error, Fault::kIo);
   progress << "sweep report: wrote " << folder.target().string() << "/index.html (" << points.size()
            << " points)\n";
-  return kExitOk;
+}
+
+int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
+                     const std::vector<double>& values, const std::vector<StepResult>& points,
+                     const std::string& out_dir, std::ostream& progress, std::ostream& err) {
+  Outcome outcome(err);
+  WriteSweepReport(model, controller, step_name, values, points, out_dir, progress, outcome);
+  return outcome.ExitCode();
 }
 
 }  // namespace liftplan

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/compile/scene_model.h"
+#include "planner/outcome.h"
 #include "planner/report_charts.h"
 #include "planner/report_data.h"
 #include "planner/static_plan.h"
@@ -32,6 +33,9 @@ namespace liftplan {
 int WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
                 std::ostream& err, std::string* results_json = nullptr,
                 const ReportOptions& options = {});
+// The same, its errors and failed checks through `outcome` (the command line's).
+void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostream& progress,
+                 Outcome& outcome, std::string* results_json, const ReportOptions& options);
 
 // One row per step: step, name, converged, iterations, hook positions (m), rope tensions (N,
 // one part), crane base reactions (N, N*m). The first line names the columns with their units.
@@ -44,5 +48,8 @@ std::string StepsCsv(const SceneModel& model, const std::vector<StepResult>& ste
 int WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
                      const std::vector<double>& values, const std::vector<StepResult>& points,
                      const std::string& out_dir, std::ostream& progress, std::ostream& err);
+void WriteSweepReport(const SceneModel& model, int controller, const std::string& step_name,
+                      const std::vector<double>& values, const std::vector<StepResult>& points,
+                      const std::string& out_dir, std::ostream& progress, Outcome& outcome);
 
 }  // namespace liftplan

@@ -436,21 +436,22 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
   return o.str();
 }
 
-bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err) {
-  bool failed = false;
+void ReportFailedChecks(const std::vector<StepResult>& steps, Outcome& outcome) {
   for (const StepResult& step : steps) {
     for (const CheckResult& c : step.checks) {
       if (c.ok) continue;
-      err << "liftplan: check failed: step '" << step.name << "': " << c.kind << " " << c.subject
-          << ": "
-          << (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
-                  ? When(c.worst) + ": " + c.worst.text
-                  : c.text)
-          << "\n";
-      failed = true;
+      outcome.CheckFailed("step '" + step.name + "': " + c.kind + " " + c.subject + ": " +
+                          (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
+                               ? When(c.worst) + ": " + c.worst.text
+                               : c.text));
     }
   }
-  return failed;
+}
+
+bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err) {
+  Outcome outcome(err);
+  ReportFailedChecks(steps, outcome);
+  return outcome.Failed();
 }
 
 }  // namespace liftplan

@@ -7,6 +7,7 @@
 
 #include "engine/compile/scene_model.h"
 #include "engine/io/json_writer.h"
+#include "planner/outcome.h"
 #include "planner/static_plan.h"
 
 namespace liftplan {
@@ -32,5 +33,6 @@ std::vector<std::string> StepWarnings(const SceneModel& model, const StepResult&
 // One "liftplan: check failed: ..." line per failed check, naming the step, the check and its
 // subject; true when there was one (exit 1).
 bool ReportFailedChecks(const std::vector<StepResult>& steps, std::ostream& err);
+void ReportFailedChecks(const std::vector<StepResult>& steps, Outcome& outcome);
 
 }  // namespace liftplan

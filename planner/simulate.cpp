@@ -134,14 +134,14 @@ class Runner {
     from_poses_ = step.statics.statics.poses;
   }
 
-  // In a sea state: true once the run has gone past the record's duration (the message in err).
-  bool PastSeaState(std::ostream& err) const {
+  // In a sea state: true once the run has gone past the record's duration (the message in outcome).
+  bool PastSeaState(Outcome& outcome) const {
     const Environment& e = m_.environment;
     if (!e.present || !(world_.time_sec() > e.duration + 1e-9)) return false;
-    err << "liftplan: error: simulate: step '" << step_->name
-        << "': the run reaches t = " << FormatFixed(world_.time_sec(), 3)
-        << " s, past the sea state's duration of " << FormatFixed(e.duration, 3)
-        << " s (environment.duration)\n";
+    outcome.Error(Fault::kBadInput, "simulate: step '" + step_->name + "': the run reaches t = " +
+                                        FormatFixed(world_.time_sec(), 3) +
+                                        " s, past the sea state's duration of " +
+                                        FormatFixed(e.duration, 3) + " s (environment.duration)");
     return true;
   }
 
@@ -252,16 +252,17 @@ class Runner {
   std::vector<Pose> from_poses_;  // the last step's statics poses
 };
 
-bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) {
+bool BadOption(const char* name, double value, bool zero_ok, Outcome& outcome) {
   if (std::isfinite(value) && (value > 0 || (zero_ok && value == 0))) return false;
-  err << "liftplan: error: simulate: " << name << ": expected " << (zero_ok ? ">= 0" : "> 0")
-      << ", got " << value << "\n";
+  std::ostringstream text;
+  text << "simulate: " << name << ": expected " << (zero_ok ? ">= 0" : "> 0") << ", got " << value;
+  outcome.Error(Fault::kBadInput, text.str());
   return true;
 }
 
-void ReportStaticsFailure(const StepResult& step, std::ostream& err) {
-  err << "liftplan: error: simulate: "
-      << NoEquilibriumText(step, "no statics equilibrium to drive to") << "\n";
+void ReportStaticsFailure(const StepResult& step, Outcome& outcome) {
+  outcome.Error(Fault::kNoEquilibrium,
+                "simulate: " + NoEquilibriumText(step, "no statics equilibrium to drive to"));
 }
 
 }  // namespace
@@ -306,7 +307,7 @@ namespace {
 
 // The world clamps targets to the range or stroke, so a statics value outside it could not be
 // reached: refuse rather than simulate a different lift (true when refused, with the message).
-bool OutsideRange(const SceneModel& model, const SimulatedStep& s, std::ostream& err) {
+bool OutsideRange(const SceneModel& model, const SimulatedStep& s, Outcome& outcome) {
   for (size_t a = 0; a < model.actuators.size(); ++a) {
     const Actuator& act = model.actuators[a];
     const double v = s.statics.statics.actuator_value[a];
@@ -317,9 +318,11 @@ bool OutsideRange(const SceneModel& model, const SimulatedStep& s, std::ostream&
     }
     const bool linear = act.kind == Actuator::Kind::kWinch || act.kind == Actuator::Kind::kCylinder;
     const auto show = [linear](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
-    err << "liftplan: error: simulate: step '" << s.name << "': actuator '" << act.name
-        << "': the step needs " << show(v) << ", outside its range [" << show(act.min) << ", "
-        << show(act.max) << "]\n";
+    // A limit the step cannot keep: a failed check (exit 1) that stops the run.
+    outcome.Error(Fault::kCheckFailed, "simulate: step '" + s.name + "': actuator '" + act.name +
+                                           "': the step needs " + show(v) +
+                                           ", outside its range [" + show(act.min) + ", " +
+                                           show(act.max) + "]");
     return true;
   }
   return false;
@@ -342,18 +345,15 @@ void ApplyStepInputs(const PlanStep& plan_step, SceneWorld& world) {
 }
 
 // Every failing check, with the step and the instant where it is worst; exit 1 when any.
-int ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, std::ostream& err) {
-  int code = kExitOk;
+void ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, Outcome& outcome) {
   for (const SimulatedStep& s : steps) {
     for (const CheckResult& c : s.checks) {
       if (c.ok) continue;
-      err << "liftplan: check failed: simulate: step '" << s.name << "': " << c.kind << " "
-          << c.subject << " at t = " << FormatFixed(s.start_sec + c.worst.time, 3)
-          << " s: " << c.worst.text << "\n";
-      code = kExitCheckFailed;
+      outcome.CheckFailed("simulate: step '" + s.name + "': " + c.kind + " " + c.subject +
+                          " at t = " + FormatFixed(s.start_sec + c.worst.time, 3) +
+                          " s: " + c.worst.text);
     }
   }
-  return code;
 }
 
 // The settling phase of a step: viscous damping on the hanging bodies until all of them rest
@@ -391,10 +391,10 @@ int Governing(const std::vector<int64_t>& moving) {
   return governing;
 }
 
-// A step's wait: false (the message in err) if it runs past the sea state's record.
-bool Wait(Runner& runner, int64_t steps, std::ostream& err) {
+// A step's wait: false (the message in outcome) if it runs past the sea state's record.
+bool Wait(Runner& runner, int64_t steps, Outcome& outcome) {
   for (int64_t n = 0; n < steps; ++n) {
-    if (runner.PastSeaState(err)) return false;
+    if (runner.PastSeaState(outcome)) return false;
     runner.Advance();
   }
   return true;
@@ -429,19 +429,20 @@ int AdvanceRamp(const SceneModel& model, const SimulateOptions& o, const SceneWo
   return pace;
 }
 
-int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<SimulatedStep>& steps,
-            std::ostream* csv, std::ostream& err) {
+void RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<SimulatedStep>& steps,
+             std::ostream* csv, Outcome& outcome) {
   if (model.plan.empty()) {
-    err << "liftplan: error: simulate: the scene has no plan steps to run\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, "simulate: the scene has no plan steps to run");
+    return;
   }
-  if (BadOption("--dt", o.dt_sec, false, err) || BadOption("sample", o.sample_sec, false, err) ||
-      BadOption("settle damping", o.settle_damping_per_sec, true, err) ||
-      BadOption("settle speed", o.settle_speed, false, err) ||
-      BadOption("settle hold", o.settle_hold_sec, true, err) ||
-      BadOption("settle max", o.settle_max_sec, true, err) ||
-      BadOption("move max", o.move_max_sec, false, err)) {
-    return kExitBadInput;
+  if (BadOption("--dt", o.dt_sec, false, outcome) ||
+      BadOption("sample", o.sample_sec, false, outcome) ||
+      BadOption("settle damping", o.settle_damping_per_sec, true, outcome) ||
+      BadOption("settle speed", o.settle_speed, false, outcome) ||
+      BadOption("settle hold", o.settle_hold_sec, true, outcome) ||
+      BadOption("settle max", o.settle_max_sec, true, outcome) ||
+      BadOption("move max", o.move_max_sec, false, outcome)) {
+    return;
   }
   const double h = o.dt_sec;
   const int sample_every = static_cast<int>(std::max(1.0, std::round(o.sample_sec / h)));
@@ -453,13 +454,13 @@ int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<Simul
   try {
     first = plan.RunStep(0);
     if (!first.statics.converged) {
-      ReportStaticsFailure(first, err);
-      return kExitNotConverged;
+      ReportStaticsFailure(first, outcome);
+      return;
     }
     world = std::make_unique<SceneWorld>(model, plan.configuration(), h);
   } catch (const std::invalid_argument& e) {
-    err << "liftplan: error: simulate: " << e.what() << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
+    return;
   }
   if (csv) CsvHeader(model, *csv);
   Runner runner(model, *world, sample_every, csv);
@@ -474,14 +475,14 @@ int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<Simul
     try {
       s.statics = i == 0 ? first : plan.RunStep(static_cast<int>(i));
     } catch (const std::invalid_argument& e) {
-      err << "liftplan: error: simulate: " << e.what() << "\n";
-      return kExitBadInput;
+      outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
+      return;
     }
     if (!s.statics.statics.converged) {
-      ReportStaticsFailure(s.statics, err);
-      return kExitNotConverged;
+      ReportStaticsFailure(s.statics, outcome);
+      return;
     }
-    if (OutsideRange(model, s, err)) return kExitCheckFailed;
+    if (OutsideRange(model, s, outcome)) return;
     SimulatedStep& step = s;
     runner.Begin(step);
     step.start_sec = world->time_sec();
@@ -538,12 +539,13 @@ int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<Simul
         }
       }
       if (done || !world->Failure().empty()) break;
-      if (runner.PastSeaState(err)) return kExitBadInput;
+      if (runner.PastSeaState(outcome)) return;
       if (n >= move_limit) {
-        err << "liftplan: error: simulate: step '" << step.name << "': the actuators did not "
-            << "reach their targets within " << FormatFixed(o.move_max_sec, 0)
-            << " s (a speed limit of zero at this load?)\n";
-        return kExitNotConverged;
+        outcome.Error(Fault::kNoEquilibrium,
+                      "simulate: step '" + step.name + "': the actuators did not reach their " +
+                          "targets within " + FormatFixed(o.move_max_sec, 0) +
+                          " s (a speed limit of zero at this load?)");
+        return;
       }
       runner.Advance();
       ++advanced;
@@ -554,65 +556,79 @@ int RunPlan(const SceneModel& model, const SimulateOptions& o, std::vector<Simul
 
     // 2. Wait, undamped.
     const int64_t wait_steps = whole_steps(plan_step.wait);
-    if (!Wait(runner, wait_steps, err)) return kExitBadInput;
+    if (!Wait(runner, wait_steps, outcome)) return;
     step.wait_sec = static_cast<double>(wait_steps) * h;
 
     // 3. Settle, damped; in a sea state nothing comes to rest, and damping would change the
     // response: the step ends after its wait.
     if (!model.environment.present) Settle(runner, *world, o, step);
-    if (runner.PastSeaState(err)) return kExitBadInput;
+    if (runner.PastSeaState(outcome)) return;
     // A state that became non-finite stops the world (SceneWorld::Failure): say so, never a NaN.
     if (!world->Failure().empty()) {
-      err << "liftplan: error: simulate: step '" << step.name << "': " << world->Failure() << "\n";
-      return kExitNotConverged;
+      outcome.Error(Fault::kNoEquilibrium,
+                    "simulate: step '" + step.name + "': " + world->Failure());
+      return;
     }
     world->SetSettlingDamping(0.0);
     loads_before = step.statics.statics.actuator_load;
     runner.Finish();
     steps.push_back(std::move(s));
   }
-  return ReportSimulatedChecks(steps, err);
+  ReportSimulatedChecks(steps, outcome);
 }
 
 }  // namespace
 
-int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
-                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
+void SimulatePlan(const SceneModel& model, const SimulateOptions& o,
+                  std::vector<SimulatedStep>& steps, std::ostream* csv, Outcome& outcome) {
   steps.clear();
-  if (!model.environment.present) return RunPlan(model, o, steps, csv, err);
+  if (!model.environment.present) return RunPlan(model, o, steps, csv, outcome);
   // The sea state's motion drives the prescribed-motion path (engine/waves/environment.h).
   Diagnostics diagnostics;
   SceneModel moving;
   if (!WithEnvironmentMotion(model, kSeaMotionStep, moving, diagnostics)) {
-    err << diagnostics.Format();
-    return kExitBadInput;
+    const std::string text = diagnostics.Format();
+    outcome.ErrorLine(Fault::kBadInput, text.substr(0, text.size() - 1));
+    return;
   }
-  return RunPlan(moving, o, steps, csv, err);
+  RunPlan(moving, o, steps, csv, outcome);
 }
 
-int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
-                std::ostream& err) {
+int SimulatePlan(const SceneModel& model, const SimulateOptions& o,
+                 std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err) {
+  Outcome outcome(err);
+  SimulatePlan(model, o, steps, csv, outcome);
+  return outcome.ExitCode();
+}
+
+void RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                 Outcome& outcome) {
   // The CSV: opened before the run so that a path that cannot be written fails at once.
   OutputFile csv;
   std::string error;
   if (!options.csv_path.empty() && !csv.Open(options.csv_path, error)) {
-    err << "liftplan: error: simulate: --csv " << options.csv_path << ": " << error << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kIo, "simulate: --csv " + options.csv_path + ": " + error);
+    return;
   }
   std::vector<SimulatedStep> steps;
-  const int code =
-      SimulatePlan(model, options, steps, options.csv_path.empty() ? nullptr : &csv.stream(), err);
-  if (code == kExitBadInput && steps.empty()) return code;  // `csv` discards the file
+  SimulatePlan(model, options, steps, options.csv_path.empty() ? nullptr : &csv.stream(), outcome);
+  const int code = outcome.ExitCode();
+  if (code == kExitBadInput && steps.empty()) return;  // `csv` discards the file
   out << (options.json ? SimulateJson(model, options, steps) : SimulateText(model, options, steps));
   // A check that fails is a result of a complete run: its CSV is written. Any other code, or a
   // run that stopped early, leaves nothing.
   const bool complete = steps.size() == model.plan.size();
-  if (code != kExitOk && !(code == kExitCheckFailed && complete)) return code;
+  if (code != kExitOk && !(code == kExitCheckFailed && complete)) return;
   if (!options.csv_path.empty() && !csv.Commit(error)) {
-    err << "liftplan: error: simulate: --csv " << options.csv_path << ": " << error << "\n";
-    return kExitBadInput;
+    outcome.Error(Fault::kIo, "simulate: --csv " + options.csv_path + ": " + error);
   }
-  return code;
+}
+
+int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                std::ostream& err) {
+  Outcome outcome(err);
+  RunSimulate(model, options, out, outcome);
+  return outcome.ExitCode();
 }
 
 }  // namespace liftplan

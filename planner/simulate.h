@@ -81,6 +81,7 @@
 #include "engine/statics/scene_state.h"
 #include "engine/statics/statics.h"
 #include "planner/checks.h"
+#include "planner/outcome.h"
 #include "planner/simulate_dynamics.h"
 #include "planner/static_plan.h"
 
@@ -145,6 +146,9 @@ SceneState SampleWorld(const SceneModel& model, const SceneWorld& world,
 // converge or a move does not end within move_max_sec. Errors go to err.
 int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
                  std::vector<SimulatedStep>& steps, std::ostream* csv, std::ostream& err);
+// The same, its errors and failed checks through `outcome` (its exit code the run's).
+void SimulatePlan(const SceneModel& model, const SimulateOptions& options,
+                  std::vector<SimulatedStep>& steps, std::ostream* csv, Outcome& outcome);
 
 // The command: SimulatePlan, its text (or with options.json its JSON) on `out`, and the CSV
 // written to csv_path through OutputFile (output_files.h): a file gets a temporary file beside
@@ -153,6 +157,8 @@ int SimulatePlan(const SceneModel& model, const SimulateOptions& options,
 // rows as they are made.
 int RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
                 std::ostream& err);
+void RunSimulate(const SceneModel& model, const SimulateOptions& options, std::ostream& out,
+                 Outcome& outcome);
 
 // What RunSimulate prints: the scene, the time step and settling criteria, one line per step,
 // then per step one line per check: "  ok   KIND SUBJECT: worst at t = T s (dT s into the step):

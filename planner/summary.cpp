@@ -303,4 +303,26 @@ std::string CheckSummaryJson(const SceneModel& m) {
   return w.str() + "\n";
 }
 
+void CheckWhatCommandsRefuse(const SceneModel& model, Diagnostics& diagnostics) {
+  // In a sea state, simulate (and report, which runs it) stops once the run outlasts the
+  // record (environment.duration); no settling there, so the waits alone are a lower bound of
+  // the run's length, moves aside.
+  const Environment& e = model.environment;
+  if (!e.present) return;
+  double waits = 0.0;
+  for (size_t i = 0; i < model.plan.size(); ++i) {
+    const PlanStep& step = model.plan[i];
+    waits += step.wait;
+    if (!(waits > e.duration + 1e-9)) continue;
+    diagnostics.Error(step.loc, "plan step " + std::to_string(i + 1) + " '" + step.name +
+                                    "': wait: the plan's waits add up to " + FormatFixed(waits, 3) +
+                                    " s by the end of this step, past the sea state's duration "
+                                    "of " +
+                                    FormatFixed(e.duration, 3) +
+                                    " s (environment.duration); simulate and report would stop "
+                                    "there");
+    return;
+  }
+}
+
 }  // namespace liftplan

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "engine/compile/diagnostics.h"
 #include "engine/compile/scene_model.h"
 
 namespace liftplan {
@@ -34,5 +35,11 @@ struct SceneCounts {
 SceneCounts CountScene(const SceneModel& model);
 std::string CheckSummaryText(const SceneModel& model);
 std::string CheckSummaryJson(const SceneModel& model);
+
+// What a command refuses as bad input for a reason the scene alone gives, where compiling
+// accepts it (the compiler accepts what `solve` can run): `check` refuses it too, so that
+// `check` refuses what any command would refuse. Today: in a sea state, a plan whose waits
+// alone outlast the record, which `simulate` and `report` stop at.
+void CheckWhatCommandsRefuse(const SceneModel& model, Diagnostics& diagnostics);
 
 }  // namespace liftplan

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # One test program; every test case is registered with CTest by gtest_discover_tests.
 add_executable(liftplan_tests
+  cli_boundary_test.cpp
   cli_test.cpp
   compile_engine_limits_test.cpp
   compile_refusals_test.cpp
