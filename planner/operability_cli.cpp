@@ -73,13 +73,13 @@ struct Args {
   std::vector<std::string> dirs;  // merge
 };
 
-bool Fail(std::ostream& err, const std::string& what) {
-  err << "liftplan: error: " << what << "\n";
+bool Fail(Outcome& outcome, const std::string& what) {
+  outcome.Error(Fault::kBadInput, what);
   return false;
 }
 
 bool ParseOptions(const std::vector<std::string>& args, Args& a, std::ostream& out,
-                  std::ostream& err, bool& help) {
+                  Outcome& outcome, bool& help) {
   const std::string command = args[0];
   const bool merge = command == "merge";
   std::map<std::string, std::string*> single = {{"--out", &a.out}};
@@ -116,62 +116,63 @@ bool ParseOptions(const std::vector<std::string>& args, Args& a, std::ostream& o
         single.count(name) || (!merge && (name == "--step" || name == "--set"));
     if (dashed && takes_value && eq == std::string::npos) {
       if (i + 1 >= args.size())
-        return Fail(err, command + ": " + name +
-                             ": expected a value after it, found the end of "
-                             "the command line");
+        return Fail(outcome, command + ": " + name +
+                                 ": expected a value after it, found the end of "
+                                 "the command line");
       value = args[++i];
     }
     if (single.count(name)) {
       if (!single[name]->empty())
-        return Fail(
-            err, command + ": " + name + " given twice ('" + *single[name] + "', '" + value + "')");
-      if (value.empty()) return Fail(err, command + ": " + name + ": expected a value");
+        return Fail(outcome, command + ": " + name + " given twice ('" + *single[name] + "', '" +
+                                 value + "')");
+      if (value.empty()) return Fail(outcome, command + ": " + name + ": expected a value");
       *single[name] = value;
     } else if (!merge && name == "--step") {
       a.steps.push_back(value);
     } else if (!merge && name == "--set") {
       a.overrides.push_back(Override{value});
     } else if (!arg.empty() && arg[0] == '-') {
-      return Fail(
-          err, command + ": unknown option '" + arg + "' (see 'liftplan " + command + " --help')");
+      return Fail(outcome, command + ": unknown option '" + arg + "' (see 'liftplan " + command +
+                               " --help')");
     } else if (merge) {
       a.dirs.push_back(arg);
     } else if (a.scene.empty()) {
       a.scene = arg;
     } else {
-      return Fail(err, command + ": expected one scene file, got a second: '" + arg + "'");
+      return Fail(outcome, command + ": expected one scene file, got a second: '" + arg + "'");
     }
   }
   return true;
 }
 
 bool ParseCount(const std::string& name, const std::string& text, int lo, int hi, int& v,
-                std::ostream& err) {
+                Outcome& outcome) {
   bool ok = !text.empty() && text.size() < 8 &&
             std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (ok) v = std::stoi(text);
   if (!ok || v < lo || v > hi) {
-    return Fail(err, "operability: " + name + ": expected a whole number from " +
-                         std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text + "'");
+    return Fail(outcome, "operability: " + name + ": expected a whole number from " +
+                             std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + text +
+                             "'");
   }
   return true;
 }
 
 bool ParsePositive(const std::string& name, const std::string& text, Dimension d,
-                   const char* example, double& v, std::ostream& err) {
+                   const char* example, double& v, Outcome& outcome) {
   if (text.empty()) return true;
   const QuantityResult q = ParseQuantity(text, d);
-  if (!q.ok) return Fail(err, "operability: " + name + " " + text + ": " + q.error);
+  if (!q.ok) return Fail(outcome, "operability: " + name + " " + text + ": " + q.error);
   if (!(q.value > 0.0))
-    return Fail(err, "operability: " + name + ": expected a positive value such as '" + example +
-                         "', got '" + text + "'");
+    return Fail(outcome, "operability: " + name + ": expected a positive value such as '" +
+                             example + "', got '" + text + "'");
   v = q.value;
   return true;
 }
 
-// The study from the options and the scene; false (message on err) for bad input.
+// The study from the options and the scene; false (message in outcome) for bad input.
 bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int& jobs, int& shard_k,
-               int& shard_n, std::ostream& err) {
+               int& shard_n, Outcome& outcome) {
   const struct {
     const char* name;
     const std::string& text;
@@ -182,15 +183,15 @@ bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int&
                 {"--heading", a.heading, Dimension::kAngle, s.headings}};
   for (const auto& r : ranges) {
     if (r.text.empty())
-      return Fail(err, std::string("operability: expected ") + r.name + " START:STOP:STEP");
+      return Fail(outcome, std::string("operability: expected ") + r.name + " START:STOP:STEP");
     std::string error;
     if (!ParseGridRange(r.text, r.d, r.values, error, 1000))
-      return Fail(err, std::string("operability: ") + r.name + " " + r.text + ": " + error);
+      return Fail(outcome, std::string("operability: ") + r.name + " " + r.text + ": " + error);
     if (r.d != Dimension::kAngle && !(r.values.front() > 0.0))
-      return Fail(err, std::string("operability: ") + r.name + " " + r.text +
-                           ": expected a positive START");
+      return Fail(outcome, std::string("operability: ") + r.name + " " + r.text +
+                               ": expected a positive START");
   }
-  if (model.plan.empty()) return Fail(err, "operability: the scene has no plan steps");
+  if (model.plan.empty()) return Fail(outcome, "operability: the scene has no plan steps");
   for (const std::string& name : a.steps) {
     int found = -1;
     for (size_t i = 0; i < model.plan.size(); ++i) {
@@ -199,46 +200,46 @@ bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int&
     if (found < 0) {
       std::string known;
       for (const PlanStep& p : model.plan) known += (known.empty() ? "'" : ", '") + p.name + "'";
-      return Fail(err,
+      return Fail(outcome,
                   "operability: --step: the plan has no step '" + name + "'; its steps: " + known);
     }
     if (std::find(s.steps.begin(), s.steps.end(), found) != s.steps.end())
-      return Fail(err, "operability: --step '" + name + "' given twice");
+      return Fail(outcome, "operability: --step '" + name + "' given twice");
     s.steps.push_back(found);
   }
   std::sort(s.steps.begin(), s.steps.end());
   if (s.steps.empty()) {
     for (size_t i = 0; i < model.plan.size(); ++i) s.steps.push_back(static_cast<int>(i));
   }
-  if (!a.seeds.empty() && !ParseCount("--seeds", a.seeds, 1, 1000, s.seeds, err)) return false;
+  if (!a.seeds.empty() && !ParseCount("--seeds", a.seeds, 1, 1000, s.seeds, outcome)) return false;
   s.base_seed = model.environment.present ? model.environment.seed : 0;
-  if (!ParsePositive("--duration", a.duration, Dimension::kTime, "30 min", s.duration, err) ||
-      !ParsePositive("--dt", a.dt, Dimension::kTime, "0.01 s", s.dt, err) ||
-      !ParsePositive("--max-swing", a.max_swing, Dimension::kLength, "1 m", s.max_swing, err) ||
+  if (!ParsePositive("--duration", a.duration, Dimension::kTime, "30 min", s.duration, outcome) ||
+      !ParsePositive("--dt", a.dt, Dimension::kTime, "0.01 s", s.dt, outcome) ||
+      !ParsePositive("--max-swing", a.max_swing, Dimension::kLength, "1 m", s.max_swing, outcome) ||
       !ParsePositive("--max-tip-heave", a.max_tip_heave, Dimension::kLength, "2 m", s.max_tip_heave,
-                     err)) {
+                     outcome)) {
     return false;
   }
   if (!a.gamma.empty()) {
     const QuantityResult q = ParseQuantity(a.gamma, Dimension::kDimensionless);
     if (!q.ok || !(q.value >= 1.0 && q.value <= 7.0))
-      return Fail(err, "operability: --gamma: expected a peak enhancement from 1 to 7, got '" +
-                           a.gamma + "'");
+      return Fail(outcome, "operability: --gamma: expected a peak enhancement from 1 to 7, got '" +
+                               a.gamma + "'");
     s.gamma = q.value;
   }
   cpu_set_t cpus;
   jobs = sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : 1;
-  if (!a.jobs.empty() && !ParseCount("--jobs", a.jobs, 1, 1024, jobs, err)) return false;
+  if (!a.jobs.empty() && !ParseCount("--jobs", a.jobs, 1, 1024, jobs, outcome)) return false;
   shard_k = shard_n = 1;
   if (!a.shard.empty()) {
     std::string error;
     if (!ParseShard(a.shard, shard_k, shard_n, error))
-      return Fail(err, "operability: --shard: " + error);
+      return Fail(outcome, "operability: --shard: " + error);
   }
-  if (a.out.empty()) return Fail(err, "operability: expected --out DIR");
+  if (a.out.empty()) return Fail(outcome, "operability: expected --out DIR");
   const std::string refused = CheckStudyAgainstScene(model, s);
   if (!refused.empty()) {
-    err << refused << "\n";
+    outcome.ErrorLine(Fault::kBadInput, refused);  // with its place in the RAO file, or not
     return false;
   }
   return true;
@@ -251,33 +252,34 @@ std::string FileText(const fs::path& p) {
   return ss.str();
 }
 
-// DIR must be new, empty, or hold this very study: false (message on err) otherwise.
-bool CheckOutDir(const std::string& dir, const StudyInfo& info, std::ostream& err) {
+// DIR must be new, empty, or hold this very study: false (message in outcome) otherwise.
+bool CheckOutDir(const std::string& dir, const StudyInfo& info, Outcome& outcome) {
   std::error_code ec;
   const fs::path p(dir);
   if (!fs::exists(p, ec)) {
     const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
     if (!fs::is_directory(parent, ec))
-      return Fail(err, "operability: --out " + dir + ": its parent folder does not exist");
+      return Fail(outcome, "operability: --out " + dir + ": its parent folder does not exist");
     return true;
   }
-  if (!fs::is_directory(p, ec)) return Fail(err, "operability: --out " + dir + ": not a folder");
+  if (!fs::is_directory(p, ec))
+    return Fail(outcome, "operability: --out " + dir + ": not a folder");
   const fs::path study = p / kStudyFile;
   if (fs::exists(study, ec)) {
     if (FileText(study) == info.text) return true;
     StudyInfo other;
     std::string error;
     const bool read = ReadStudyInfo(study.string(), other, error);
-    return Fail(err, "operability: --out " + dir + ": holds " +
-                         (read && other.scene_sha256 != info.scene_sha256
-                              ? "a study of another scene (SHA-256 " + other.scene_sha256 + ")"
-                              : std::string("another study (the grid, the settings or the "
-                                            "--set overrides differ)")) +
-                         "; give a new folder");
+    return Fail(outcome, "operability: --out " + dir + ": holds " +
+                             (read && other.scene_sha256 != info.scene_sha256
+                                  ? "a study of another scene (SHA-256 " + other.scene_sha256 + ")"
+                                  : std::string("another study (the grid, the settings or the "
+                                                "--set overrides differ)")) +
+                             "; give a new folder");
   }
   if (!fs::is_empty(p, ec))
-    return Fail(err, "operability: --out " + dir +
-                         ": a folder that is neither empty nor an operability study's");
+    return Fail(outcome, "operability: --out " + dir +
+                             ": a folder that is neither empty nor an operability study's");
   return true;
 }
 
@@ -374,10 +376,7 @@ int RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pen
 void RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, Outcome& outcome) {
   const std::vector<OperabilityCase> cases = EnumerateCases(info.study);
   int index = -1;
-  if (!ParseCount("--case", a.case_index, 0, std::max(0, info.cases - 1), index,
-                  outcome.stream())) {
-    return outcome.Record(kExitBadInput);
-  }
+  if (!ParseCount("--case", a.case_index, 0, std::max(0, info.cases - 1), index, outcome)) return;
   if (FileText(fs::path(a.out) / kStudyFile) != info.text) {
     return outcome.Error(Fault::kBadInput,
                          "operability: --case: " + a.out + " holds no study.json of this study");
@@ -405,14 +404,13 @@ void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
   if (!model || diagnostics.HasErrors()) return outcome.Refuse(diagnostics);
   OperabilityStudy study;
   int jobs = 1, shard_k = 1, shard_n = 1;
-  if (!MakeStudy(a, *model, study, jobs, shard_k, shard_n, err))
-    return outcome.Record(kExitBadInput);
+  if (!MakeStudy(a, *model, study, jobs, shard_k, shard_n, outcome)) return;
   StudyInfo info;
   std::string error;
   if (!MakeStudyInfo(*model, a.overrides, study, info, error))
     return outcome.Error(Fault::kBadInput, "operability: " + error);
   if (!a.case_index.empty()) return RunCase(a, *model, info, outcome);
-  if (!CheckOutDir(a.out, info, err)) return outcome.Record(kExitBadInput);
+  if (!CheckOutDir(a.out, info, outcome)) return;
   std::error_code ec;
   fs::create_directory(a.out, ec);
   if (ec) return outcome.Error(Fault::kIo, "operability: --out " + a.out + ": " + ec.message());
@@ -450,8 +448,7 @@ int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& ou
   Outcome outcome(err);
   Args a;
   bool help = false;
-  if (!ParseOptions(args, a, out, err, help)) outcome.Record(kExitBadInput);
-  if (help || outcome.Failed()) return outcome.ExitCode();
+  if (!ParseOptions(args, a, out, outcome, help) || help) return outcome.ExitCode();
   if (args[0] == "operability") {
     Operability(a, out, outcome);
     return outcome.ExitCode();
