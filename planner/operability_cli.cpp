@@ -435,10 +435,10 @@ void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
         << "; 'liftplan merge' builds the tables from every shard's folder\n";
     return;
   }
-  const int tables = WriteOperabilityTables({a.out}, a.out, err);
+  WriteOperabilityTables({a.out}, a.out, outcome);
+  const int tables = outcome.ExitCode();
   if (tables == kExitOk || tables == kExitNotConverged)
     err << "operability: tables in " << (fs::path(a.out) / "operability.html").string() << "\n";
-  outcome.Record(tables);
 }
 
 }  // namespace
@@ -459,11 +459,11 @@ int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& ou
     return outcome.ExitCode();
   }
   const std::string target = a.out.empty() ? a.dirs[0] : a.out;
-  const int code = WriteOperabilityTables(a.dirs, target, err);
+  WriteOperabilityTables(a.dirs, target, outcome);
+  const int code = outcome.ExitCode();
   if (code == kExitOk || code == kExitNotConverged)
     err << "merge: tables in " << (fs::path(target) / "operability.html").string() << "\n";
-  outcome.Record(code);
-  return outcome.ExitCode();
+  return code;
 }
 
 }  // namespace liftplan

@@ -288,32 +288,29 @@ std::map<int, fs::path> CaseFiles(const fs::path& dir) {
 
 }  // namespace
 
-int WriteOperabilityTables(const std::vector<std::string>& dirs, const std::string& out_dir,
-                           std::ostream& err) {
-  const std::string who = "liftplan: error: merge: ";
+void WriteOperabilityTables(const std::vector<std::string>& dirs, const std::string& out_dir,
+                            Outcome& outcome) {
+  const auto refuse = [&](const std::string& what) {
+    outcome.Error(Fault::kBadInput, "merge: " + what);
+  };
   StudyInfo info;
   std::string error;
   for (size_t d = 0; d < dirs.size(); ++d) {
     StudyInfo other;
     const std::string path = (fs::path(dirs[d]) / kStudyFile).string();
-    if (!ReadStudyInfo(path, other, error)) {
-      err << who << error << "\n";
-      return kExitBadInput;
-    }
+    if (!ReadStudyInfo(path, other, error)) return refuse(error);
     if (d == 0) {
       info = other;
       continue;
     }
     if (other.scene_sha256 != info.scene_sha256) {
-      err << who << path << ": a study of another scene (SHA-256 " << other.scene_sha256
-          << ") than " << dirs[0] << " (SHA-256 " << info.scene_sha256
-          << "): shards of different scenes are not merged\n";
-      return kExitBadInput;
+      return refuse(path + ": a study of another scene (SHA-256 " + other.scene_sha256 + ") than " +
+                    dirs[0] + " (SHA-256 " + info.scene_sha256 +
+                    "): shards of different scenes are not merged");
     }
     if (other.text != info.text) {
-      err << who << path << ": another study of the scene than " << dirs[0]
-          << " (the grid, the settings or the --set overrides differ)\n";
-      return kExitBadInput;
+      return refuse(path + ": another study of the scene than " + dirs[0] +
+                    " (the grid, the settings or the --set overrides differ)");
     }
   }
   std::vector<CaseResult> cases(static_cast<size_t>(info.cases));
@@ -322,27 +319,23 @@ int WriteOperabilityTables(const std::vector<std::string>& dirs, const std::stri
   for (const std::string& dir : dirs) {
     for (const auto& [index, path] : CaseFiles(dir)) {
       if (index >= info.cases) {
-        err << who << path.string() << ": no case " << index << " in a study of " << info.cases
-            << " cases\n";
-        return kExitBadInput;
+        return refuse(path.string() + ": no case " + std::to_string(index) + " in a study of " +
+                      std::to_string(info.cases) + " cases");
       }
       const size_t i = static_cast<size_t>(index);
       const std::string text = FileText(path);
       if (!found[i].empty()) {
         if (found[i] != text) {
-          err << who << CaseText(info, cases[i].c) << " is in " << where[i] << " and in "
-              << path.string() << " with different results\n";
-          return kExitBadInput;
+          return refuse(CaseText(info, cases[i].c) + " is in " + where[i] + " and in " +
+                        path.string() + " with different results");
         }
         continue;
       }
       bool same_study = false;
       if (!ReadCaseFile(path.string(), info, cases[i], same_study, error) ||
           cases[i].c.index != index) {
-        err << who
-            << (error.empty() ? path.string() + ": not case " + std::to_string(index) : error)
-            << "\n";
-        return kExitBadInput;
+        return refuse(error.empty() ? path.string() + ": not case " + std::to_string(index)
+                                    : error);
       }
       found[i] = text;
       where[i] = path.string();
@@ -354,37 +347,30 @@ int WriteOperabilityTables(const std::vector<std::string>& dirs, const std::stri
     if (found[i].empty()) missing.push_back(static_cast<int>(i));
   }
   if (!missing.empty()) {
-    err << who << missing.size() << " of " << info.cases << " cases are missing:";
+    std::ostringstream text;
+    text << missing.size() << " of " << info.cases << " cases are missing:";
     for (size_t k = 0; k < missing.size() && k < 10; ++k)
-      err << (k ? "," : "") << " " << CaseText(info, all[static_cast<size_t>(missing[k])]);
-    if (missing.size() > 10) err << " and " << missing.size() - 10 << " more";
-    err << "; nothing was written\n";
-    return kExitBadInput;
+      text << (k ? "," : "") << " " << CaseText(info, all[static_cast<size_t>(missing[k])]);
+    if (missing.size() > 10) text << " and " << missing.size() - 10 << " more";
+    text << "; nothing was written";
+    return refuse(text.str());
   }
   const OperabilityTables t = MakeOperabilityTables(info, cases);
   std::error_code ec;
   fs::create_directory(out_dir, ec);  // a new --out of merge; its parent must exist
-  if (ec) {
-    err << who << out_dir << ": " << ec.message() << "\n";
-    return kExitBadInput;
-  }
+  if (ec) return outcome.Error(Fault::kIo, "merge: " + out_dir + ": " + ec.message());
   for (const auto& [name, text] :
        {std::pair<const char*, const std::string*>{"operability.json", &t.json},
         {"operability.csv", &t.csv},
         {"operability.html", &t.html}}) {
-    if (!WriteOutputFile((fs::path(out_dir) / name).string(), *text, error)) {
-      err << who << error << "\n";
-      return kExitBadInput;
-    }
+    if (!WriteOutputFile((fs::path(out_dir) / name).string(), *text, error))
+      return outcome.Error(Fault::kIo, "merge: " + error);
   }
-  int code = kExitOk;
   for (const CaseResult& r : cases) {
     if (r.simulated) continue;
-    err << "liftplan: error: operability: " << CaseText(info, r.c) << ": no result: " << r.error
-        << "\n";
-    code = kExitNotConverged;
+    outcome.Error(Fault::kNoEquilibrium,
+                  "operability: " + CaseText(info, r.c) + ": no result: " + r.error);
   }
-  return code;
 }
 
 }  // namespace liftplan

@@ -18,15 +18,17 @@
 #include <vector>
 
 #include "planner/operability_files.h"
+#include "planner/outcome.h"
 
 namespace liftplan {
 
 // Reads study.json and every case file in `dirs` and writes the three tables into `out_dir`.
 // Refuses (exit 2, nothing written) folders of different scenes or studies, case files of
 // another study, a case missing from all of them (listed), and a case found twice with
-// different contents. Returns 0, or 3 after writing the tables when a case has no result.
-int WriteOperabilityTables(const std::vector<std::string>& dirs, const std::string& out_dir,
-                           std::ostream& err);
+// different contents. Its messages and exit code go to `outcome`: 0, or 3 after writing the
+// tables when a case has no result.
+void WriteOperabilityTables(const std::vector<std::string>& dirs, const std::string& out_dir,
+                            Outcome& outcome);
 
 // The tables' texts from a study and one result per case (index order).
 struct OperabilityTables {
