@@ -278,6 +278,16 @@ TEST(CliBoundary, CheckRefusesAPlanWhoseWaitsOutlastTheSeaState) {
   const CliRun simulate = Cli(args);
   EXPECT_EQ(simulate.code, kExitBadInput) << simulate.err;
   EXPECT_THAT(simulate.err, HasSubstr("past the sea state's duration of 20.000 s"));
+  // And report, which runs the plan in the sea state, writes nothing.
+  TempFolder tmp("liftplan_boundary");
+  const std::string dir = (tmp.path() / "report").string();
+  args[0] = "report";
+  args.insert(args.end(), {"--out", dir});
+  const CliRun report = Cli(args);
+  EXPECT_EQ(report.code, kExitBadInput) << report.err;
+  EXPECT_THAT(report.err, HasSubstr("liftplan: error: report: the plan in the sea state "
+                                    "(simulate) stopped; nothing was written\n"));
+  EXPECT_FALSE(std::filesystem::exists(dir));
   // The record as the scene gives it (40 s) is long enough: check accepts it.
   const CliRun fine = Cli({"check", scene});
   EXPECT_EQ(fine.code, kExitOk) << fine.err;
