@@ -200,7 +200,7 @@ PlanStep StartOf(const SceneModel& m, int last) {
 }  // namespace
 
 bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const OperabilityCase& c,
-               SceneModel& out, std::ostream& err) {
+               SceneModel& out, Outcome& outcome) {
   out = model;
   const PlanStep& step = model.plan[static_cast<size_t>(c.step)];
   PlanStep start = StartOf(model, std::max(c.step - 1, 0));
@@ -224,17 +224,17 @@ bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const Ope
     StaticPlan plan(out);
     const StepResult first = plan.RunStep(0);
     if (!first.statics.converged) {
-      err << "liftplan: error: operability: " << NoEquilibriumText(first) << "\n";
+      outcome.Error(Fault::kBadInput, "operability: " + NoEquilibriumText(first));
       return false;
     }
     const StepResult second = plan.RunStep(1);
     if (!second.statics.converged) {
-      err << "liftplan: error: operability: " << NoEquilibriumText(second) << "\n";
+      outcome.Error(Fault::kBadInput, "operability: " + NoEquilibriumText(second));
       return false;
     }
     move = std::max(0.0, second.duration - step.wait);
   } catch (const std::invalid_argument& ex) {
-    err << "liftplan: error: operability: " << ex.what() << "\n";
+    outcome.Error(Fault::kBadInput, std::string("operability: ") + ex.what());
     return false;
   }
   out.plan[1].wait = std::max(step.wait, study.duration - move);
@@ -325,12 +325,12 @@ void Evaluate(const SceneModel& m, const OperabilityStudy& study, const Simulate
 
 }  // namespace
 
-int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
-                       const OperabilityCase& c, CaseResult& result, std::ostream& err) {
+void RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
+                        const OperabilityCase& c, CaseResult& result, Outcome& outcome) {
   result = CaseResult{};
   result.c = c;
   SceneModel m;
-  if (!CaseModel(model, study, c, m, err)) return kExitBadInput;
+  if (!CaseModel(model, study, c, m, outcome)) return;
   SimulateOptions options;
   options.dt_sec = study.dt;
   std::vector<SimulatedStep> steps;
@@ -339,7 +339,7 @@ int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
   if (steps.size() == 2) {
     result.simulated = true;
     Evaluate(model, study, steps[0], steps[1], result);
-    return kExitOk;
+    return;
   }
   // The first line of what the time domain said, without its "liftplan: error: simulate: ".
   std::string text = messages.str();
@@ -350,11 +350,23 @@ int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
     // A world that became non-finite or a move that did not end: this sea state has no result.
     result.error = text;
     result.utilisation.assign(OperabilityCriteria(model).size(), 0.0);
-    return kExitOk;
+    return;
   }
-  err << "liftplan: error: operability: step '" << model.plan[static_cast<size_t>(c.step)].name
-      << "': " << text << "\n";
-  return kExitBadInput;
+  outcome.Error(Fault::kBadInput, "operability: step '" +
+                                      model.plan[static_cast<size_t>(c.step)].name + "': " + text);
+}
+
+bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const OperabilityCase& c,
+               SceneModel& out, std::ostream& err) {
+  Outcome outcome(err);
+  return CaseModel(model, study, c, out, outcome);
+}
+
+int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
+                       const OperabilityCase& c, CaseResult& result, std::ostream& err) {
+  Outcome outcome(err);
+  RunOperabilityCase(model, study, c, result, outcome);
+  return outcome.ExitCode();
 }
 
 std::string CheckStudyAgainstScene(const SceneModel& model, const OperabilityStudy& study) {

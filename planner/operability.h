@@ -45,6 +45,7 @@
 #include "engine/compile/document.h"
 #include "engine/compile/scene_model.h"
 #include "engine/compile/units.h"
+#include "planner/outcome.h"
 
 namespace liftplan {
 
@@ -106,12 +107,16 @@ struct CaseResult {
 // message on err when the start of the step has no equilibrium or the plan cannot be run.
 bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const OperabilityCase& c,
                SceneModel& out, std::ostream& err);
+bool CaseModel(const SceneModel& model, const OperabilityStudy& study, const OperabilityCase& c,
+               SceneModel& out, Outcome& outcome);
 
 // Runs one case. Returns an exit code of cli.h: 0 with `result` (simulated, or not when the time
 // domain stopped in this sea state: a result that says so), 2 for a plan the time domain cannot
 // run in any sea state (the message on err).
 int RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
                        const OperabilityCase& c, CaseResult& result, std::ostream& err);
+void RunOperabilityCase(const SceneModel& model, const OperabilityStudy& study,
+                        const OperabilityCase& c, CaseResult& result, Outcome& outcome);
 
 // The checks a study refuses before anything is written: a scene without an environment (no
 // RAOs), a Tp outside the RAO table's periods, a heading it does not cover. Empty when fine,

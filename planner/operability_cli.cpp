@@ -301,25 +301,27 @@ void Progress(std::ostream& out, int done, int total) {
       << " cases" << std::flush;
 }
 
-// Runs the pending cases, `jobs` worker processes at a time. Returns an exit code.
-int RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pending, int jobs,
-               std::ostream& out, std::ostream& err) {
+// Runs the pending cases, `jobs` worker processes at a time; the first that fails stops the
+// study (in `outcome`).
+void RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pending, int jobs,
+                std::ostream& out, Outcome& outcome) {
+  std::ostream& err = outcome.stream();
   char exe[4096];
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) {
-    err << "liftplan: error: operability: cannot find this program (/proc/self/exe): "
-        << std::strerror(errno) << "\n";
-    return kExitBadInput;
+    return outcome.Error(Fault::kBadInput,
+                         std::string("operability: cannot find this program (/proc/self/exe): ") +
+                             std::strerror(errno));
   }
   exe[n] = '\0';
   const bool bar = isatty(STDOUT_FILENO) == 1;
   std::map<pid_t, int> running;  // pid -> case index
   size_t next = 0;
-  int done = 0, code = kExitOk;
+  int done = 0;
   const pid_t parent = getpid();
   if (bar) Progress(out, 0, static_cast<int>(pending.size()));
   while (next < pending.size() || !running.empty()) {
-    while (code == kExitOk && next < pending.size() && static_cast<int>(running.size()) < jobs) {
+    while (!outcome.Failed() && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const int index = pending[next++];
       std::vector<std::string> argv = a.all;
       argv.insert(argv.end(), {"--case", std::to_string(index)});
@@ -337,9 +339,9 @@ int RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pen
         _exit(127);
       }
       if (pid < 0) {
-        err << "liftplan: error: operability: cannot start a worker: " << std::strerror(errno)
-            << "\n";
-        code = kExitNotConverged;
+        // The study did not finish: exit 3, as a worker that did not.
+        outcome.Error(Fault::kNoEquilibrium,
+                      std::string("operability: cannot start a worker: ") + std::strerror(errno));
         break;
       }
       running[pid] = index;
@@ -358,18 +360,19 @@ int RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pen
     ++done;
     if (bar) Progress(out, done, static_cast<int>(pending.size()));
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!ok && code == kExitOk) {
-      err << "\nliftplan: error: operability: the worker of "
-          << CaseText(info, EnumerateCases(info.study)[static_cast<size_t>(index)])
-          << (WIFSIGNALED(status) ? " was killed by signal " + std::to_string(WTERMSIG(status))
-                                  : " ended with exit code " + std::to_string(WEXITSTATUS(status)))
-          << "\n";
-      code = WIFEXITED(status) && WEXITSTATUS(status) == kExitBadInput ? kExitBadInput
-                                                                       : kExitNotConverged;
+    if (!ok && !outcome.Failed()) {
+      err << "\n";  // after the worker's own message
+      outcome.Error(WIFEXITED(status) && WEXITSTATUS(status) == kExitBadInput
+                        ? Fault::kBadInput
+                        : Fault::kNoEquilibrium,
+                    "operability: the worker of " +
+                        CaseText(info, EnumerateCases(info.study)[static_cast<size_t>(index)]) +
+                        (WIFSIGNALED(status)
+                             ? " was killed by signal " + std::to_string(WTERMSIG(status))
+                             : " ended with exit code " + std::to_string(WEXITSTATUS(status))));
     }
   }
   if (bar) out << "\n";
-  return code;
 }
 
 // A worker: one case, its file written whole.
@@ -382,8 +385,7 @@ void RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, Outc
                          "operability: --case: " + a.out + " holds no study.json of this study");
   }
   CaseResult r;
-  outcome.Record(RunOperabilityCase(model, info.study, cases[static_cast<size_t>(index)], r,
-                                    outcome.stream()));
+  RunOperabilityCase(model, info.study, cases[static_cast<size_t>(index)], r, outcome);
   if (outcome.Failed()) return;
   std::string error;
   if (!WriteOutputFile((fs::path(a.out) / CaseFileName(index)).string(), CaseJson(info, r),
@@ -428,7 +430,7 @@ void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
   if (!a.shard.empty()) err << ", shard " << shard_k << "/" << shard_n << ": " << mine.size();
   err << "; " << mine.size() - pending.size() << " done before, " << pending.size() << " to run on "
       << std::min<size_t>(static_cast<size_t>(jobs), pending.size()) << " workers\n";
-  outcome.Record(RunWorkers(a, info, pending, jobs, out, err));
+  RunWorkers(a, info, pending, jobs, out, outcome);
   if (outcome.Failed()) return;
   if (!a.shard.empty()) {
     err << "operability: shard " << shard_k << "/" << shard_n << " done in " << a.out
