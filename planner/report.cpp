@@ -128,8 +128,8 @@ std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& step
                         const std::vector<RenderState>& states) {
   std::ostringstream o;
   o << "<h2>Summary</h2>\n<table>\n<tr>" << Th("Step") << Th("Name") << Th("Equilibrium")
-    << Th("Hook loads") << Th("Highest rope utilisation (tension / MBL)") << Th("Warnings")
-    << Th("Limit checks") << "</tr>\n";
+    << Th("Rope pull on each hook") << Th("Highest rope utilisation (tension / MBL)")
+    << Th("Warnings") << Th("Limit checks") << "</tr>\n";
   for (size_t i = 0; i < steps.size(); ++i) {
     const StaticsResult& s = steps[i].statics;
     o << "<tr>" << Td(std::to_string(i + 1)) << "<td><a href=\"#step-" << i + 1 << "\">"
@@ -204,8 +204,10 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
     << "axes.</p>\n";
 
   o << SummaryHtml(m, steps, states);
-  o << "<p class=\"meta\">Hook load: the resultant pull of the ropes on the hook (hook block, "
-    << "rigging and load). Rope utilisation: line tension in one part over its minimum breaking "
+  o << "<p class=\"meta\">Rope pull on each hook: the resultant pull of the hoist ropes on the "
+    << "hook, which carries the hook block itself, the rigging and the load; the hook loads of "
+    << "the weights section are that pull less the hook block, as the load charts take them. "
+    << "Rope utilisation: line tension in one part over its minimum breaking "
     << "load, without a safety factor; it is a figure, not a check. Limit checks: load charts "
     << "(dynamic hook load = DAF x static hook load against the SWL at the radius), rope "
     << "tension against MBL over the safety factor, slack ropes, clearance, load tilt and "
