@@ -116,7 +116,7 @@ add_test(NAME cli.check_e4_scene
          COMMAND liftplan check scenes/e4_simple_crane.yaml
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.bad_scene_exits_2
-         COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed_bad_yaml.yaml; test $? -eq 2"
+         COMMAND sh -c "$<TARGET_FILE:liftplan> check tests/data/malformed/malformed_bad_yaml.yaml; test $? -eq 2"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Operability studies on a cluster: a one-node Slurm on localhost running

@@ -11,7 +11,7 @@ namespace liftplan {
 namespace {
 
 const std::string kData = LIFTPLAN_TEST_DATA_DIR;
-const std::string kScene = kData + "/doc_scene.yaml";
+const std::string kScene = kData + "/doc/doc_scene.yaml";
 
 std::optional<SceneModel> Compile(const std::vector<std::string>& sets, Diagnostics& diag) {
   std::vector<Override> overrides;
@@ -63,12 +63,12 @@ TEST(Include, LocationsPointIntoTheFileThatHoldsTheValue) {
   const DocNode* aft = doc->Find("cranes")->Find("aft");
   const DocNode* mass = aft->Find("bodies")->Find("column")->Find("mass");
   ASSERT_NE(mass, nullptr);
-  EXPECT_EQ(mass->loc.file, kData + "/doc_crane.yaml");
+  EXPECT_EQ(mass->loc.file, kData + "/doc/doc_crane.yaml");
   EXPECT_EQ(mass->loc.line, 5);
   EXPECT_EQ(mass->loc.column, 11);
   const DocNode* fwd_mass =
       doc->Find("cranes")->Find("fwd")->Find("bodies")->Find("column")->Find("mass");
-  EXPECT_EQ(fwd_mass->loc.file, kData + "/doc_crane_heavy.yaml");
+  EXPECT_EQ(fwd_mass->loc.file, kData + "/doc/doc_crane_heavy.yaml");
   EXPECT_EQ(fwd_mass->loc.line, 4);
   const DocNode* base = aft->Find("base");
   EXPECT_EQ(base->loc.file, kScene);
@@ -173,8 +173,8 @@ TEST(Document, AMergeKeyMustNameAMapping) {
 
 TEST(Compiler, ReportsSeveralErrorsAtOnceInFileOrder) {
   Diagnostics diag;
-  EXPECT_FALSE(CompileScene(kData + "/doc_three_errors.yaml", {}, diag));
-  const std::string f = kData + "/doc_three_errors.yaml";
+  EXPECT_FALSE(CompileScene(kData + "/doc/doc_three_errors.yaml", {}, diag));
+  const std::string f = kData + "/doc/doc_three_errors.yaml";
   ASSERT_EQ(diag.errors().size(), 3u) << diag.Format();
   EXPECT_EQ(FormatDiagnostic(diag.errors()[0])
                 .rfind(f + ":4:9: error: vessel: heel: expected an angle", 0),
@@ -193,7 +193,7 @@ TEST(Compiler, ReadsAVesselMotionFileWithUnitsInTheHeader) {
   // A --set value's relative path resolves against the working directory, so name it fully.
   ASSERT_FALSE(m);
   diag = Diagnostics();
-  m = Compile({"vessel.motion={file: " + kData + "/doc_motion.csv}"}, diag);
+  m = Compile({"vessel.motion={file: " + kData + "/doc/doc_motion.csv}"}, diag);
   ASSERT_TRUE(m) << diag.Format();
   ASSERT_TRUE(m->vessel.has_motion);
   ASSERT_EQ(m->vessel.motion.time.size(), 5u);

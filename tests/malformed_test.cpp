@@ -1,5 +1,5 @@
-// The malformed-scene corpus: every tests/data/malformed_*.yaml must make `liftplan check` fail
-// with exit code 2, print nothing on stdout, and report on stderr exactly one error,
+// The malformed-scene corpus: every tests/data/malformed/malformed_*.yaml must make `liftplan
+// check` fail with exit code 2, print nothing on stdout, and report on stderr exactly one error,
 // FILE:LINE:COLUMN: error: MESSAGE, at the place where the mistake was written.
 #include <gtest/gtest.h>
 
@@ -17,14 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kDataDir = LIFTPLAN_TEST_DATA_DIR;
+const std::string kDataDir = std::string(LIFTPLAN_TEST_DATA_DIR) + "/malformed";
 
 struct MalformedCase {
-  const char* scene;    // file name under tests/data
+  const char* scene;    // file name under tests/data/malformed
   const char* at_file;  // file the error points into when not the scene (an include, a CSV)
   int line;
   int column;
-  const char* message;  // a part of the message; @DATA@ stands for the tests/data directory
+  const char* message;  // a part of the message; @DATA@ stands for tests/data/malformed
 };
 
 void PrintTo(const MalformedCase& c, std::ostream* os) { *os << c.scene; }

@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 
 const std::string kScenes = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/";
 const std::string kData = std::string(LIFTPLAN_TEST_DATA_DIR) + "/";
-const std::string kLowerScene = kData + "simulate_e4_lower.yaml";
+const std::string kLowerScene = kData + "simulate/simulate_e4_lower.yaml";
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -2,8 +2,8 @@
 // (pendulum period, slack flight and catch, static stretch, energy), the stretch of a four-part
 // tackle, the tension through a whole heave cycle, a statically indeterminate four-rope box,
 // determinism at every step, and the world's refusals. The scenes are small fixtures
-// (tests/data/physics/, and the engine_* fixtures that scene_world_test.cpp also runs); a test
-// changes a compiled model's numbers (mass, length, EA, damping, body frame) where it sweeps
+// (tests/data/physics/, and the tests/data/engine/ fixtures that scene_world_test.cpp also runs); a
+// test changes a compiled model's numbers (mass, length, EA, damping, body frame) where it sweeps
 // them. Vessel frame, z up, 1 ms steps unless said otherwise.
 #include <gtest/gtest.h>
 
@@ -225,7 +225,7 @@ TEST(RopeStretch, SettlesAtStaticExtension) {
 // on an unstretched tackle (the payout taken from the geometry), drops and settles: the rope's
 // whole stretch is that of its unstretched length under the line tension W/4.
 TEST(RopePartsOfLine, FourPartsStretchUnderAQuarterOfTheLoad) {
-  const SceneModel m = Compile(kData + "engine_reeving.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_reeving.yaml");
   const Kinematics kin(m);
   const int hook = m.FindBody("gantry.hook");
   const int rope = m.FindRope("gantry.tackle");
@@ -252,7 +252,7 @@ TEST(RopePartsOfLine, FourPartsStretchUnderAQuarterOfTheLoad) {
 // T = m (g - A w^2 r sin(w t)) through the whole cycle. SceneWorldVesselMotion checks the peak
 // and the slack interval of a faster heave; this checks the trough and every step.
 TEST(RopeHeave, TensionFollowsThePeriodicSolutionThroughTheCycle) {
-  const SceneModel m = Compile(kData + "engine_heave.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_heave.yaml");
   const Rope& r = m.ropes[0];
   const double mass = m.bodies[0].mass, g = m.gravity, amplitude = 1.0;
   const double omega = 2 * kPi / 10.0, k = r.ea / r.length;

@@ -68,7 +68,7 @@ TEST(PlanChecks, AnOverloadedLoadChartIsExit1NamingStepHookRadiusAndUtilisation)
 }
 
 TEST(PlanChecks, TheClearanceCheckCatchesALoadSlewedThroughAColumn) {
-  const CliRun r = Cli({"solve", kData + "/plan_e4_slew_into_column.yaml"});
+  const CliRun r = Cli({"solve", kData + "/plan/plan_e4_slew_into_column.yaml"});
   EXPECT_EQ(r.code, kExitCheckFailed);
   EXPECT_NE(r.err.find("step 'slew-to-port': clearance payload: clashes with neighbour.column"),
             std::string::npos)
@@ -157,7 +157,7 @@ TEST(PlanSteps, ALoadIsSetDownUntilItsSlingsHangSlack) {
 }
 
 TEST(PlanSteps, AMoveTakesItsDistanceOverTheSpeedLimit) {
-  const SceneModel m = Load(kData + "/plan_e4_hoist.yaml");
+  const SceneModel m = Load(kData + "/plan/plan_e4_hoist.yaml");
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(1);
   ASSERT_EQ(steps.size(), 2u);
@@ -192,7 +192,7 @@ TEST(StepDurations, AnAccelerationLimitAddsTheRampTime) {
 
   Diagnostics diag;
   const std::optional<SceneModel> m =
-      CompileScene(kData + "/engine_reeving.yaml",
+      CompileScene(kData + "/engine/engine_reeving.yaml",
                    {{"cranes.gantry.actuators.winch.acceleration=0.25 m/s^2"}}, diag);
   ASSERT_TRUE(m) << diag.Format();
   EXPECT_DOUBLE_EQ(m->actuators[m->FindActuator("gantry.winch")].acceleration, 0.25);
@@ -226,14 +226,17 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
   // The beam hangs 2 m beside the posts by the fixture's design: below 0027/ND's 3 m default
   // margin, so the margin is set to 1 m here (the expectation is what this test is about).
   const std::string margin = "checks.clearance=1 m";
-  ASSERT_EQ(
-      Cli({"solve", kData + "/statics_tandem.yaml", "--set", margin, "--write-expect", file}).code,
-      kExitOk);
-  EXPECT_EQ(Cli({"solve", kData + "/statics_tandem.yaml", "--set", margin, "--expect", file}).code,
+  ASSERT_EQ(Cli({"solve", kData + "/statics/statics_tandem.yaml", "--set", margin, "--write-expect",
+                 file})
+                .code,
             kExitOk);
+  EXPECT_EQ(
+      Cli({"solve", kData + "/statics/statics_tandem.yaml", "--set", margin, "--expect", file})
+          .code,
+      kExitOk);
   // The aft crane's hook 1 m lower in the first step.
-  const CliRun moved = Cli({"solve", kData + "/statics_tandem.yaml", "--expect", file, "--set",
-                            "plan.0.set.aft.below_tip=21 m", "--set", margin});
+  const CliRun moved = Cli({"solve", kData + "/statics/statics_tandem.yaml", "--expect", file,
+                            "--set", "plan.0.set.aft.below_tip=21 m", "--set", margin});
   EXPECT_EQ(moved.code, kExitCheckFailed);
   EXPECT_NE(moved.err.find("step 'level': hook 'aft.hook' moved 1000.0 mm"), std::string::npos)
       << moved.err;
@@ -241,12 +244,14 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
   EXPECT_NE(moved.err.find("step 'level': hook 'fwd.hook' moved 11."), std::string::npos)
       << moved.err;
   std::ofstream(dir / "bad.json") << "{\"steps\": 3}";
-  EXPECT_EQ(
-      Cli({"solve", kData + "/statics_tandem.yaml", "--expect", (dir / "bad.json").string()}).code,
-      kExitBadInput);
-  EXPECT_EQ(
-      Cli({"solve", kData + "/statics_tandem.yaml", "--expect", (dir / "none.json").string()}).code,
-      kExitBadInput);
+  EXPECT_EQ(Cli({"solve", kData + "/statics/statics_tandem.yaml", "--expect",
+                 (dir / "bad.json").string()})
+                .code,
+            kExitBadInput);
+  EXPECT_EQ(Cli({"solve", kData + "/statics/statics_tandem.yaml", "--expect",
+                 (dir / "none.json").string()})
+                .code,
+            kExitBadInput);
   // Nothing half-written: no temporary file is left beside the expectation.
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos) << e.path();
@@ -257,7 +262,8 @@ TEST(Expect, WriteThenExpectRoundTripsAndABadFileIsBadInput) {
 // simulate takes its actuator targets from statics: the aft tugger's winch is set to the tension
 // that statics solved for the commanded yaw, and the settled module hangs where statics put it.
 TEST(PlanSteps, SimulateHoldsTheYawTensionThatStaticsSolved) {
-  const std::string scene = kData + "/simulate_spreader_yaw.yaml";  // rig, then turn 20 deg
+  const std::string scene =
+      kData + "/simulate/simulate_spreader_yaw.yaml";  // rig, then turn 20 deg
   const SceneModel m = Load(scene);
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);

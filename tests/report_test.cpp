@@ -245,7 +245,7 @@ TEST(ReportChecks, AFailedCheckIsShownHighlightedAndIsExit1) {
   fs::remove_all(dir);
   std::ostringstream out, err;
   const int code =
-      RunCli({"report", std::string(LIFTPLAN_TEST_DATA_DIR) + "/plan_e4_slew_into_column.yaml",
+      RunCli({"report", std::string(LIFTPLAN_TEST_DATA_DIR) + "/plan/plan_e4_slew_into_column.yaml",
               "--out", dir.string()},
              out, err);
   EXPECT_EQ(code, kExitCheckFailed) << err.str();
@@ -307,7 +307,7 @@ fs::path MakeOldReport(const fs::path& dir) {
 }
 
 TEST(ReportAtomic, NotConvergedLeavesTheOldFolderAndNoTemp) {
-  const SceneModel model = Load(kData + "/statics_unheld_until_attached.yaml");
+  const SceneModel model = Load(kData + "/statics/statics_unheld_until_attached.yaml");
   TempFolder tmp;
   const fs::path out = MakeOldReport(tmp.path());
   const std::set<std::string> before = Listing(tmp.path());
@@ -392,8 +392,8 @@ TEST(ReportJson, PrintsResultsJsonOnceTheFolderIsWritten) {
   EXPECT_TRUE(json["steps"][0]["hooks"]["crane.main_hook"]["position"].IsSequence());
   for (const YAML::Node& check : json["steps"][0]["checks"]) EXPECT_TRUE(check["ok"].as<bool>());
 
-  const CliRun failed = Cli({"report", kData + "/statics_unheld_until_attached.yaml", "--out",
-                             (tmp.path() / "other").string(), "--json"});
+  const CliRun failed = Cli({"report", kData + "/statics/statics_unheld_until_attached.yaml",
+                             "--out", (tmp.path() / "other").string(), "--json"});
   EXPECT_EQ(failed.code, kExitNotConverged);
   EXPECT_EQ(failed.out, "");
   EXPECT_FALSE(fs::exists(tmp.path() / "other"));
@@ -747,7 +747,7 @@ TEST(ReportViews, OverlayPointsLandOnTheRenderedPoints) {
 // overrides and the date on the cover sheet; the same inputs give the same bytes.
 TEST(ReportCover, NoGoBannerOverridesDateAndSameBytes) {
   TempFolder tmp;
-  const std::string scene = kData + "/plan_e4_slew_into_column.yaml";
+  const std::string scene = kData + "/plan/plan_e4_slew_into_column.yaml";
   const std::vector<std::string> args = {"report",     scene,   "--date",
                                          "2026-12-15", "--set", "vessel.heel=0.5deg"};
   std::vector<std::string> a1 = args, a2 = args;

@@ -139,7 +139,7 @@ TEST(ReportWaves, TheFpsoLiftInWavesIsNoGoByTheTimeDomainAlone) {
 }
 
 TEST(ReportWaves, APassingSeaStateIsGoAndNamesTheSeaState) {
-  const SceneModel model = Compile(kData + "/waves_regular_heave.yaml");
+  const SceneModel model = Compile(kData + "/waves/waves_regular_heave.yaml");
   TempFolder tmp("liftplan_report_waves");
   const fs::path out = tmp.path() / "report";
   std::ostringstream progress, err;

@@ -49,7 +49,7 @@ Configuration HangBelow(const SceneModel& m, int load, const Eigen::Vector3d& to
 // m g, and the load sits where a static heel of -5 deg puts it (positive roll is right-handed
 // about x, port up; positive heel puts the port side down).
 TEST(SceneWorldMotionRoll, QuasiStaticRollLeansTheRopeByTheRollAngle) {
-  const SceneModel m = Compile(kData + "engine_roll_ramp.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_roll_ramp.yaml");
   const int load = m.FindBody("load");
   const Eigen::Vector3d top(0, 0, 30);  // the vessel vertex `top`
   const double weight = m.bodies[load].mass * m.gravity;
@@ -100,7 +100,7 @@ TEST(SceneWorldMotionRoll, QuasiStaticRollLeansTheRopeByTheRollAngle) {
 // 10 m off the axis. Settled in the vessel frame it is a conical pendulum: the rope leans
 // outward by theta, tan theta = w^2 (r + L sin theta) / g, and carries m g / cos theta.
 TEST(SceneWorldMotionYaw, ConstantYawRateGivesTheConicalPendulum) {
-  const SceneModel m = Compile(kData + "engine_roll_yaw_rate.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_roll_yaw_rate.yaml");
   const int load = m.FindBody("load");
   const Eigen::Vector3d top(10, 0, 30);  // the vessel vertex `top`
   const double mass = m.bodies[load].mass, g = m.gravity;
@@ -147,7 +147,7 @@ TEST(SceneWorldMotionYaw, ConstantYawRateGivesTheConicalPendulum) {
 // fixed plane of the mean axes, so in the vessel, turning at 0.1 rad/s, its plane turns back at
 // 0.1 rad/s (Coriolis, with the centrifugal load).
 TEST(SceneWorldMotionYaw, PendulumOnTheYawAxisKeepsItsPlaneInTheMeanAxes) {
-  const SceneModel m = Compile(kData + "engine_roll_foucault.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_roll_foucault.yaml");
   const int load = m.FindBody("load");
   const Eigen::Vector3d top(0, 0, 30);  // the vessel vertex `top`, on the yaw axis
   const double omega = 0.1;
@@ -218,7 +218,7 @@ struct SixDof {
 };
 
 TEST(SceneWorldMotionSixDof, FreeFlightIsInertialInTheMeanAxes) {
-  const SceneModel m = Compile(kData + "engine_roll_six_dof.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_roll_six_dof.yaml");
   const int load = m.FindBody("load");
   const Body& body = m.bodies[load];
   const Eigen::Vector3d g_M(0, 0, -m.gravity);

@@ -25,7 +25,7 @@ double Relative(const Eigen::Vector3d& value, const Eigen::Vector3d& reference) 
 // A box fixed to the vessel by a bracket 2 m aft of its COG (a Bullet fixed constraint) and a
 // ball hanging at rest from a pin 5 m above its COG (three pin rows).
 TEST(SceneWorldReactions, FixedAndPinnedToTheVesselCarryWeightAndMoment) {
-  const SceneModel m = Compile(kData + "engine_fixed_bracket.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_fixed_bracket.yaml");
   const Kinematics kin(m);
   SceneWorld world(m, kin.Initial(), 1e-3);
   for (int i = 0; i < 200; ++i) world.Step();

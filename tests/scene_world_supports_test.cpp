@@ -28,7 +28,7 @@ void RunFor(SceneWorld& world, double seconds) {
 // equal springs under a rigid body, N_i = W (1/4 + x_i cx / (4 a^2) + y_i cy / (4 b^2)):
 // 1/12, 1/4, 5/12, 1/4 of W. The fifth vertex, 5 cm above the bottom, carries exactly nothing.
 TEST(SceneWorldSupports, BoxOnFourSupportsSplitsItsWeightByTheLeverRule) {
-  const SceneModel m = Compile(kData + "supports_box.yaml");
+  const SceneModel m = Compile(kData + "supports/supports_box.yaml");
   const Kinematics kin(m);
   SceneWorld world(m, kin.Initial(), kH);
   const int box = m.FindBody("box");
@@ -65,7 +65,7 @@ TEST(SceneWorldSupports, BoxOnFourSupportsSplitsItsWeightByTheLeverRule) {
 // supports), the wire goes slack (exactly 0) once the supports carry everything, and they then
 // carry exactly W. Hauling in again lifts it off: every vertex then carries exactly nothing.
 TEST(SceneWorldSupports, LoweredByAWinchUntilTheWireIsSlackThenLiftedOff) {
-  const SceneModel m = Compile(kData + "supports_winch.yaml");
+  const SceneModel m = Compile(kData + "supports/supports_winch.yaml");
   const Kinematics kin(m);
   const int box = m.FindBody("box");
   const int winch = m.FindActuator("gantry.winch");
@@ -122,7 +122,7 @@ TEST(SceneWorldSupports, LoweredByAWinchUntilTheWireIsSlackThenLiftedOff) {
 // 3. Friction: a horizontal tugger pull of 0.2 W (below mu W = 0.3 W) holds the landed box at an
 // elastic offset F / (4 k) and it does not creep; a pull of 0.4 W slides it.
 TEST(SceneWorldSupports, APullBelowMuNHoldsAndAboveSlides) {
-  const SceneModel m = Compile(kData + "supports_box.yaml");
+  const SceneModel m = Compile(kData + "supports/supports_box.yaml");
   const Kinematics kin(m);
   const int box = m.FindBody("box");
   const int tugger = m.FindRope("pull");
@@ -162,7 +162,7 @@ TEST(SceneWorldSupports, APullBelowMuNHoldsAndAboveSlides) {
 
 // 4. The plane moves and goes: a plan step's `supports: {load: h}` and `none`.
 TEST(SceneWorldSupports, ThePlaneIsSetAndRemoved) {
-  const SceneModel m = Compile(kData + "supports_box.yaml");
+  const SceneModel m = Compile(kData + "supports/supports_box.yaml");
   const Kinematics kin(m);
   const int box = m.FindBody("box");
   SceneWorld world(m, kin.Initial(), kH);

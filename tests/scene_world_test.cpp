@@ -112,7 +112,7 @@ TEST(SceneWorldFpso, SwingFrequenciesMatchThePaper) {
 
 // 2. Reeving: four parts of line share the hook's weight; paying out d lowers the hook by d / 4.
 TEST(SceneWorldReeving, PartsOfLineShareTheLoadAndDivideThePayout) {
-  const SceneModel m = Compile(kData + "engine_reeving.yaml");
+  const SceneModel m = Compile(kData + "engine/engine_reeving.yaml");
   const Kinematics kin(m);
   const int hook = m.FindBody("gantry.hook");
   const int rope = m.FindRope("gantry.tackle");
@@ -147,7 +147,7 @@ TEST(SceneWorldReeving, PartsOfLineShareTheLoadAndDivideThePayout) {
 // takes d / v + v / a, and while it speeds up the line carries the hook's weight and the force
 // that accelerates it: (m g + m a / n) / n with n parts (the hook rises a / n).
 TEST(SceneWorldReeving, AnAccelerationLimitGivesATrapezoidalHoist) {
-  SceneModel m = Compile(kData + "engine_reeving.yaml");
+  SceneModel m = Compile(kData + "engine/engine_reeving.yaml");
   const Kinematics kin(m);
   const int hook = m.FindBody("gantry.hook");
   const int rope = m.FindRope("gantry.tackle");
@@ -347,7 +347,7 @@ struct Heave {
 };
 
 TEST(SceneWorldVesselMotion, HeavePeakTensionMatchesThePeriodicSolution) {
-  const Heave heave("engine_heave.yaml", 10.0);
+  const Heave heave("engine/engine_heave.yaml", 10.0);
   auto world = heave.Make();
   double peak = 0;
   while (world->time_sec() < 9.0) {
@@ -363,7 +363,7 @@ TEST(SceneWorldVesselMotion, HeavePeakTensionMatchesThePeriodicSolution) {
 }
 
 TEST(SceneWorldVesselMotion, HeaveBeyondGravityGoesSlackInTheExpectedInterval) {
-  const Heave heave("engine_heave_fast.yaml", 1.5);
+  const Heave heave("engine/engine_heave_fast.yaml", 1.5);
   const double w = heave.omega, a = heave.amplitude, r = heave.R(), g = heave.g;
   ASSERT_GT(a * w * w, g);
   // Onset where the periodic tension would turn negative; end where the ballistic load is L0

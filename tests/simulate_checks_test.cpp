@@ -74,7 +74,7 @@ TEST(SceneState, FromStaticsCopiesEveryField) {
 // same design basis): rope and rigging loads within 0.5 %, clearances within 5 mm, the tilt
 // within 0.01 deg; the same checks in the same order.
 TEST(SimulateChecks, SettledSampleChecksLikeStatics) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   std::vector<SimulatedStep> steps;
   std::ostringstream err;
   ASSERT_EQ(SimulatePlan(m, Fast(), steps, nullptr, err), kExitOk) << err.str();
@@ -112,7 +112,7 @@ TEST(SimulateChecks, SettledSampleChecksLikeStatics) {
 // of the largest tension, and the run exits 1 naming the step, the check and the instant, with
 // the CSV (a 0 in the check's column at the peak, 1 at the end) and the JSON saying the same.
 TEST(SimulateChecks, ATransientOverTheMblFailsTheStepAtItsInstant) {
-  SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   const int hoist = m.FindRope("crane.hoist");
   ASSERT_GE(hoist, 0);
   m.ropes[hoist].mbl = 7.6e6;  // working limit 1.9 MN
@@ -346,8 +346,8 @@ TEST(SimulateChecks, SheerLegIndependentWinchesRockTheTopsideOnTheWayDown) {
 namespace liftplan {
 namespace {
 
-// A winch whose speed falls with its load (tests/data/simulate_e4_speed_law.yaml: 165 t on one
-// undamped hoist part), run at 1 ms as `liftplan simulate` runs it.
+// A winch whose speed falls with its load (tests/data/simulate/simulate_e4_speed_law.yaml: 165 t on
+// one undamped hoist part), run at 1 ms as `liftplan simulate` runs it.
 struct SpeedLawRun {
   int code = -1;
   std::vector<SimulatedStep> steps;
@@ -355,7 +355,7 @@ struct SpeedLawRun {
 };
 SpeedLawRun RunSpeedLaw(bool speed_at_dynamic_load) {
   SpeedLawRun run;
-  run.model = Compile(kData + "simulate_e4_speed_law.yaml");
+  run.model = Compile(kData + "simulate/simulate_e4_speed_law.yaml");
   SimulateOptions o;
   o.speed_at_dynamic_load = speed_at_dynamic_load;
   std::ostringstream err;

@@ -94,7 +94,7 @@ void ExpectPositionsLikeStatics(const SceneModel& m, const SimulatedStep& s, dou
 
 // 1. Two runs of the same scene give byte-identical CSV files and text.
 TEST(SimulateDeterminism, TwoRunsGiveIdenticalCsvAndText) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   std::string text[2], csv[2];
   for (int i = 0; i < 2; ++i) {
     SimulateOptions o = Fast();
@@ -128,7 +128,7 @@ TEST(SimulateDeterminism, TwoRunsGiveIdenticalCsvAndText) {
 
 // 2. Once settled, the simulated state agrees with statics, after a hoist and after a slew.
 TEST(SimulateAgainstStatics, SettledHoistAgreesWithSolve) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   ExpectSettledLikeStatics(m, Simulate(m));
 }
 
@@ -139,7 +139,7 @@ TEST(SimulateAgainstStatics, SettledHoistAgreesWithSolve) {
 // tilt by 7.1 deg from the vessel z axis in which hook_below_tip is measured (2 m / cos 7.1 deg
 // = 2.015 m of rope), less the rope's stretch (T / EA = 0.3 %) on the unstretched payout.
 TEST(SimulateMoves, DurationIsDistanceOverSpeed) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   const std::vector<SimulatedStep> steps = Simulate(m);
   const int winch = m.FindActuator("crane.hoist_winch");
   const double speed = m.actuators[winch].speed.speed.at(0);
@@ -182,14 +182,14 @@ void ExpectBasesLikeStatics(const SceneModel& m, const std::vector<SimulatedStep
 }
 
 TEST(SimulateBaseReaction, AgreesWithStaticsOnceSettled) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   ExpectBasesLikeStatics(m, Simulate(m));
 }
 
 // (2), (3) and (4) after a slew, in one run: the settled state and base reaction agree with
 // statics, the move took 30 deg / 0.5 deg/s, and the wait was held.
 TEST(SimulateAgainstStatics, SettledSlewAgreesWithSolve) {
-  const SceneModel m = Compile(kData + "simulate_e4_slew.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_slew.yaml");
   const std::vector<SimulatedStep> steps = Simulate(m);
   ASSERT_EQ(steps.size(), 2u);
   ExpectSettledLikeStatics(m, steps);
@@ -220,7 +220,7 @@ TEST(SimulateBaseReaction, FpsoCraneWithACylinder) {
 // through the start and stop of a slew (the gear jumps to full speed within one step). Two
 // independent read-outs: the drive row's impulse and the Newton-Euler sum over the links.
 TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
-  const SceneModel m = Compile(kData + "simulate_e4_slew.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_slew.yaml");
   StaticPlan plan(m);
   ASSERT_TRUE(plan.RunStep(0).statics.converged);
   SceneWorld world(m, plan.configuration(), 0.01);
@@ -342,9 +342,10 @@ TEST(SimulateSupports, SheerLegSettlesLikeStatics) {
 // final state and the largest rope tension, each the very number the run computed (the JSON
 // reads back to the same doubles), and the state settled where statics puts it.
 TEST(SimulateJson, PrintsEveryStepsTimesAndFinalState) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   const std::vector<SimulatedStep> steps = Simulate(m);
-  const CliRun run = Cli({"simulate", kData + "simulate_e4_lower.yaml", "--dt", "0.01", "--json"});
+  const CliRun run =
+      Cli({"simulate", kData + "simulate/simulate_e4_lower.yaml", "--dt", "0.01", "--json"});
   ASSERT_EQ(run.code, kExitOk) << run.err;
   EXPECT_EQ(run.err, "");
   ASSERT_EQ(run.out.front(), '{');
@@ -406,7 +407,7 @@ TEST(SimulateJson, PrintsEveryStepsTimesAndFinalState) {
 }
 
 TEST(SimulateJson, AFailedRunPrintsTheStepsItRanAndSaysWhy) {
-  SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   // A winch range that holds the first step's payout but not the second's (2 m more hook).
   const int winch = m.FindActuator("crane.hoist_winch");
   const double lift = StaticPlan(m).RunStep(0).statics.actuator_value[winch];
@@ -426,7 +427,7 @@ TEST(SimulateJson, AFailedRunPrintsTheStepsItRanAndSaysWhy) {
 
 // Errors: an unwritable CSV and an unsupported model are bad input, and leave no file.
 TEST(SimulateErrors, UnwritableCsvIsBadInput) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   SimulateOptions o = Fast();
   o.csv_path = ::testing::TempDir() + "no_such_dir/out.csv";
   std::ostringstream out, err;
@@ -452,7 +453,7 @@ TEST(SimulateErrors, UnsupportedModelIsBadInputAndWritesNothing) {
 }
 
 TEST(SimulateErrors, ATargetOutsideTheRangeIsACheckFailure) {
-  SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   Actuator& luff = m.actuators[m.FindActuator("crane.luff_drive")];
   luff.max = -50.0 * kPi / 180.0;  // the 45 deg luff (ry -45 deg) is now out of range
   std::ostringstream out, err;
@@ -464,7 +465,7 @@ TEST(SimulateErrors, ATargetOutsideTheRangeIsACheckFailure) {
 }
 
 TEST(SimulateErrors, BadTimeStepIsBadInput) {
-  const SceneModel m = Compile(kData + "simulate_e4_lower.yaml");
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   SimulateOptions o;
   o.dt_sec = 0;
   std::ostringstream out, err;

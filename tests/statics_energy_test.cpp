@@ -104,7 +104,7 @@ TEST(StaticsEnergyFleetAngle, OutOfPlaneTangentPointsMissTheGradientByLessThan3e
 // A 40 t box on four supports at heel 20 deg: tan 20 deg = 0.36 of its weight pulls it to port,
 // more than friction 0.3 holds. No equilibrium, and the message says which body goes where.
 TEST(StaticsFriction, ABoxOnASlopeSteeperThanItsFrictionSlidesOffAndSaysSo) {
-  const SceneModel m = Load(kData + "/supports_box.yaml", {"vessel.heel=20deg"});
+  const SceneModel m = Load(kData + "/supports/supports_box.yaml", {"vessel.heel=20deg"});
   StaticsSolver solver(m);
   Configuration config = solver.kinematics().Initial();
   const StaticsResult r = solver.Solve(config, {});
@@ -123,7 +123,7 @@ TEST(StaticsFriction, ABoxOnASlopeSteeperThanItsFrictionSlidesOffAndSaysSo) {
 // At heel 10 deg (0.18 g sideways) friction holds: the supports carry the weight and the
 // friction forces balance the sideways pull exactly.
 TEST(StaticsFriction, ABoxOnAGentlerSlopeStaysWhereItStands) {
-  const SceneModel m = Load(kData + "/supports_box.yaml", {"vessel.heel=10deg"});
+  const SceneModel m = Load(kData + "/supports/supports_box.yaml", {"vessel.heel=10deg"});
   StaticsSolver solver(m);
   Configuration config = solver.kinematics().Initial();
   const StaticsResult r = solver.Solve(config, {});

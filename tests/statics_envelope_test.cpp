@@ -208,8 +208,9 @@ TEST(StaticsNoEquilibrium, ACornerLiftOffThatDoesNotSettleDoesNotBlameFriction) 
 // sin 20 deg = 0.342 of its weight pulls it to port. `solve` exits 3 naming the box and where
 // it goes, and prints no NaN.
 TEST(StaticsNoEquilibrium, ABoxOnADeckHeeledPastItsFrictionExits3NamingItAndItsDirection) {
-  const CliRun run = Cli({"solve", std::string(LIFTPLAN_TEST_DATA_DIR) + "/supports_box.yaml",
-                          "--set", "vessel.heel=20 deg"});
+  const CliRun run =
+      Cli({"solve", std::string(LIFTPLAN_TEST_DATA_DIR) + "/supports/supports_box.yaml", "--set",
+           "vessel.heel=20 deg"});
   EXPECT_EQ(run.code, 3) << run.err;
   EXPECT_NE(run.err.find("liftplan: error: step 'rest': no equilibrium: box slides off its "
                          "supports toward +y (to port): friction 0.30 cannot hold the 0.342 g "

@@ -1,4 +1,4 @@
-// An independent model of tests/data/statics_four_hook.yaml for the statics tests (not the
+// An independent model of tests/data/statics/statics_four_hook.yaml for the statics tests (not the
 // solver's code): rigid bodies, point-mass hooks and tension-only springs, minimised directly.
 #pragma once
 

@@ -1,6 +1,6 @@
-// Slack slings and displaced starts. A four-hook lift (tests/data/statics_four_hook.yaml) whose
-// sling goes slack from a taut start, and comes taut again from a slack one, each in at most 30
-// Newton iterations and equal to an independent minimisation of the potential energy
+// Slack slings and displaced starts. A four-hook lift (tests/data/statics/statics_four_hook.yaml)
+// whose sling goes slack from a taut start, and comes taut again from a slack one, each in at most
+// 30 Newton iterations and equal to an independent minimisation of the potential energy
 // (tests/statics_four_hook_energy.h). The sheer leg's hanging bodies, each displaced 5 m and
 // turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m (five
 // of the seven so far: the other two are held as a known gap below).
@@ -33,7 +33,8 @@ constexpr bool kCoarse = false;
 #endif
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kFourHook = std::string(LIFTPLAN_TEST_DATA_DIR) + "/statics_four_hook.yaml";
+const std::string kFourHook =
+    std::string(LIFTPLAN_TEST_DATA_DIR) + "/statics/statics_four_hook.yaml";
 const char* const kSlings[4] = {"sling_a1", "sling_a2", "sling_b1", "sling_b2"};
 const char* const kFourHookBodies[3] = {"spreader_a", "spreader_b", "module"};
 

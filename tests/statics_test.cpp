@@ -159,7 +159,7 @@ TEST(StaticsE4, ControllersReachTheirReferences) {
 // --- Tandem -----------------------------------------------------------------------------------
 
 TEST(StaticsTandem, HookLoadsFollowTheLeverRuleAndTheTiltFollowsTheHooks) {
-  const SceneModel m = Load(kData + "/statics_tandem.yaml");
+  const SceneModel m = Load(kData + "/statics/statics_tandem.yaml");
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(1);
   ASSERT_EQ(steps.size(), 2u);
@@ -205,7 +205,7 @@ TEST(StaticsTandem, HookLoadsFollowTheLeverRuleAndTheTiltFollowsTheHooks) {
 // --- Four hooks, two spreader bars ------------------------------------------------------------
 
 TEST(StaticsFourHook, HoistTensionsCarryTheWholeWeight) {
-  const SceneModel m = Load(kData + "/statics_four_hook.yaml");
+  const SceneModel m = Load(kData + "/statics/statics_four_hook.yaml");
   StaticPlan plan(m);
   const StaticsResult s = plan.Run(0).back().statics;
   ASSERT_TRUE(s.converged) << s.failure;
@@ -221,7 +221,7 @@ TEST(StaticsFourHook, HoistTensionsCarryTheWholeWeight) {
 }
 
 TEST(StaticsFourHook, EqualsAnIndependentEnergyMinimisation) {
-  const SceneModel m = Load(kData + "/statics_four_hook.yaml");
+  const SceneModel m = Load(kData + "/statics/statics_four_hook.yaml");
   StaticPlan plan(m);
   const StaticsResult s = plan.Run(0).back().statics;
   ASSERT_TRUE(s.converged) << s.failure;
@@ -246,8 +246,9 @@ TEST(StaticsFourHook, EqualsAnIndependentEnergyMinimisation) {
 }
 
 TEST(StaticsFourHook, StiffeningOneSlingMovesLoadOntoIt) {
-  const SceneModel base = Load(kData + "/statics_four_hook.yaml");
-  const SceneModel stiff = Load(kData + "/statics_four_hook.yaml", {"rigging.sling_a1.ea=3e8 N"});
+  const SceneModel base = Load(kData + "/statics/statics_four_hook.yaml");
+  const SceneModel stiff =
+      Load(kData + "/statics/statics_four_hook.yaml", {"rigging.sling_a1.ea=3e8 N"});
   StaticPlan a(base), b(stiff);
   const StaticsResult sa = a.Run(0).back().statics;
   const StaticsResult sb = b.Run(0).back().statics;
@@ -302,11 +303,11 @@ TEST(StaticsCli, SweepRunsOneStepOverAControllerRange) {
 }
 
 TEST(StaticsCli, AnOverDeterminedModelIsRefusedBeforeSolving) {
-  const CliRun r = Cli({"solve", kData + "/malformed_spreader_overdetermined.yaml"});
+  const CliRun r = Cli({"solve", kData + "/malformed/malformed_spreader_overdetermined.yaml"});
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("over-determined"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
-  const CliRun u = Cli({"solve", kData + "/malformed_load_unheld.yaml"});
+  const CliRun u = Cli({"solve", kData + "/malformed/malformed_load_unheld.yaml"});
   EXPECT_EQ(u.code, kExitBadInput);
   EXPECT_NE(u.err.find("under-determined"), std::string::npos) << u.err;
   EXPECT_NE(u.err.find("load 'payload'"), std::string::npos) << u.err;
@@ -314,7 +315,7 @@ TEST(StaticsCli, AnOverDeterminedModelIsRefusedBeforeSolving) {
 }
 
 TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {
-  const CliRun r = Cli({"solve", kData + "/statics_unheld_until_attached.yaml"});
+  const CliRun r = Cli({"solve", kData + "/statics/statics_unheld_until_attached.yaml"});
   EXPECT_EQ(r.code, kExitNotConverged) << r.err;
   EXPECT_NE(r.err.find("step 'before-slinging'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("crate"), std::string::npos) << r.err;
@@ -323,8 +324,8 @@ TEST(StaticsCli, ABodyNothingHoldsYetIsANonConvergenceThatNamesIt) {
 
 // --- Controllers of several actuators ------------------------------------------------------
 
-// tests/data/statics_twin_winch_hook.yaml: a 20 t block on two 2-part ropes from two winches
-// that one hook-height controller drives. The block's COG is 0.25 m towards rope b.
+// tests/data/statics/statics_twin_winch_hook.yaml: a 20 t block on two 2-part ropes from two
+// winches that one hook-height controller drives. The block's COG is 0.25 m towards rope b.
 constexpr double kG = 9.80665;
 constexpr double kBlockWeight = 20e3 * kG;  // N
 // Rope b's payout from the initial geometry, by hand: 4 m lead to the sheave top, a quarter
@@ -334,7 +335,7 @@ constexpr double kBlockWeight = 20e3 * kG;  // N
 const double kGeometricPayout = 4.0 + kPi * 0.5 / 2.0 + 2.0 * 10.0 - kPi * 0.5 / 2.0;
 
 TEST(StaticsSeveralActuators, TwoSynchronisedWinchesReachTheHeightAndKeepTheirOffset) {
-  const SceneModel model = Load(kData + "/statics_twin_winch_hook.yaml");
+  const SceneModel model = Load(kData + "/statics/statics_twin_winch_hook.yaml");
   const int block = model.FindBody("gantry.block");
   const int a = model.FindActuator("gantry.winch_a");
   const int b = model.FindActuator("gantry.winch_b");
@@ -377,7 +378,7 @@ TEST(StaticsSeveralActuators, ALevelBlockSharesItsWeightOneToThree) {
   // What is left: rope b stretches 60 micrometres more, which tilts the block by 6e-5 rad and
   // moves about 6 N from one rope to the other; the tolerance is 1e-4 W (20 N).
   const SceneModel model =
-      Load(kData + "/statics_twin_winch_hook.yaml",
+      Load(kData + "/statics/statics_twin_winch_hook.yaml",
            {"cranes.gantry.ropes.rope_a.length=24", "cranes.gantry.ropes.rope_a.ea=1e10",
             "cranes.gantry.ropes.rope_b.ea=1e10"});
   StaticPlan plan(model);
@@ -393,9 +394,9 @@ TEST(StaticsSeveralActuators, ALevelBlockSharesItsWeightOneToThree) {
 }
 
 TEST(StaticsSeveralActuators, TheSameReferenceGivesTheSamePayoutsWhateverTheWayThere) {
-  const SceneModel two_steps = Load(kData + "/statics_twin_winch_hook.yaml");
+  const SceneModel two_steps = Load(kData + "/statics/statics_twin_winch_hook.yaml");
   const SceneModel direct =
-      Load(kData + "/statics_twin_winch_hook.yaml", {"plan.0.set.gantry.height=12 m"});
+      Load(kData + "/statics/statics_twin_winch_hook.yaml", {"plan.0.set.gantry.height=12 m"});
   StaticPlan a(two_steps), b(direct);
   const StaticsResult via = a.Run(1).back().statics;
   const StaticsResult at_once = b.Run(0).back().statics;
@@ -407,9 +408,9 @@ TEST(StaticsSeveralActuators, TheSameReferenceGivesTheSamePayoutsWhateverTheWayT
 }
 
 TEST(StaticsSeveralActuators, OneSlewControllerSetsBothCranesSlewingGears) {
-  // tests/data/statics_tandem_one_slew.yaml slews both tandem cranes by one controller; the
+  // tests/data/statics/statics_tandem_one_slew.yaml slews both tandem cranes by one controller; the
   // shipped scene does it with one controller each, given the same angle.
-  const SceneModel one = Load(kData + "/statics_tandem_one_slew.yaml");
+  const SceneModel one = Load(kData + "/statics/statics_tandem_one_slew.yaml");
   const SceneModel two = Load(kScenes + "/tandem_heavy_lift.yaml");
   StaticPlan p1(one), p2(two);
   const StaticsResult r1 = p1.Run(2).back().statics;

@@ -55,7 +55,7 @@ const MotionResult& MotionOf(const SimulatedStep& s, const std::string& name) {
 // Regular wave 1 m, 10 s on a unit heave RAO: the load heaves 0.5 m without compensation; the
 // winch takes out at least 90 % of it, within its limits (no saturation).
 TEST(HeaveCompensation, AWinchTakesOutNinetyPercentOfTheHeave) {
-  const std::string scene = kData + "waves_compensation.yaml";
+  const std::string scene = kData + "waves/waves_compensation.yaml";
   const SceneModel on = CompileWith(scene, {});
   const SceneModel off = CompileWith(scene, {{"cranes.crane.controllers.ahc.active=false"}});
   ASSERT_EQ(on.heave_compensators.size(), 1u);
@@ -80,7 +80,7 @@ TEST(HeaveCompensation, AWinchTakesOutNinetyPercentOfTheHeave) {
 // The same with a winch slower than the 0.31 m/s the heave needs: it saturates, and the results
 // say when and by how much.
 TEST(HeaveCompensation, ASlowWinchSaturatesAndSaysSo) {
-  const SceneModel slow = CompileWith(kData + "waves_compensation.yaml",
+  const SceneModel slow = CompileWith(kData + "waves/waves_compensation.yaml",
                                       {{"cranes.crane.actuators.winch.speed=0.2 m/s"}});
   const std::vector<SimulatedStep> s = RunScene(slow, 2e-3, -1);
   ASSERT_EQ(s.size(), 1u);
@@ -155,7 +155,7 @@ TEST(FedemScenes, AFastSwingLoadsTheSlewGearAndSwingsTheLoadMore) {
 TEST(HeaveCompensation, IsRefusedWhereItCannotAct) {
   Diagnostics diag;
   const std::optional<SceneModel> m = CompileScene(
-      kData + "waves_compensation.yaml",
+      kData + "waves/waves_compensation.yaml",
       {{"environment.rao.file=missing.csv"}, {"cranes.crane.controllers.ahc.kp=-1"}}, diag);
   EXPECT_FALSE(m);
   EXPECT_THAT(diag.Format(), HasSubstr("environment: rao: file: cannot read"));

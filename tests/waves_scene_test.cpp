@@ -25,7 +25,7 @@ namespace {
 using ::testing::HasSubstr;
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kData = std::string(LIFTPLAN_SOURCE_DIR) + "/tests/data/";
+const std::string kData = std::string(LIFTPLAN_SOURCE_DIR) + "/tests/data/waves/";
 
 // A hook on a vessel winch over a post, as compile_refusals_test.cpp, with a hull and an
 // environment from line 4 on. Line numbers matter.
@@ -71,7 +71,7 @@ std::string WithLine(int line, const std::string& text) {
   return s.substr(0, begin) + text + s.substr(end);
 }
 
-// The compiler's and the environment's messages for a scene text at tests/data/scene.yaml (so
+// The compiler's and the environment's messages for a scene text at tests/data/waves/scene.yaml (so
 // that a relative RAO file name finds the fixtures); "" when it compiles.
 std::string Errors(const std::string& text, SceneModel* out = nullptr) {
   Diagnostics diag;
@@ -164,7 +164,7 @@ TEST(WavesScene, UnknownAndUnhonouredKeysAreRefused) {
 TEST(WavesScene, OneMotionSourceOnly) {
   const std::string text = WithLine(3,
                                     "  vertices: {winch: [0 m, 0 m, 0 m]}\n"
-                                    "  motion: {file: engine_heave_10s.csv}");
+                                    "  motion: {file: ../engine/engine_heave_10s.csv}");
   EXPECT_EQ(Errors(text),
             "scene.yaml:7:3: error: environment: the vessel already moves as its motion file "
             "prescribes; give either vessel.motion or an environment, not both\n");

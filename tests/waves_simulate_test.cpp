@@ -32,7 +32,7 @@ double Percent(double x, double ref) { return 100.0 * (x - ref) / ref; }
 // formula m (g + A w^2) of a rigid line to within r - 1 = 1e-4. The ramp of one period leaves a
 // transient of the spring mode of well under 0.1 % of the load.
 TEST(WavesSimulate, HeaveThroughAUnitRaoGivesTheAnalyticLineTension) {
-  const SceneModel m = Compile(kData + "waves_regular_heave.yaml");
+  const SceneModel m = Compile(kData + "waves/waves_regular_heave.yaml");
   ASSERT_TRUE(m.environment.present);
   SimulateOptions o;
   std::vector<SimulatedStep> steps;
@@ -63,7 +63,7 @@ TEST(WavesSimulate, HeaveThroughAUnitRaoGivesTheAnalyticLineTension) {
 // The same scene twice: the same JSON and CSV byte for byte; JSON carries the dynamics.
 TEST(WavesSimulate, ARunInWavesIsBitIdentical) {
   const auto run = [](std::string& json, std::string& csv) {
-    const SceneModel m = Compile(kData + "waves_jonswap_hook.yaml");
+    const SceneModel m = Compile(kData + "waves/waves_jonswap_hook.yaml");
     SimulateOptions o;
     o.dt_sec = 2e-3;
     std::vector<SimulatedStep> steps;
@@ -95,7 +95,7 @@ TEST(WavesSimulate, ARunInWavesIsBitIdentical) {
 
 // Another seed, another sea: the same statistics, not the same record.
 TEST(WavesSimulate, TheSeedChoosesTheRecord) {
-  SceneModel m = Compile(kData + "waves_jonswap_hook.yaml");
+  SceneModel m = Compile(kData + "waves/waves_jonswap_hook.yaml");
   Diagnostics diag;
   RaoTable table;
   ASSERT_TRUE(EnvironmentRaos(m, table, diag)) << diag.Format();
@@ -112,8 +112,8 @@ TEST(WavesSimulate, TheSeedChoosesTheRecord) {
 
 // A plan longer than the record is refused, not run on a frozen vessel.
 TEST(WavesSimulate, ARunPastTheRecordIsRefused) {
-  const CliRun run =
-      Cli({"simulate", kData + "waves_regular_heave.yaml", "--set", "environment.duration=20s"});
+  const CliRun run = Cli(
+      {"simulate", kData + "waves/waves_regular_heave.yaml", "--set", "environment.duration=20s"});
   EXPECT_EQ(run.code, kExitBadInput);
   EXPECT_EQ(run.err,
             "liftplan: error: simulate: step 'hang': the run reaches t = 20.001 s, past the sea "

@@ -1,12 +1,12 @@
 // liftplan_fuzz: a deterministic mutation fuzzer over the scene reader, the compiler and --set.
 //
-// Seeds are the shipped scenes (scenes/*.yaml) and the include fixture tests/data/doc_scene.yaml
-// with the files it includes. Each case takes one seed, applies a few mutations at the byte level
-// (flip, insert, delete, duplicate, splice from another seed) and at the YAML level (extreme
-// numbers, huge strings, anchors and aliases, deep nesting, duplicate keys, document markers,
-// includes of devices and folders), adds random --set PATH=VALUE overrides drawn from the seeds'
-// paths, and runs what `liftplan check` runs: LoadDocumentFromString or LoadDocument, then
-// CompileDocument and, for a scene that compiles, the check summaries.
+// Seeds are the shipped scenes (scenes/*.yaml) and the include fixture
+// tests/data/doc/doc_scene.yaml with the files it includes. Each case takes one seed, applies a few
+// mutations at the byte level (flip, insert, delete, duplicate, splice from another seed) and at
+// the YAML level (extreme numbers, huge strings, anchors and aliases, deep nesting, duplicate keys,
+// document markers, includes of devices and folders), adds random --set PATH=VALUE overrides drawn
+// from the seeds' paths, and runs what `liftplan check` runs: LoadDocumentFromString or
+// LoadDocument, then CompileDocument and, for a scene that compiles, the check summaries.
 //
 // A finding is a crash (an ASan or UBSan abort, a signal), a case over the time budget, a
 // failure without a diagnostic, a diagnostic without a line and column, a NaN or infinity in the
@@ -598,7 +598,7 @@ std::vector<Seed> LoadSeeds(const fs::path& source) {
   for (const fs::path& p : scenes) {
     seeds.push_back(Seed{p.parent_path(), {File{p.filename().string(), ReadFile(p)}}, false});
   }
-  const fs::path data = source / "tests" / "data";
+  const fs::path data = source / "tests" / "data" / "doc";
   Seed with_includes{data, {}, true};
   for (const char* name : {"doc_scene.yaml", "doc_crane.yaml", "doc_crane_heavy.yaml"}) {
     with_includes.files.push_back(File{name, ReadFile(data / name)});

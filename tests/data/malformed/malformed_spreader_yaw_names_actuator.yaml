@@ -1,5 +1,5 @@
 # A spreader_yaw controller turns the bar by tugger winches, not by a crane actuator.
-include: ../../scenes/spreader_yaw_tuggers.yaml
+include: ../../../scenes/spreader_yaw_tuggers.yaml
 cranes:
   crane:
     controllers:

@@ -2,7 +2,7 @@
 # below the jib tip (18 m -> 20 m), a pure hoist move at the winch's constant 0.3 m/s.
 # (It starts at 18 m: lowered to 22 m, the payload would clash with the hull, a clearance that
 # `solve` and `simulate` both fail.)
-include: ../../scenes/e4_simple_crane.yaml
+include: ../../../scenes/e4_simple_crane.yaml
 plan:
   - name: lift
     set:

@@ -1,6 +1,6 @@
 # The E4 crane (included as shipped) next to a second crane's column, 16.5 m to port of its slew
 # axis: slewing the load to port swings it through that column (planner_test: clearance).
-include: ../../scenes/e4_simple_crane.yaml
+include: ../../../scenes/e4_simple_crane.yaml
 cranes:
   neighbour:
     base: [0 m, 16.5 m, 0 m]

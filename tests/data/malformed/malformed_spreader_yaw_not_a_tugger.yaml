@@ -1,5 +1,5 @@
 # A spreader_yaw controller drives tuggers; a sling is none.
-include: ../../scenes/spreader_yaw_tuggers.yaml
+include: ../../../scenes/spreader_yaw_tuggers.yaml
 cranes:
   crane:
     controllers:

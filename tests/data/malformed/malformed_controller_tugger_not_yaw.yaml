@@ -1,5 +1,5 @@
 # Only a spreader_yaw controller drives tugger winches.
-include: ../../scenes/spreader_yaw_tuggers.yaml
+include: ../../../scenes/spreader_yaw_tuggers.yaml
 cranes:
   crane:
     controllers:

@@ -3,7 +3,7 @@
 # and an undamped hoist rope: lowered 2 m below the jib tip (18 m -> 20 m), then hoisted back.
 # simulate_checks_test.cpp runs it with the plan's speed (read at the static load) and with the
 # speed read at each instant's load.
-include: ../../scenes/e4_simple_crane.yaml
+include: ../../../scenes/e4_simple_crane.yaml
 cranes:
   crane:
     actuators:

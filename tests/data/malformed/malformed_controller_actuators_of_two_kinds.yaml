@@ -1,5 +1,5 @@
 # The actuators of one controller move together by one value: a winch and a joint drive cannot.
-include: ../../scenes/spreader_yaw_tuggers.yaml
+include: ../../../scenes/spreader_yaw_tuggers.yaml
 cranes:
   crane:
     controllers:

@@ -1,5 +1,5 @@
 # Each actuator of a controller is named once.
-include: ../../scenes/spreader_yaw_tuggers.yaml
+include: ../../../scenes/spreader_yaw_tuggers.yaml
 cranes:
   crane:
     controllers:

@@ -1,6 +1,6 @@
 # The tandem lift with one slew controller on both cranes' slewing gears: it sets each of them
 # to the commanded angle, as the scene's two controllers do when given the same angle.
-include: ../../scenes/tandem_heavy_lift.yaml
+include: ../../../scenes/tandem_heavy_lift.yaml
 cranes:
   aft:
     controllers:
