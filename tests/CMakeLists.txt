@@ -1,55 +1,57 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program; every test case is registered with CTest by gtest_discover_tests.
+# One test program; every test case is registered with CTest by gtest_discover_tests. The files
+# mirror the source tree (docs/architecture.md, Tests); their fixtures are in data/<suite>/.
 add_executable(liftplan_tests
-  cli_test.cpp
-  compile_engine_limits_test.cpp
-  compile_refusals_test.cpp
-  document_test.cpp
-  document_limits_test.cpp
-  malformed_test.cpp
-  model_test.cpp
-  operability_test.cpp
-  output_files_test.cpp
-  planner_test.cpp
-  path_checks_test.cpp
-  statics_test.cpp
-  statics_energy_test.cpp
-  statics_envelope_test.cpp
-  statics_slack_test.cpp
-  physics_test.cpp
-  scene_world_test.cpp
-  scene_world_failure_test.cpp
-  scene_world_motion_test.cpp
-  scene_world_reactions_test.cpp
-  scene_world_supports_test.cpp
-  simulate_test.cpp
-  simulate_checks_test.cpp
-  scenes_test.cpp
-  heave_compensator_test.cpp
-  mid_simulate_state_test.cpp
-  units_test.cpp
-  waves_test.cpp
-  waves_scene_test.cpp
-  waves_simulate_test.cpp
-  waves_compensation_test.cpp
-  render_test.cpp
-  report_test.cpp
-  report_waves_test.cpp
-  gui_session_test.cpp
-  gui_window_test.cpp
+  engine/compile/document_test.cpp
+  engine/compile/document_limits_test.cpp
+  engine/compile/engine_limits_test.cpp
+  engine/compile/malformed_test.cpp
+  engine/compile/refusals_test.cpp
+  engine/compile/units_test.cpp
+  engine/model/model_test.cpp
+  engine/statics/statics_test.cpp
+  engine/statics/statics_energy_test.cpp
+  engine/statics/statics_envelope_test.cpp
+  engine/statics/statics_slack_test.cpp
+  engine/physics/physics_test.cpp
+  engine/physics/scene_world_test.cpp
+  engine/physics/scene_world_failure_test.cpp
+  engine/physics/scene_world_motion_test.cpp
+  engine/physics/scene_world_reactions_test.cpp
+  engine/physics/scene_world_supports_test.cpp
+  engine/waves/waves_test.cpp
+  engine/waves/waves_scene_test.cpp
+  engine/control/heave_compensator_test.cpp
+  planner/cli_test.cpp
+  planner/operability_test.cpp
+  planner/output_files_test.cpp
+  planner/planner_test.cpp
+  planner/path_checks_test.cpp
+  planner/scenes_test.cpp
+  planner/simulate_test.cpp
+  planner/simulate_checks_test.cpp
+  planner/mid_simulate_state_test.cpp
+  planner/waves_simulate_test.cpp
+  planner/waves_compensation_test.cpp
+  planner/report_test.cpp
+  planner/report_waves_test.cpp
+  planner/gui/gui_session_test.cpp
+  planner/gui/gui_window_test.cpp
+  render/render_test.cpp
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock
                       liftplan_options)
 liftplan_include_view(liftplan_tests PRIVATE tests)
+liftplan_include_view(liftplan_tests PRIVATE tests/engine/statics)
 target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The command itself, for the tests that run it as a process (concurrent runs, kills).
-set_source_files_properties(output_files_test.cpp PROPERTIES
+set_source_files_properties(planner/output_files_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
-set_source_files_properties(operability_test.cpp PROPERTIES
+set_source_files_properties(planner/operability_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
 add_dependencies(liftplan_tests liftplan)
 # Tests labelled `long`: whole sheer-leg plans run in the time domain or re-solved over a sweep,
@@ -84,7 +86,7 @@ gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISC
 find_path(LIFTPLAN_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(LIFTPLAN_MUJOCO_LIBRARY mujoco)
 if(LIFTPLAN_MUJOCO_INCLUDE_DIR AND LIFTPLAN_MUJOCO_LIBRARY)
-  add_executable(mujoco_equivalence_test mujoco_equivalence_test.cpp
+  add_executable(mujoco_equivalence_test engine/statics/mujoco_equivalence_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/benchmarks/mujoco_lift.cpp)
   target_link_libraries(mujoco_equivalence_test PRIVATE liftplan_planner GTest::gtest_main
                         ${LIFTPLAN_MUJOCO_LIBRARY} liftplan_options)
@@ -102,7 +104,7 @@ else()
 endif()
 
 # The interactive window under a virtual display (Debian's xvfb, with xauth for xvfb-run): the
-# window tests of gui_window_test.cpp, which skip themselves where there is no display.
+# window tests of planner/gui/gui_window_test.cpp, which skip themselves where there is no display.
 find_program(LIFTPLAN_XVFB_RUN xvfb-run)
 if(LIFTPLAN_XVFB_RUN)
   add_test(NAME gui.window_under_xvfb
@@ -124,11 +126,11 @@ add_test(NAME cli.bad_scene_exits_2
 # tools/parallel/operability.sh through GNU parallel on this machine; each compares the merged
 # tables with a single-process run. Exit 77: skipped, with the reason.
 add_test(NAME operability.slurm
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_slurm.sh $<TARGET_FILE:liftplan>
-                 ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability_slurm.sh
+                 $<TARGET_FILE:liftplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME operability.parallel
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/operability_parallel.sh $<TARGET_FILE:liftplan>
-                 ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability_parallel.sh
+                 $<TARGET_FILE:liftplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(operability.slurm operability.parallel PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 600)
 # Under AddressSanitizer the Slurm test's 16 cases (4 shards and the single run) and the

@@ -7,8 +7,8 @@
 // (tests/benchmarks/mujoco_lift.h): the same hooks, spreader bars and topside (masses, COGs,
 // inertias, the spreaders' pins as ball joints), each tackle and sling a tension-only tendon
 // with the rope's EA / L0, parts of line and damping ratio, rope weight and tuggers as passive
-// forces, the crane fixed where it stands. tests/mujoco_equivalence_test.cpp shows that it
-// settles where liftplan's statics put it.
+// forces, the crane fixed where it stands. tests/engine/statics/mujoco_equivalence_test.cpp shows
+// that it settles where liftplan's statics put it.
 //
 // BM_SheerLegAgainstMuJoCo runs 1,000 steps of each in turn per iteration, so both see the same
 // load of a shared machine, and times only the stepping loops (liftplan's Step(), mj_step), by

@@ -1,11 +1,11 @@
 // Slack slings and displaced starts. A four-hook lift (tests/data/statics/statics_four_hook.yaml)
 // whose sling goes slack from a taut start, and comes taut again from a slack one, each in at most
 // 30 Newton iterations and equal to an independent minimisation of the potential energy
-// (tests/statics_four_hook_energy.h). The sheer leg's hanging bodies, each displaced 5 m and
-// turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m (five
-// of the seven so far: the other two are held as a known gap below).
-// Each fixture solves its reference once; under the sanitizers (Debug, -O1) the displaced
-// starts are those of the topside, one hook and one spreader bar only.
+// (tests/engine/statics/statics_four_hook_energy.h). The sheer leg's hanging bodies, each displaced
+// 5 m and turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m
+// (five of the seven so far: the other two are held as a known gap below). Each fixture solves its
+// reference once; under the sanitizers (Debug, -O1) the displaced starts are those of the topside,
+// one hook and one spreader bar only.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -18,7 +18,7 @@
 #include "engine/compile/compiler.h"
 #include "engine/model/kinematics.h"
 #include "planner/static_plan.h"
-#include "tests/statics_four_hook_energy.h"
+#include "tests/engine/statics/statics_four_hook_energy.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

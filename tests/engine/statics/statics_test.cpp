@@ -12,7 +12,7 @@
 #include "engine/model/kinematics.h"
 #include "planner/cli.h"
 #include "planner/static_plan.h"
-#include "tests/statics_four_hook_energy.h"
+#include "tests/engine/statics/statics_four_hook_energy.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

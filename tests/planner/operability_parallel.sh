@@ -3,7 +3,7 @@
 # the sshlogin ":", no SSH), a study in 4 shards two at a time, merged, against a single-process
 # run of the same study byte for byte.
 #
-#   tests/operability_parallel.sh LIFTPLAN SOURCE_DIR
+#   tests/planner/operability_parallel.sh LIFTPLAN SOURCE_DIR
 #
 # Exit 77 (CTest SKIP_RETURN_CODE) when GNU parallel is not installed (.ci/setup installs it).
 set -euo pipefail

@@ -5,7 +5,7 @@
 # compared byte for byte with a single-process run of the same study. Every daemon it starts is
 # stopped on the way out (trap), whatever happens.
 #
-#   tests/operability_slurm.sh LIFTPLAN SOURCE_DIR
+#   tests/planner/operability_slurm.sh LIFTPLAN SOURCE_DIR
 #
 # Exit 77 (CTest SKIP_RETURN_CODE) with the reason when Slurm cannot run here: not root, the
 # packages are missing (.ci/setup installs them), or a daemon does not come up.

@@ -27,7 +27,7 @@ using ::testing::HasSubstr;
 constexpr double kPi = 3.14159265358979323846;
 const std::string kData = std::string(LIFTPLAN_SOURCE_DIR) + "/tests/data/waves/";
 
-// A hook on a vessel winch over a post, as compile_refusals_test.cpp, with a hull and an
+// A hook on a vessel winch over a post, as engine/compile/refusals_test.cpp, with a hull and an
 // environment from line 4 on. Line numbers matter.
 const char* kScene = R"(liftplan: 1
 vessel:
