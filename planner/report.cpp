@@ -401,7 +401,7 @@ void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostre
       options.preset = shot.preset;
       options.labels = shot.labels;
       // The camera the renderer frames the view with (Renderer::AutoCamera), for the overlay;
-      // tests/report_test.cpp checks that it projects onto the rendered pixels.
+      // tests/planner/report_test.cpp checks that it projects onto the rendered pixels.
       const Camera camera = renderer.AutoCamera(states.back(), options);
       Image image;
       if (!renderer.Render(states.back(), options, image, error)) {

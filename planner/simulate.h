@@ -29,7 +29,8 @@
 //      rate of about EA/L x |dv/dT| / 2), while hoisting is damped the same way. The sheer
 //      leg's four hooks so set a 900 t topside bouncing on its way down; run independently
 //      the winches also run apart: the lighter winch pays out faster, its hook goes lower and
-//      sheds still more load, and the lift loses a sling pair (simulate_checks_test.cpp).
+//      sheds still more load, and the lift loses a sling pair
+//      (tests/planner/simulate_checks_test.cpp).
 //   2. Wait: the step's `wait`, rounded to whole time steps.
 //   3. Settle: SceneWorld::SetSettlingDamping(settle_damping_per_sec) on the floating bodies
 //      (hooks, loads, rigging), until every one of them moves slower than settle_speed (m/s, and
