@@ -141,6 +141,39 @@ bool ResolveReportDate(const std::string& option, const char* epoch, std::string
   return true;
 }
 
+namespace {
+
+// The skew load factor of lift `lift` over the plan: the largest one applied, and where the
+// steps differ (computed while the load hangs, the default where it is landed), each factor
+// with its basis and the steps it applies to.
+BasisRow SkewRow(const std::vector<StepResult>& steps, size_t lift) {
+  std::vector<std::pair<std::string, std::string>> groups;  // (factor and basis, steps)
+  double largest = 0.0;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    if (!steps[k].statics.converged || lift >= steps[k].lifts.size()) continue;
+    const LiftBasis& l = steps[k].lifts[lift];
+    largest = std::max(largest, l.skew);
+    const std::string key = FormatFixed(l.skew, 3) + " (" + l.skew_basis + ")";
+    const std::string step = std::to_string(k + 1) + " '" + steps[k].name + "'";
+    auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
+    if (it == groups.end()) {
+      groups.push_back({key, step});
+    } else {
+      it->second += ", " + step;
+    }
+  }
+  const LiftBasis& first = steps.front().lifts[lift];
+  if (groups.size() <= 1) {
+    return {"Skew load factor of the " + first.name, FormatFixed(first.skew, 3), first.skew_basis};
+  }
+  std::string basis;
+  for (const auto& [key, at] : groups) basis += (basis.empty() ? "" : "; ") + key + ": step " + at;
+  return {"Skew load factor of the " + first.name, "up to " + FormatFixed(largest, 3), basis};
+}
+
+}  // namespace
+
 std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepResult>& steps) {
   const CheckSettings& c = m.checks;
   std::vector<BasisRow> rows;
@@ -172,10 +205,11 @@ std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepRes
   rows.push_back({"Significant wave height for sea-state charts", FormatLength(c.hs),
                   c.hs > 0.0 ? "scene checks" : "in air / harbour"});
   if (!steps.empty()) {
-    for (const LiftBasis& l : steps.front().lifts) {
+    for (size_t i = 0; i < steps.front().lifts.size(); ++i) {
+      const LiftBasis& l = steps.front().lifts[i];
       if (l.loads.empty()) continue;
       rows.push_back({"DAF of the " + l.name, FormatFixed(l.daf, 3), l.daf_basis});
-      rows.push_back({"Skew load factor of the " + l.name, FormatFixed(l.skew, 3), l.skew_basis});
+      rows.push_back(SkewRow(steps, i));
     }
   }
   return rows;

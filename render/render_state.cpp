@@ -40,7 +40,7 @@ RenderState MakeRenderState(const SceneModel& model, const SceneState& statics,
     const std::string prefix = model.cranes[0].name + ".";
     return name.rfind(prefix, 0) == 0 ? name.substr(prefix.size()) : name;
   };
-  // Hook loads: the resultant pull of the ropes on each hook.
+  // Rope pull on each hook: the resultant pull of its ropes (the hook block included).
   std::string hooks;
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     if (model.bodies[b].role != BodyRole::kHook || statics.ropes.size() != model.ropes.size())
@@ -60,7 +60,7 @@ RenderState MakeRenderState(const SceneModel& model, const SceneState& statics,
     hooks += (hooks.empty() ? "" : ", ") + short_name(model.bodies[b].name) + " " + text;
     s.tags.push_back({static_cast<int>(b), short_name(model.bodies[b].name) + "  " + text});
   }
-  if (!hooks.empty()) s.lines.push_back("Hook loads: " + hooks);
+  if (!hooks.empty()) s.lines.push_back("Rope pull on hooks: " + hooks);
   // Rope utilisation and slack lines.
   std::string use, slack;
   for (size_t r = 0; r < model.ropes.size() && r < statics.ropes.size(); ++r) {

@@ -109,7 +109,8 @@ std::vector<LineChart::Mark> MergedMarks(const std::vector<LineChart::Mark>& in)
 
 std::string SvgLineChart(const LineChart& c) {
   const double left = 78, right = 16, top = 34, bottom = 52;
-  const double legend_h = 20.0 * ((c.series.size() + 2) / 3);
+  // The legend's rows of three, below the x axis's title (which sits 16 px above c.height).
+  const double legend_h = 20.0 * ((c.series.size() + 2) / 3) + 8.0;
   const double w = c.width, h = c.height + legend_h;
   const double plot_w = w - left - right, plot_h = c.height - top - bottom;
   const bool numeric = !c.x.empty();
@@ -245,7 +246,7 @@ std::string SvgLineChart(const LineChart& c) {
     }
     // Legend: three entries a row below the plot.
     const double lx = left + (k % 3) * (plot_w / 3.0);
-    const double ly = c.height + 20.0 * (k / 3) - 6.0;
+    const double ly = c.height + 20.0 * (k / 3) + 10.0;
     o += LegendEntry(s, colour, lx, ly);
   }
   o += "</svg>\n";

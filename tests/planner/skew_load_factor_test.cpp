@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/format.h"
 #include "planner/lifts.h"
+#include "planner/report_data.h"
 #include "planner/static_plan.h"
 #include "tests/engine/statics/statics_four_hook_energy.h"
 #include "tests/test_support.h"
@@ -115,6 +117,24 @@ TEST(SkewLoadFactorSheerLeg, ComputedWhereTheTopsideHangs) {
     EXPECT_EQ(lift.skew_basis.rfind("computed from the slings' stiffness", 0), 0u)
         << lift.skew_basis;
   }
+  // The report's design basis gives the largest factor applied, and which steps take which.
+  double largest = 0.0;
+  for (const StepResult& s : steps) largest = std::max(largest, s.lifts[0].skew);
+  bool found = false;
+  for (const BasisRow& row : DesignBasis(m, steps)) {
+    if (row.item != "Skew load factor of the lift of topside") continue;
+    found = true;
+    EXPECT_EQ(row.value, "up to " + FormatFixed(largest, 3));
+    EXPECT_NE(row.basis.find("(not computed: topside rests on its supports)): step 1 'rig'"),
+              std::string::npos)
+        << row.basis;
+    EXPECT_NE(row.basis.find(FormatFixed(steps[2].lifts[0].skew, 3) +
+                             " (computed from the slings' stiffness, each in turn shortened by 2 "
+                             "sling diameters): step 3 'hoist-to-clearance'"),
+              std::string::npos)
+        << row.basis;
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace
