@@ -19,6 +19,7 @@ add_library(liftplan_planner STATIC
   report_waves.cpp
   results.cpp
   simulate.cpp
+  simulate_player.cpp
   simulate_output.cpp
   simulate_compensation.cpp
   simulate_dynamics.cpp
