@@ -47,6 +47,8 @@ target_sources(liftplan_planner PRIVATE
   gui/run.cpp
   gui/script.cpp
   gui/session.cpp
+  gui/session_time.cpp
+  gui/time_play.cpp
   gui/window.cpp
 )
 liftplan_include_view(liftplan_planner PUBLIC planner/gui)

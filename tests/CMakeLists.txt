@@ -39,6 +39,7 @@ add_executable(liftplan_tests
   report_waves_test.cpp
   gui_session_test.cpp
   gui_window_test.cpp
+  gui_play_test.cpp
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock
                       liftplan_options)

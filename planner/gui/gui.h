@@ -13,6 +13,10 @@ struct GuiWindowOptions {
   int width = 1280;  // px, the window
   int height = 800;
   std::string script;  // an action script (script.h); empty: none
+  // The view's size while the engineer interacts (a slider held, the camera dragged, a play
+  // running), as a fraction of the view panel's size in each direction; the view is drawn
+  // again at full size at the first frame without interaction. 1: always full size.
+  double live_view_scale = 0.5;
 };
 
 // Opens the scene in the window and runs it until it is closed or its script quits. Exit 2 with

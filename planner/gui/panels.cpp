@@ -53,6 +53,11 @@ void GuiWindow::ControlsPanel() {
   Place(0, 0, kLeftWidth, display.y * 0.48f);
   ImGui::Begin("Controllers", nullptr, kPanel);
   const SceneModel& m = session_.model();
+  const bool in_time = session_.time_play();
+  if (in_time) {
+    ImGui::TextWrapped("Playing in time: the references are the plan's. Show a step to move them.");
+    ImGui::BeginDisabled();
+  }
   for (const GuiControl& g : session_.controls()) {
     const std::string& name = m.controllers[g.controller].name;
     const double scale = g.angle ? 180.0 / kPi : 1.0;
@@ -79,6 +84,7 @@ void GuiWindow::ControlsPanel() {
     }
   }
   TuggerSliders();
+  if (in_time) ImGui::EndDisabled();
   ImGui::Separator();
   if (!session_.diagnosis().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kRed);
@@ -87,8 +93,10 @@ void GuiWindow::ControlsPanel() {
     ImGui::PopStyleColor();
   } else {
     const StaticsResult& s = session_.result().statics;
-    ImGui::TextDisabled("equilibrium: %d iterations, residual %.2g N", s.iterations,
-                        s.force_residual);
+    if (!in_time) {
+      ImGui::TextDisabled("equilibrium: %d iterations, residual %.2g N", s.iterations,
+                          s.force_residual);
+    }
   }
   if (!status_.empty()) {
     if (status_error_) ImGui::PushStyleColor(ImGuiCol_Text, kRed);
@@ -152,10 +160,12 @@ void GuiWindow::PlanPanel() {
   if (clicked >= 0) {
     selected_step_ = clicked;
     playing_ = false;
+    time_playing_ = false;
     if (!session_.ShowStep(clicked)) StatusLine(session_.diagnosis(), true);
     view_dirty_ = true;
   }
   MoveControls();
+  TimeControls();
   ImGui::Separator();
   ImGui::SetNextItemWidth(200.0f);
   ImGui::InputText("##name", &new_step_name_);
@@ -307,17 +317,18 @@ void GuiWindow::ViewPanel() {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(16, static_cast<int>(avail.x));
   const int h = std::max(16, static_cast<int>(avail.y));
-  if (view_dirty_ || view_.width != w || view_.height != h || preset_ == Preset::kFollow) {
-    if (view_dirty_ || view_.width != w || view_.height != h) RenderView(w, h);
+  if (view_dirty_ || shown_w_ != w || shown_h_ != h) {
+    RenderView(w, h, live_);
+  } else if (view_live_ && !live_) {
+    RenderView(w, h, false);  // the interaction is over: the view at its full size again
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   view_x_ = origin.x;
   view_y_ = origin.y;
   if (view_.width > 0 && texture_ != 0) {
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)),
-                 ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height)));
-    HandleViewInput(origin,
-                    ImVec2(static_cast<float>(view_.width), static_cast<float>(view_.height)));
+    const ImVec2 size(static_cast<float>(shown_w_), static_cast<float>(shown_h_));
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), size);
+    HandleViewInput(origin, size);
     DrawLabels(origin);
   } else {
     ImGui::TextWrapped("%s", render_error_.empty() ? "nothing to draw" : render_error_.c_str());
@@ -371,6 +382,10 @@ void GuiWindow::ResultsPanel() {
   const StaticsResult& s = session_.result().statics;
   // The series of the last solves (history_), oldest first.
   const auto Plot = [&](int series) {
+    if (session_.time_play()) {
+      TimePlotLine(series);
+      return;
+    }
     std::vector<float> line;
     for (const std::vector<float>& h : history_) {
       if (series < static_cast<int>(h.size())) line.push_back(h[series]);
@@ -378,7 +393,7 @@ void GuiWindow::ResultsPanel() {
     ImGui::PushID(series);
     if (line.size() > 1)
       ImGui::PlotLines("##series", line.data(), static_cast<int>(line.size()), 0, nullptr, FLT_MAX,
-                       FLT_MAX, ImVec2(-1.0f, 32.0f));
+                       FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 32.0f));
     ImGui::PopID();
   };
   if (ImGui::BeginTabBar("results")) {

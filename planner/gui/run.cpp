@@ -1,6 +1,9 @@
 // `liftplan gui`: the session, the window, the action script (window.h, script.h).
 #include <imgui.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include "engine/compile/units.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
@@ -24,7 +27,8 @@ std::string GuiWindow::DumpJson() const {
   w.BeginObject();
   w.Key("view").BeginObject();
   w.Key("x").Number(view_x_).Key("y").Number(view_y_);
-  w.Key("width").Int(view_.width).Key("height").Int(view_.height);
+  w.Key("width").Int(shown_w_).Key("height").Int(shown_h_);
+  w.Key("image_width").Int(view_.width).Key("image_height").Int(view_.height);
   w.Key("camera").BeginObject();
   w.Key("eye");
   Vector(w, camera_.eye);
@@ -64,6 +68,17 @@ std::string GuiWindow::DumpJson() const {
   for (const GuiStep& s : session_.steps()) w.String(s.name);
   w.EndArray();
   w.Key("status").String(status_);
+  if (session_.time_play()) {
+    const SimulatePlayer& p = *session_.player();
+    w.Key("time_play").BeginObject();
+    w.Key("playing").Bool(time_playing_).Key("time").Number(p.time_sec());
+    w.Key("time_steps").Int(static_cast<int>(p.time_steps()));
+    w.Key("step_index").Int(p.step_index()).Key("phase").String(PhaseName(p.phase()));
+    w.Key("finished").Bool(p.finished()).Key("code").Int(p.code());
+    w.Key("speed").Number(time_speed_).Key("behind").Bool(time_behind_);
+    w.Key("plot_samples").Int(static_cast<int>(session_.time_plot().size()));
+    w.EndObject();
+  }
   w.EndObject();
   return w.str() + "\n";
 }
@@ -170,6 +185,37 @@ bool GuiWindow::RunScript(const std::vector<ScriptAction>& actions, const std::s
     } else if (a.verb == "dump") {
       std::string why;
       if (!WriteOutputFile(a.args[0], DumpJson(), why)) return fail(why);
+    } else if (a.verb == "play") {
+      if (a.args[0] != "time") return fail("expected 'play time', found '" + a.args[0] + "'");
+      if (!StartTimePlay()) return fail(status_);
+      time_playing_ = true;
+      Frame();
+    } else if (a.verb == "pause") {
+      time_playing_ = false;
+      Frame();
+    } else if (a.verb == "restart") {
+      const bool was = time_playing_;
+      if (!StartTimePlay()) return fail(status_);
+      time_playing_ = was;
+      Frame();
+    } else if (a.verb == "speed") {
+      double f = 0;
+      if (!number(a.args[0], f) || f < 0.1 || f > 100) {
+        return fail("expected a speed factor from 0.1 to 100, found '" + a.args[0] + "'");
+      }
+      time_speed_ = static_cast<float>(f);
+      Frame();
+    } else if (a.verb == "advance") {
+      const QuantityResult q = ParseQuantity(a.args[0], Dimension::kTime);
+      if (!q.ok) return fail(q.error);
+      if (!(q.value >= 0)) return fail("expected a time of 0 s or more");
+      if (!session_.time_play() && !StartTimePlay()) return fail(status_);
+      time_playing_ = false;
+      const SimulatePlayer& p = *session_.player();
+      session_.AdvanceTime(static_cast<int64_t>(std::llround(q.value / p.dt_sec())));
+      if (p.finished() && !session_.diagnosis().empty()) StatusLine(session_.diagnosis(), true);
+      view_dirty_ = true;
+      Frame();
     } else if (a.verb == "quit") {
       quit = true;
       return true;
@@ -205,7 +251,7 @@ int RunGui(const std::string& scene, const std::vector<Override>& overrides,
   // Interactive: a frame when something happened, else at least every 30 ms (solves and
   // plots keep going while a slider is held still).
   while (!quit) {
-    glfwWaitEventsTimeout(0.03);
+    glfwWaitEventsTimeout(window->busy() ? 0.0 : 0.03);
     if (!window->Frame()) break;
   }
   return kExitOk;

@@ -10,10 +10,11 @@ struct Verb {
   const char* name;
   int args;  // -1: the rest of the line, as one argument
 };
-constexpr Verb kVerbs[] = {{"frames", 1}, {"slider", 2}, {"click", -1},  {"mouse", 2},
-                           {"down", 0},   {"up", 0},     {"drag", 2},    {"wheel", 1},
-                           {"name", -1},  {"preset", 1}, {"capture", 1}, {"snapshot", 1},
-                           {"save", 1},   {"dump", 1},   {"quit", 0}};
+constexpr Verb kVerbs[] = {{"frames", 1}, {"slider", 2},   {"click", -1},  {"mouse", 2},
+                           {"down", 0},   {"up", 0},       {"drag", 2},    {"wheel", 1},
+                           {"name", -1},  {"preset", 1},   {"capture", 1}, {"snapshot", 1},
+                           {"save", 1},   {"dump", 1},     {"quit", 0},    {"play", 1},
+                           {"pause", 0},  {"advance", -1}, {"speed", 1},   {"restart", 0}};
 
 }  // namespace
 
@@ -45,7 +46,8 @@ bool ReadScript(const std::string& path, std::vector<ScriptAction>& actions, std
     if (verb == nullptr) {
       return fail(start,
                   "expected an action (frames, slider, click, mouse, down, up, drag, "
-                  "wheel, name, preset, capture, snapshot, save, dump, quit), found '" +
+                  "wheel, name, preset, capture, snapshot, save, dump, quit, play, pause, advance, "
+                  "speed, restart), found '" +
                       a.verb + "'");
     }
     const size_t after = start + a.verb.size();

@@ -20,6 +20,13 @@
 //                         its camera, every hook and load position, the checks as the table
 //                         shows them, the diagnosis, the plan's steps
 //   quit                  close the window
+//   play time             play the plan in time with simulate's engine, from t = 0 (the
+//                         frames that follow advance it by their time at the speed factor)
+//   pause                 pause the time play
+//   advance T             run the time play (started, paused, when it is not running) by T of
+//                         simulated time (2.5 s), in whole time steps, then draw a frame
+//   speed F               the time play's speed factor, 0.1 to 100 times real time
+//   restart               the time play from t = 0 again
 //
 // A script that ends without `quit` leaves the window open for the engineer.
 #pragma once

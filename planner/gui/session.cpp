@@ -284,6 +284,7 @@ bool GuiSession::Recompile(const std::vector<GuiStep>& steps, std::string& error
 }
 
 bool GuiSession::ShowStep(int k) {
+  player_.reset();
   diagnosis_.clear();
   moved_ = false;
   dirty_ = false;
@@ -389,6 +390,10 @@ void GuiSession::UpdateTuggerDrivers() {
 }
 
 bool GuiSession::SetTuggerTension(int rope, double tension, std::string& error) {
+  if (player_) {
+    error = "the plan plays in time: show a step to set tensions";
+    return false;
+  }
   for (GuiTugger& t : tuggers_) {
     if (t.rope != rope) continue;
     if (!t.driven_by.empty()) {
@@ -432,6 +437,10 @@ const GuiControl* GuiSession::Control(int controller) const {
 }
 
 bool GuiSession::SetReference(int controller, double value, std::string& error) {
+  if (player_) {
+    error = "the plan plays in time: show a step to move its references";
+    return false;
+  }
   for (GuiControl& g : controls_) {
     if (g.controller != controller) continue;
     if (!g.blocked_by.empty()) {

@@ -11,12 +11,16 @@
 // what `solve` of the saved file gives.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/compile/document.h"
 #include "engine/compile/scene_model.h"
+#include "planner/simulate_player.h"
 #include "planner/static_plan.h"
 
 namespace liftplan {
@@ -54,6 +58,26 @@ struct GuiStep {
   std::string name;
   DocNode node;        // the step's mapping, written back as it was read
   bool added = false;  // added in the window (else read from the scene)
+};
+
+// Samples of a time play for its plots: at each, the simulated time and one value per series
+// (each hook's load in t, then each rope's line tension in kN). A ring buffer: the last
+// `capacity` samples are kept, the oldest dropped.
+class TimePlot {
+ public:
+  explicit TimePlot(size_t capacity) : capacity_(capacity) {}
+  void Clear();
+  void Push(double t, std::vector<float> values);
+  size_t size() const { return time_.size(); }
+  size_t capacity() const { return capacity_; }
+  double time(size_t i) const;  // s; i = 0 is the oldest sample kept
+  float value(size_t i, size_t series) const;
+
+ private:
+  size_t capacity_;
+  size_t oldest_ = 0;  // where the oldest sample is, once the buffer is full
+  std::vector<double> time_;
+  std::vector<std::vector<float>> values_;
 };
 
 class GuiSession {
@@ -111,6 +135,26 @@ class GuiSession {
   // The last instant at or before t s into the move (-1 before the first), for playing it.
   int InstantAt(double t) const;
 
+  // Playing the plan in time: `liftplan simulate`'s engine and per-step logic (SimulatePlayer,
+  // simulate_player.h), from t = 0 at the first step's statics
+  // equilibrium. While it plays, result() is the world's state at the last time step with the
+  // checks of that instant (the StepChecker with the step's time-domain basis), and the shown
+  // step is the one running. StartTimePlay starts (or restarts) it, with `simulate`'s options
+  // (the window: its defaults, as `liftplan simulate SCENE`); false and why when the engine
+  // refuses the scene. StopTimePlay shows the step's end again, as ShowStep does.
+  bool StartTimePlay(std::string& error, const SimulateOptions& options = SimulateOptions{});
+  void StopTimePlay();
+  bool time_play() const { return player_ != nullptr; }
+  const SimulatePlayer* player() const { return player_.get(); }
+  // Runs n more time steps (fewer when the plan ends or the engine stops) and shows the state
+  // they reach; returns how many ran. The plot gets a sample every kTimePlotSampleSec.
+  int64_t AdvanceTime(int64_t n);
+  const TimePlot& time_plot() const { return time_plot_; }
+  // What the engine wrote once it stopped: failed checks (exit 1) or its error.
+  std::string time_play_messages() const { return time_err_.str(); }
+  static constexpr double kTimePlotSampleSec = 0.1;
+  static constexpr size_t kTimePlotCapacity = 3000;  // 300 s of simulated time
+
   const std::vector<GuiStep>& steps() const { return steps_; }
   // Inserts the references in force as a step after the step shown (its `set` holds those that
   // differ from the shown step's, its `tuggers` the tensions moved in the window) and shows it,
@@ -141,6 +185,7 @@ class GuiSession {
   void ResetTuggers();
   void UpdateTuggerDrivers();
   void UpdateBlocked();
+  void ShowPlayerState();
 
   std::string scene_;
   std::vector<Override> overrides_;
@@ -160,6 +205,10 @@ class GuiSession {
   int instant_ = -1;
   std::string diagnosis_;
   std::vector<GuiStep> steps_;
+  // Time play: what the engine writes, then the engine (which holds a reference to it).
+  std::ostringstream time_err_;
+  std::unique_ptr<SimulatePlayer> player_;
+  TimePlot time_plot_{kTimePlotCapacity};
 };
 
 // Where a controller's reference stands in `poses` and `actuator_value`, measured as the scene

@@ -98,6 +98,7 @@ bool GuiWindow::Init(const GuiWindowOptions& options, std::string& error) {
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
   imgui_ready_ = true;
+  live_view_scale_ = std::clamp(options.live_view_scale, 0.05, 1.0);
   new_step_name_ = session_.NewStepName();
   const std::string stem = session_.scene_path().substr(0, session_.scene_path().rfind('.'));
   save_path_ = stem + "_plan.yaml";
@@ -125,7 +126,7 @@ void GuiWindow::EnsureRenderer() {
   renderer_ = std::make_unique<Renderer>(session_.model());
   renderer_generation_ = session_.model_generation();
   view_dirty_ = true;
-  if (!camera_moved_) view_.width = 0;  // frame the new model at the next view
+  if (!camera_moved_) shown_w_ = 0;  // frame the new model at the next view
   history_.clear();
 }
 
@@ -139,6 +140,12 @@ std::string GuiWindow::Title() const {
   const int n = static_cast<int>(m.plan.size());
   const int k = session_.shown_step();
   // As the report titles a step (planner/report.cpp), so that the snapshot is its image.
+  if (session_.time_play()) {
+    const SimulatePlayer& p = *session_.player();
+    return scene + "  |  t = " + FormatFixed(p.time_sec(), 2) + " s, step " +
+           std::to_string(k + 1) + "/" + std::to_string(n) + ": " + session_.result().name + " (" +
+           PhaseName(p.phase()) + ")";
+  }
   std::string title = scene + "  |  step " + std::to_string(k + 1) + "/" + std::to_string(n) +
                       ": " + session_.result().name;
   if (session_.moved()) {
@@ -170,11 +177,11 @@ RenderState GuiWindow::ViewState() const {
 void GuiWindow::SetPreset(Preset preset) {
   preset_ = preset;
   camera_moved_ = false;
-  view_.width = 0;  // framed at the next view
+  shown_w_ = 0;  // framed at the next view
   view_dirty_ = true;
 }
 
-void GuiWindow::RenderView(int width, int height) {
+void GuiWindow::RenderView(int width, int height, bool live) {
   if (session_.result().statics.poses.empty()) return;
   EnsureRenderer();
   const RenderState state = ViewState();
@@ -185,12 +192,21 @@ void GuiWindow::RenderView(int width, int height) {
   static constexpr CameraPreset kPresets[] = {CameraPreset::kIsometric, CameraPreset::kSide,
                                               CameraPreset::kPlan, CameraPreset::kAlongHook};
   options.preset = kPresets[static_cast<int>(preset_)];
-  const bool reframe = view_.width != width || view_.height != height;
+  const bool reframe = shown_w_ != width || shown_h_ != height;
   if (!camera_moved_ && (reframe || preset_ == Preset::kFollow)) {
     camera_ = renderer_->AutoCamera(state, options);
   }
   options.fixed_camera = true;
   options.camera = camera_;
+  // Live: fewer pixels, the same camera; ImGui::Image scales the image up to the view's size.
+  // The renderer's text is sized in pixels, so it would grow with the scale: it is left out
+  // until the view is drawn whole again (the window's own labels stay).
+  live = live && live_view_scale_ < 1.0;
+  if (live) {
+    options.labels = false;
+    options.width = std::max(16, static_cast<int>(std::lround(width * live_view_scale_)));
+    options.height = std::max(16, static_cast<int>(std::lround(height * live_view_scale_)));
+  }
   if (mark_hooks_) {
     for (size_t b = 0; b < session_.model().bodies.size(); ++b) {
       if (session_.model().bodies[b].role == BodyRole::kHook)
@@ -204,6 +220,9 @@ void GuiWindow::RenderView(int width, int height) {
   glfwMakeContextCurrent(nullptr);
   glfwMakeContextCurrent(window_);
   UploadView();
+  shown_w_ = width;
+  shown_h_ = height;
+  view_live_ = live;
   view_dirty_ = false;
 }
 
@@ -261,23 +280,23 @@ void GuiWindow::HandleViewInput(const ImVec2& origin, const ImVec2& size) {
   }
   if (moved) {
     camera_moved_ = true;
+    camera_changed_ = true;
     view_dirty_ = true;
   }
 }
 
 void GuiWindow::DrawLabels(const ImVec2& origin) {
   // The renderer tags each hook with its load; the loads get their names here, under them.
-  if (!labels_ || view_.width == 0 || !renderer_) return;
+  if (!labels_ || shown_w_ == 0 || view_.width == 0 || !renderer_) return;
   const SceneModel& m = session_.model();
   const Pose X_WV = renderer_->WorldFromVessel();
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     if (m.bodies[b].role != BodyRole::kLoad) continue;
     Eigen::Vector2d px;
-    if (!camera_.Project(X_WV.Apply(session_.result().statics.poses[b].p), view_.width,
-                         view_.height, px))
+    if (!camera_.Project(X_WV.Apply(session_.result().statics.poses[b].p), shown_w_, shown_h_, px))
       continue;
-    if (px.x() < 0 || px.y() < 0 || px.x() > view_.width || px.y() > view_.height) continue;
+    if (px.x() < 0 || px.y() < 0 || px.x() > shown_w_ || px.y() > shown_h_) continue;
     const char* text = m.bodies[b].name.c_str();
     const ImVec2 extent = ImGui::CalcTextSize(text);
     const ImVec2 at(origin.x + static_cast<float>(px.x()) - 0.5f * extent.x,
@@ -326,8 +345,13 @@ void GuiWindow::Remember(const std::string& label) {
 bool GuiWindow::Frame() {
   glfwPollEvents();
   if (glfwWindowShouldClose(window_)) return false;
+  // The view follows an interaction: a camera dragged in the last frame, a slider solved now,
+  // a play running.
+  live_ = camera_changed_ || playing_ || time_playing_;
+  camera_changed_ = false;
   if (session_.Update()) {
     view_dirty_ = true;
+    live_ = true;
     // One sample a solve: each hook's load (t) and each rope's line tension (kN).
     std::vector<float> sample;
     for (double t : HookLoads()) sample.push_back(static_cast<float>(t / 1000.0));
@@ -341,6 +365,7 @@ bool GuiWindow::Frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGuiIO& io = ImGui::GetIO();
   AdvancePlay(io.DeltaTime);
+  AdvanceTimePlay(io.DeltaTime);
   if (script_mouse_) {
     io.MousePos = ImVec2(mouse_x_, mouse_y_);
     io.MouseDown[0] = mouse_down_;

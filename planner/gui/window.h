@@ -53,6 +53,8 @@ class GuiWindow {
   // The current view as the report draws a step: 1280 x 720, its title, the camera shown.
   bool Snapshot(const std::string& path, std::string& error);
   std::string DumpJson() const;
+  // True while a play runs: the window wants frames without waiting for events.
+  bool busy() const { return playing_ || time_playing_; }
   // The background of a failing check's row in the table.
   static constexpr Rgb kFailingRowColour = {140, 24, 24};
   // Where the 3D view was drawn in the window in the last frame, its size and its camera.
@@ -61,7 +63,11 @@ class GuiWindow {
     int width = 0, height = 0;
     Camera camera;
   };
-  ViewInfo view() const { return {view_x_, view_y_, view_.width, view_.height, camera_}; }
+  ViewInfo view() const { return {view_x_, view_y_, shown_w_, shown_h_, camera_}; }
+  // Whether the last view was drawn at the live size (GuiWindowOptions::live_view_scale), the
+  // image's size.
+  bool view_live() const { return view_live_; }
+  int view_image_width() const { return view_.width; }
 
  private:
   struct Gl;  // the GL functions the window calls
@@ -73,7 +79,7 @@ class GuiWindow {
   RenderState ViewState() const;
   std::string Title() const;
   void SetPreset(Preset preset);
-  void RenderView(int width, int height);
+  void RenderView(int width, int height, bool live);
   void UploadView();
   void ReadBack(int width, int height, Image& image);
   void HandleViewInput(const ImVec2& origin, const ImVec2& size);
@@ -88,6 +94,12 @@ class GuiWindow {
   void MoveControls();
   void TuggerSliders();
   void AdvancePlay(double dt);
+  // Time play (time_play.cpp): its controls under the plan, the engine advanced by the frame's
+  // time at the speed factor, its plots.
+  void TimeControls();
+  void AdvanceTimePlay(double dt);
+  void TimePlotLine(int series);
+  bool StartTimePlay();
   void StatusLine(const std::string& text, bool error);
   // Records where a clickable item was drawn, for `click LABEL` of a script.
   void Remember(const std::string& label);
@@ -103,7 +115,12 @@ class GuiWindow {
   bool camera_moved_ = false;  // orbited, panned or zoomed since the preset
   bool mark_hooks_ = false;    // magenta markers on the hooks (render/renderer.h markers)
   bool labels_ = true;
-  Image view_;
+  Image view_;  // the view as last drawn: at the view's size, or smaller when live
+  int shown_w_ = 0, shown_h_ = 0;  // px, the view's size in the window (0: frame it anew)
+  bool view_live_ = false;         // view_ was drawn at the live size
+  bool live_ = false;              // this frame's view follows an interaction
+  bool camera_changed_ = false;    // the camera moved in the last frame
+  double live_view_scale_ = 0.5;
   unsigned int texture_ = 0;
   bool view_dirty_ = true;
   float view_x_ = 0, view_y_ = 0;  // where the view image was drawn in the window, px
@@ -119,6 +136,13 @@ class GuiWindow {
   double play_time_ = 0.0;
   int speed_index_ = 0;
   float play_speed_ = 1.0f;
+  // Playing in time: the speed factor, the simulated seconds the clock is ahead of the engine,
+  // whether the last frame could not run them all (and the factor it reached).
+  bool time_playing_ = false;
+  float time_speed_ = 1.0f;
+  double time_owed_ = 0.0;
+  bool time_behind_ = false;
+  double time_reached_ = 0.0;
   // Item rectangles of the last frame, by label: x0, y0, x1, y1.
   std::map<std::string, std::vector<float>> items_;
   // Scripted mouse: when set, replaces the pointer GLFW reports.

@@ -3,6 +3,8 @@
 // swap. The sheer leg does not slew (its A-frame stands on a heel pin), so its A-frame luff is
 // the slider dragged: after luff-back the 900 t topside hangs on four hooks, and every frame
 // moves the luff by up to 0.5 deg as a hand on a slider does. Target: median frame <= 16 ms.
+// The argument is the view's live size in percent of the panel's (GuiWindowOptions::
+// live_view_scale): 100 draws every frame at full size.
 //
 // Needs a display: run it under Xvfb, e.g.
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/benchmarks/gui_benchmark
@@ -33,7 +35,11 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
     state.SkipWithError("luff-back has no equilibrium");
     return;
   }
-  std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, GuiWindowOptions{}, error);
+  // The view's size while dragging, in percent of the panel's (100: every frame at full size,
+  // as before the live size).
+  GuiWindowOptions options;
+  options.live_view_scale = static_cast<double>(state.range(0)) / 100.0;
+  std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, options, error);
   if (!window) {
     state.SkipWithError(error.c_str());
     return;
@@ -60,7 +66,12 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
     state.counters["p90_frame_ms"] = frame_ms[frame_ms.size() * 9 / 10];
   }
 }
-BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)
+    ->Arg(100)
+    ->Arg(50)
+    ->Arg(25)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
 
 // The same drag without the window: the warm re-solve with the checks alone, to tell the
 // frame's solve from its drawing.
