@@ -204,6 +204,7 @@ void GuiWindow::RenderView(int width, int height, bool live) {
   live = live && live_view_scale_ < 1.0;
   if (live) {
     options.labels = false;
+    options.shadows = false;
     options.width = std::max(16, static_cast<int>(std::lround(width * live_view_scale_)));
     options.height = std::max(16, static_cast<int>(std::lround(height * live_view_scale_)));
   }

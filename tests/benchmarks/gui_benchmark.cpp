@@ -8,7 +8,10 @@
 //
 // Needs a display: run it under Xvfb, e.g.
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/benchmarks/gui_benchmark
-// Without one it says so and runs nothing.
+// Without one it says so and runs nothing. For instruction counts, fewer frames (the difference
+// of two such runs is what the frames take):
+//   GUI_BENCHMARK_FRAMES=20 xvfb-run -a -s "-screen 0 1280x800x24" valgrind --tool=callgrind
+//     build/tests/benchmarks/gui_benchmark
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -66,12 +69,7 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
     state.counters["p90_frame_ms"] = frame_ms[frame_ms.size() * 9 / 10];
   }
 }
-BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)
-    ->Arg(100)
-    ->Arg(50)
-    ->Arg(25)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(200);
+// Registered in main: GUI_BENCHMARK_FRAMES frames (200 when unset), fewer under callgrind.
 
 // The same drag without the window: the warm re-solve with the checks alone, to tell the
 // frame's solve from its drawing.
@@ -105,6 +103,15 @@ int main(int argc, char** argv) {
         argv[0]);
     return 0;
   }
+  const char* frames = std::getenv("GUI_BENCHMARK_FRAMES");
+  const int n = frames != nullptr && std::atoi(frames) > 0 ? std::atoi(frames) : 200;
+  benchmark::RegisterBenchmark("BM_SheerLegFrameWhileDraggingLuff",
+                               liftplan::BM_SheerLegFrameWhileDraggingLuff)
+      ->Arg(100)
+      ->Arg(50)
+      ->Arg(25)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(n);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
