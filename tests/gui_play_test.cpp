@@ -275,6 +275,24 @@ TEST(GuiPlay, BadOptionsAreRefusedWithSimulatesMessage) {
   EXPECT_FALSE(session->time_play());
 }
 
+TEST(GuiPlayScript, TimeActionsAreReadAndAMissingTimeIsRefused) {
+  TempFolder dir("liftplan_gui_play_script");
+  const std::string path = (dir.path() / "play.txt").string();
+  std::ofstream(path) << "play time\nspeed 20\nadvance 2.5 s\npause\nrestart\n";
+  std::vector<ScriptAction> actions;
+  std::string error;
+  ASSERT_TRUE(ReadScript(path, actions, error)) << error;
+  ASSERT_EQ(actions.size(), 5u);
+  EXPECT_EQ(actions[0].args, std::vector<std::string>{"time"});
+  EXPECT_EQ(actions[2].verb, "advance");
+  EXPECT_EQ(actions[2].args, std::vector<std::string>{"2.5 s"});
+  EXPECT_EQ(actions[4].line, 5);
+  std::ofstream(path) << "pause\n  advance\n";
+  actions.clear();
+  EXPECT_FALSE(ReadScript(path, actions, error));
+  EXPECT_EQ(error, path + ":2:10: error: expected text after 'advance'");
+}
+
 // The real window.
 
 void KeepGlxLibrariesLoaded() {  // as gui_window_test.cpp: LeakSanitizer and Mesa's GLX

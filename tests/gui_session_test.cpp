@@ -376,8 +376,8 @@ TEST(GuiScript, BadActionsAreRefusedWithTheirLineAndColumn) {
   EXPECT_FALSE(ReadScript(path, actions, error));
   EXPECT_EQ(error, path +
                        ":3:3: error: expected an action (frames, slider, click, mouse, down, up, "
-                       "drag, wheel, name, preset, capture, snapshot, save, dump, quit), found "
-                       "'slidr'");
+                       "drag, wheel, name, preset, capture, snapshot, save, dump, quit, play, "
+                       "pause, advance, speed, restart), found 'slidr'");
   std::ofstream(path) << "mouse 10\n";
   actions.clear();
   EXPECT_FALSE(ReadScript(path, actions, error));
