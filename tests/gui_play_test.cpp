@@ -178,9 +178,13 @@ TEST(GuiPlay, TheStatePlayedToTIsSimulatesRowAtT) {
     }
     EXPECT_GT(compared, 6);
   }
-  // The last instant: the end of the plan, as SimulatePlan ends it, bit for bit.
+  // The last instant: the end of the plan, as SimulatePlan ends it, bit for bit. The greyed-out
+  // slew slider stands where the world's slewing gear does: 30 deg.
   session->AdvanceTime(1000000);
   EXPECT_TRUE(session->player()->finished());
+  const GuiControl* slew = session->Control(m.FindController("crane.slew"));
+  ASSERT_NE(slew, nullptr);
+  EXPECT_NEAR(slew->value * 180.0 / 3.14159265358979323846, 30.0, 1e-6);
   EXPECT_EQ(session->player()->time_sec(), end);
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     EXPECT_EQ(session->result().statics.poses[b].p, ref.steps.back().poses[b].p);

@@ -139,7 +139,8 @@ class GuiSession {
   // simulate_player.h), from t = 0 at the first step's statics
   // equilibrium. While it plays, result() is the world's state at the last time step with the
   // checks of that instant (the StepChecker with the step's time-domain basis), and the shown
-  // step is the one running. StartTimePlay starts (or restarts) it, with `simulate`'s options
+  // step is the one running, and the controls hold where the world has each controller.
+  // StartTimePlay starts (or restarts) it, with `simulate`'s options
   // (the window: its defaults, as `liftplan simulate SCENE`); false and why when the engine
   // refuses the scene. StopTimePlay shows the step's end again, as ShowStep does.
   bool StartTimePlay(std::string& error, const SimulateOptions& options = SimulateOptions{});
