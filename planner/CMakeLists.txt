@@ -20,6 +20,7 @@ add_library(liftplan_planner STATIC
   report_waves.cpp
   results.cpp
   simulate.cpp
+  simulate_player.cpp
   simulate_output.cpp
   simulate_compensation.cpp
   simulate_dynamics.cpp
@@ -47,6 +48,8 @@ target_sources(liftplan_planner PRIVATE
   gui/run.cpp
   gui/script.cpp
   gui/session.cpp
+  gui/session_time.cpp
+  gui/time_play.cpp
   gui/window.cpp
 )
 liftplan_include_view(liftplan_planner PUBLIC planner/gui)

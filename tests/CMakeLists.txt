@@ -41,6 +41,7 @@ add_executable(liftplan_tests
   planner/report_waves_test.cpp
   planner/gui/gui_session_test.cpp
   planner/gui/gui_window_test.cpp
+  planner/gui/gui_play_test.cpp
   render/render_test.cpp
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock

@@ -3,10 +3,15 @@
 // swap. The sheer leg does not slew (its A-frame stands on a heel pin), so its A-frame luff is
 // the slider dragged: after luff-back the 900 t topside hangs on four hooks, and every frame
 // moves the luff by up to 0.5 deg as a hand on a slider does. Target: median frame <= 16 ms.
+// The argument is the view's live size in percent of the panel's (GuiWindowOptions::
+// live_view_scale): 100 draws every frame at full size.
 //
 // Needs a display: run it under Xvfb, e.g.
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/benchmarks/gui_benchmark
-// Without one it says so and runs nothing.
+// Without one it says so and runs nothing. For instruction counts, fewer frames (the difference
+// of two such runs is what the frames take):
+//   GUI_BENCHMARK_FRAMES=20 xvfb-run -a -s "-screen 0 1280x800x24" valgrind --tool=callgrind
+//     build/tests/benchmarks/gui_benchmark
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -33,7 +38,11 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
     state.SkipWithError("luff-back has no equilibrium");
     return;
   }
-  std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, GuiWindowOptions{}, error);
+  // The view's size while dragging, in percent of the panel's (100: every frame at full size,
+  // as before the live size).
+  GuiWindowOptions options;
+  options.live_view_scale = static_cast<double>(state.range(0)) / 100.0;
+  std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, options, error);
   if (!window) {
     state.SkipWithError(error.c_str());
     return;
@@ -60,7 +69,7 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
     state.counters["p90_frame_ms"] = frame_ms[frame_ms.size() * 9 / 10];
   }
 }
-BENCHMARK(BM_SheerLegFrameWhileDraggingLuff)->Unit(benchmark::kMillisecond)->Iterations(200);
+// Registered in main: GUI_BENCHMARK_FRAMES frames (200 when unset), fewer under callgrind.
 
 // The same drag without the window: the warm re-solve with the checks alone, to tell the
 // frame's solve from its drawing.
@@ -94,6 +103,15 @@ int main(int argc, char** argv) {
         argv[0]);
     return 0;
   }
+  const char* frames = std::getenv("GUI_BENCHMARK_FRAMES");
+  const int n = frames != nullptr && std::atoi(frames) > 0 ? std::atoi(frames) : 200;
+  benchmark::RegisterBenchmark("BM_SheerLegFrameWhileDraggingLuff",
+                               liftplan::BM_SheerLegFrameWhileDraggingLuff)
+      ->Arg(100)
+      ->Arg(50)
+      ->Arg(25)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(n);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
