@@ -48,6 +48,7 @@ target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GT
                       liftplan_options)
 liftplan_include_view(liftplan_tests PRIVATE tests)
 liftplan_include_view(liftplan_tests PRIVATE tests/engine/statics)
+liftplan_include_view(liftplan_tests PRIVATE tests/planner/gui)
 target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -2,7 +2,6 @@
 // `simulate`'s stepper (planner/simulate_player.h), so the window's state at t is simulate's at t.
 // The session tests need no display; the GuiWindowPlay tests run the real window (CTest runs
 // them under Xvfb with the other GuiWindow tests) and skip without a display.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "planner/gui/window.h"
 #include "planner/simulate.h"
 #include "planner/simulate_player.h"
+#include "tests/planner/gui/window_test_support.h"
 #include "tests/test_support.h"
 
 namespace liftplan {
@@ -298,16 +298,6 @@ TEST(GuiPlayScript, TimeActionsAreReadAndAMissingTimeIsRefused) {
 }
 
 // The real window.
-
-void KeepGlxLibrariesLoaded() {  // as gui_window_test.cpp: LeakSanitizer and Mesa's GLX
-  static const bool kept = [] {
-    for (const char* lib :
-         {"libGL.so.1", "libGLX_mesa.so.0", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"})
-      dlopen(lib, RTLD_NOW | RTLD_NODELETE);
-    return true;
-  }();
-  (void)kept;
-}
 
 class GuiWindowPlay : public ::testing::Test {
  protected:

@@ -1,7 +1,6 @@
 // The real window (planner/gui/window.h) under a display, driven by action scripts frame by
 // frame: its framebuffer is read back and looked at. CTest runs these under Xvfb
 // (tests/CMakeLists.txt, gui.window_under_xvfb); without a display they are skipped.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +9,7 @@
 
 #include "engine/base/numbers.h"
 #include "planner/gui/window.h"
+#include "tests/planner/gui/window_test_support.h"
 #include "tests/test_support.h"
 
 namespace liftplan {
@@ -17,21 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kE4 = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple_crane.yaml";
-
-// GLFW loads Mesa's GLX libraries at run time and glfwTerminate unloads them; what they still
-// hold is then reported by LeakSanitizer (the suite runs with detect_leaks=1) from an "unknown
-// module" that no suppression can name. The tests keep them loaded (RTLD_NODELETE), so that
-// their allocations stay reachable: measured under Xvfb with Debian 12's Mesa 22.3.6, a GLFW and
-// ImGui program then reports no leak. Missing libraries are skipped.
-void KeepGlxLibrariesLoaded() {
-  static const bool kept = [] {
-    for (const char* lib :
-         {"libGL.so.1", "libGLX_mesa.so.0", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"})
-      dlopen(lib, RTLD_NOW | RTLD_NODELETE);
-    return true;
-  }();
-  (void)kept;
-}
 
 class GuiWindowTest : public ::testing::Test {
  protected:
