@@ -51,12 +51,9 @@ SceneState SampleWorld(const SceneModel& m, const SceneWorld& world,
 void SimulatePlan(const SceneModel& model, const SimulateOptions& o,
                   std::vector<SimulatedStep>& steps, std::ostream* csv, Outcome& outcome) {
   steps.clear();
-  // The player writes its messages to the outcome's stream in the outcome's format; its code
-  // is the run's.
-  SimulatePlayer player(model, o, csv, outcome.stream());
+  SimulatePlayer player(model, o, csv, outcome);
   while (!player.finished()) player.Advance(std::numeric_limits<int64_t>::max());
   steps = player.TakeSteps();
-  outcome.Record(player.code());
 }
 
 int SimulatePlan(const SceneModel& model, const SimulateOptions& o,

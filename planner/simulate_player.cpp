@@ -4,13 +4,14 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "engine/io/format.h"
 #include "engine/physics/scene_world.h"
 #include "engine/waves/environment.h"
-#include "planner/cli.h"
+#include "planner/outcome.h"
 #include "planner/path_checks.h"
 #include "planner/simulate_compensation.h"
 #include "planner/simulate_dynamics.h"
@@ -135,14 +136,14 @@ class Runner {
     from_poses_ = step.statics.statics.poses;
   }
 
-  // In a sea state: true once the run has gone past the record's duration (the message in err).
-  bool PastSeaState(std::ostream& err) const {
+  // In a sea state: true once the run has gone past the record's duration (said to outcome).
+  bool PastSeaState(Outcome& outcome) const {
     const Environment& e = m_.environment;
     if (!e.present || !(world_.time_sec() > e.duration + 1e-9)) return false;
-    err << "liftplan: error: simulate: step '" << step_->name
-        << "': the run reaches t = " << FormatFixed(world_.time_sec(), 3)
-        << " s, past the sea state's duration of " << FormatFixed(e.duration, 3)
-        << " s (environment.duration)\n";
+    outcome.Error(Fault::kBadInput, "simulate: step '" + step_->name + "': the run reaches t = " +
+                                        FormatFixed(world_.time_sec(), 3) +
+                                        " s, past the sea state's duration of " +
+                                        FormatFixed(e.duration, 3) + " s (environment.duration)");
     return true;
   }
 
@@ -253,21 +254,22 @@ class Runner {
   std::vector<Pose> from_poses_;  // the last step's statics poses
 };
 
-bool BadOption(const char* name, double value, bool zero_ok, std::ostream& err) {
+bool BadOption(const char* name, double value, bool zero_ok, Outcome& outcome) {
   if (std::isfinite(value) && (value > 0 || (zero_ok && value == 0))) return false;
-  err << "liftplan: error: simulate: " << name << ": expected " << (zero_ok ? ">= 0" : "> 0")
-      << ", got " << value << "\n";
+  std::ostringstream text;
+  text << "simulate: " << name << ": expected " << (zero_ok ? ">= 0" : "> 0") << ", got " << value;
+  outcome.Error(Fault::kBadInput, text.str());
   return true;
 }
 
-void ReportStaticsFailure(const StepResult& step, std::ostream& err) {
-  err << "liftplan: error: simulate: "
-      << NoEquilibriumText(step, "no statics equilibrium to drive to") << "\n";
+void ReportStaticsFailure(const StepResult& step, Outcome& outcome) {
+  outcome.Error(Fault::kNoEquilibrium,
+                "simulate: " + NoEquilibriumText(step, "no statics equilibrium to drive to"));
 }
 
 // The world clamps targets to the range or stroke, so a statics value outside it could not be
 // reached: refuse rather than simulate a different lift (true when refused, with the message).
-bool OutsideRange(const SceneModel& model, const SimulatedStep& s, std::ostream& err) {
+bool OutsideRange(const SceneModel& model, const SimulatedStep& s, Outcome& outcome) {
   for (size_t a = 0; a < model.actuators.size(); ++a) {
     const Actuator& act = model.actuators[a];
     const double v = s.statics.statics.actuator_value[a];
@@ -278,9 +280,11 @@ bool OutsideRange(const SceneModel& model, const SimulatedStep& s, std::ostream&
     }
     const bool linear = act.kind == Actuator::Kind::kWinch || act.kind == Actuator::Kind::kCylinder;
     const auto show = [linear](double x) { return linear ? FormatLength(x) : FormatAngle(x); };
-    err << "liftplan: error: simulate: step '" << s.name << "': actuator '" << act.name
-        << "': the step needs " << show(v) << ", outside its range [" << show(act.min) << ", "
-        << show(act.max) << "]\n";
+    // A limit the step cannot keep: a failed check (exit 1) that stops the run.
+    outcome.Error(Fault::kCheckFailed, "simulate: step '" + s.name + "': actuator '" + act.name +
+                                           "': the step needs " + show(v) +
+                                           ", outside its range [" + show(act.min) + ", " +
+                                           show(act.max) + "]");
     return true;
   }
   return false;
@@ -303,18 +307,15 @@ void ApplyStepInputs(const PlanStep& plan_step, SceneWorld& world) {
 }
 
 // Every failing check, with the step and the instant where it is worst; exit 1 when any.
-int ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, std::ostream& err) {
-  int code = kExitOk;
+void ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, Outcome& outcome) {
   for (const SimulatedStep& s : steps) {
     for (const CheckResult& c : s.checks) {
       if (c.ok) continue;
-      err << "liftplan: check failed: simulate: step '" << s.name << "': " << c.kind << " "
-          << c.subject << " at t = " << FormatFixed(s.start_sec + c.worst.time, 3)
-          << " s: " << c.worst.text << "\n";
-      code = kExitCheckFailed;
+      outcome.CheckFailed("simulate: step '" + s.name + "': " + c.kind + " " + c.subject +
+                          " at t = " + FormatFixed(s.start_sec + c.worst.time, 3) +
+                          " s: " + c.worst.text);
     }
   }
-  return code;
 }
 
 // The actuator that was on its way longest (the first of equals), or -1 when none moved.
@@ -365,15 +366,16 @@ struct SimulatePlayer::Impl {
   enum class Stage { kBegin, kMove, kWait, kSettle, kEnd, kDone };
 
   Impl(const SceneModel& model, const SimulateOptions& options, std::ostream* csv_out,
-       std::ostream& err_out)
-      : o(options), csv(csv_out), err(err_out) {
+       Outcome& run_outcome)
+      : o(options), csv(csv_out), outcome(run_outcome) {
     m = &model;
     if (model.environment.present) {
       // The sea state's motion drives the prescribed-motion path (engine/waves/environment.h).
       Diagnostics diagnostics;
       if (!WithEnvironmentMotion(model, kSeaMotionStep, moving, diagnostics)) {
-        err << diagnostics.Format();
-        Stop(kExitBadInput);
+        const std::string text = diagnostics.Format();
+        outcome.ErrorLine(Fault::kBadInput, text.substr(0, text.size() - 1));
+        Stop();
         return;
       }
       m = &moving;
@@ -384,17 +386,18 @@ struct SimulatePlayer::Impl {
   void Start() {
     const SceneModel& model = *m;
     if (model.plan.empty()) {
-      err << "liftplan: error: simulate: the scene has no plan steps to run\n";
-      Stop(kExitBadInput);
+      outcome.Error(Fault::kBadInput, "simulate: the scene has no plan steps to run");
+      Stop();
       return;
     }
-    if (BadOption("--dt", o.dt_sec, false, err) || BadOption("sample", o.sample_sec, false, err) ||
-        BadOption("settle damping", o.settle_damping_per_sec, true, err) ||
-        BadOption("settle speed", o.settle_speed, false, err) ||
-        BadOption("settle hold", o.settle_hold_sec, true, err) ||
-        BadOption("settle max", o.settle_max_sec, true, err) ||
-        BadOption("move max", o.move_max_sec, false, err)) {
-      Stop(kExitBadInput);
+    if (BadOption("--dt", o.dt_sec, false, outcome) ||
+        BadOption("sample", o.sample_sec, false, outcome) ||
+        BadOption("settle damping", o.settle_damping_per_sec, true, outcome) ||
+        BadOption("settle speed", o.settle_speed, false, outcome) ||
+        BadOption("settle hold", o.settle_hold_sec, true, outcome) ||
+        BadOption("settle max", o.settle_max_sec, true, outcome) ||
+        BadOption("move max", o.move_max_sec, false, outcome)) {
+      Stop();
       return;
     }
     const int sample_every = static_cast<int>(std::max(1.0, std::round(o.sample_sec / o.dt_sec)));
@@ -402,14 +405,14 @@ struct SimulatePlayer::Impl {
     try {
       first = plan->RunStep(0);
       if (!first.statics.converged) {
-        ReportStaticsFailure(first, err);
-        Stop(kExitNotConverged);
+        ReportStaticsFailure(first, outcome);
+        Stop();
         return;
       }
       world = std::make_unique<SceneWorld>(model, plan->configuration(), o.dt_sec);
     } catch (const std::invalid_argument& e) {
-      err << "liftplan: error: simulate: " << e.what() << "\n";
-      Stop(kExitBadInput);
+      outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
+      Stop();
       return;
     }
     if (csv) CsvHeader(model, *csv);
@@ -422,10 +425,7 @@ struct SimulatePlayer::Impl {
     for (const RopeState& r : first.statics.ropes) rope_active.push_back(r.active);
   }
 
-  void Stop(int exit_code) {
-    code = exit_code;
-    stage = Stage::kDone;
-  }
+  void Stop() { stage = Stage::kDone; }
 
   int64_t WholeSteps(double sec) const {
     return static_cast<int64_t>(std::llround(sec / o.dt_sec));
@@ -440,17 +440,17 @@ struct SimulatePlayer::Impl {
     try {
       s.statics = i == 0 ? first : plan->RunStep(static_cast<int>(i));
     } catch (const std::invalid_argument& e) {
-      err << "liftplan: error: simulate: " << e.what() << "\n";
-      Stop(kExitBadInput);
+      outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
+      Stop();
       return false;
     }
     if (!s.statics.statics.converged) {
-      ReportStaticsFailure(s.statics, err);
-      Stop(kExitNotConverged);
+      ReportStaticsFailure(s.statics, outcome);
+      Stop();
       return false;
     }
-    if (OutsideRange(model, s, err)) {
-      Stop(kExitCheckFailed);
+    if (OutsideRange(model, s, outcome)) {
+      Stop();
       return false;
     }
     runner->Begin(s);
@@ -526,15 +526,16 @@ struct SimulatePlayer::Impl {
       stage = Stage::kWait;
       return false;
     }
-    if (runner->PastSeaState(err)) {
-      Stop(kExitBadInput);
+    if (runner->PastSeaState(outcome)) {
+      Stop();
       return false;
     }
     if (n >= move_limit) {
-      err << "liftplan: error: simulate: step '" << s.name << "': the actuators did not "
-          << "reach their targets within " << FormatFixed(o.move_max_sec, 0)
-          << " s (a speed limit of zero at this load?)\n";
-      Stop(kExitNotConverged);
+      outcome.Error(Fault::kNoEquilibrium, "simulate: step '" + s.name +
+                                               "': the actuators did not reach their " +
+                                               "targets within " + FormatFixed(o.move_max_sec, 0) +
+                                               " s (a speed limit of zero at this load?)");
+      Stop();
       return false;
     }
     runner->Advance();
@@ -545,8 +546,8 @@ struct SimulatePlayer::Impl {
 
   bool WaitTick() {
     if (n < wait_steps) {
-      if (runner->PastSeaState(err)) {
-        Stop(kExitBadInput);
+      if (runner->PastSeaState(outcome)) {
+        Stop();
         return false;
       }
       runner->Advance();
@@ -585,14 +586,14 @@ struct SimulatePlayer::Impl {
   }
 
   void EndStep() {
-    if (runner->PastSeaState(err)) {
-      Stop(kExitBadInput);
+    if (runner->PastSeaState(outcome)) {
+      Stop();
       return;
     }
     // A state that became non-finite stops the world (SceneWorld::Failure): say so, never a NaN.
     if (!world->Failure().empty()) {
-      err << "liftplan: error: simulate: step '" << s.name << "': " << world->Failure() << "\n";
-      Stop(kExitNotConverged);
+      outcome.Error(Fault::kNoEquilibrium, "simulate: step '" + s.name + "': " + world->Failure());
+      Stop();
       return;
     }
     world->SetSettlingDamping(0.0);
@@ -601,7 +602,8 @@ struct SimulatePlayer::Impl {
     steps.push_back(std::move(s));
     ++i;
     if (i == m->plan.size()) {
-      Stop(ReportSimulatedChecks(steps, err));
+      ReportSimulatedChecks(steps, outcome);
+      Stop();
     } else {
       stage = Stage::kBegin;
     }
@@ -639,7 +641,7 @@ struct SimulatePlayer::Impl {
 
   const SimulateOptions o;
   std::ostream* csv;
-  std::ostream& err;
+  Outcome& outcome;
   const SceneModel* m = nullptr;
   SceneModel moving;  // the scene with its sea state's motion
   std::unique_ptr<StaticPlan> plan;
@@ -652,7 +654,6 @@ struct SimulatePlayer::Impl {
   SimulatedStep s;  // the step running
   size_t i = 0;     // its index
   Stage stage = Stage::kBegin;
-  int code = kExitOk;
   Phase phase = Phase::kMove;
   int shown_step = 0;
   // The step's move: per actuator where it starts, its target, its speed limit, whether the ramp
@@ -669,8 +670,13 @@ struct SimulatePlayer::Impl {
 };
 
 SimulatePlayer::SimulatePlayer(const SceneModel& model, const SimulateOptions& options,
+                               std::ostream* csv, Outcome& outcome)
+    : impl_(std::make_unique<Impl>(model, options, csv, outcome)) {}
+
+SimulatePlayer::SimulatePlayer(const SceneModel& model, const SimulateOptions& options,
                                std::ostream* csv, std::ostream& err)
-    : impl_(std::make_unique<Impl>(model, options, csv, err)) {}
+    : own_outcome_(std::make_unique<Outcome>(err)),
+      impl_(std::make_unique<Impl>(model, options, csv, *own_outcome_)) {}
 
 SimulatePlayer::~SimulatePlayer() = default;
 
@@ -681,7 +687,7 @@ int64_t SimulatePlayer::Advance(int64_t n) {
 }
 
 bool SimulatePlayer::finished() const { return impl_->stage == Impl::Stage::kDone; }
-int SimulatePlayer::code() const { return impl_->code; }
+int SimulatePlayer::code() const { return finished() ? impl_->outcome.ExitCode() : kExitOk; }
 const SceneModel& SimulatePlayer::model() const { return *impl_->m; }
 double SimulatePlayer::time_sec() const { return impl_->world ? impl_->world->time_sec() : 0.0; }
 int64_t SimulatePlayer::time_steps() const { return impl_->world ? impl_->world->step_count() : 0; }

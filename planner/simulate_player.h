@@ -14,6 +14,7 @@
 #include "engine/compile/scene_model.h"
 #include "engine/statics/scene_state.h"
 #include "planner/checks.h"
+#include "planner/outcome.h"
 #include "planner/simulate.h"
 
 namespace liftplan {
@@ -24,8 +25,11 @@ class SimulatePlayer {
 
   // Checks the options and puts the world at the first step's statics equilibrium, at rest
   // (t = 0), as SimulatePlan does; CSV rows go to `csv` (may be null), its header at once;
-  // errors to `err`, which must outlive the player. A failure here leaves the player finished()
-  // with code() saying why (cli.h).
+  // errors and failed checks go through `outcome` (outcome.h), which must outlive the player. A
+  // failure here leaves the player finished() with code() saying why.
+  SimulatePlayer(const SceneModel& model, const SimulateOptions& options, std::ostream* csv,
+                 Outcome& outcome);
+  // The same with an Outcome of the player's own that writes to `err` (which must outlive it).
   SimulatePlayer(const SceneModel& model, const SimulateOptions& options, std::ostream* csv,
                  std::ostream& err);
   ~SimulatePlayer();
@@ -37,9 +41,9 @@ class SimulatePlayer {
   int64_t Advance(int64_t n);
 
   // True once the plan has ended (every step run, code() 0 or 1 for failed checks) or stopped
-  // (code() 1, 2 or 3 as SimulatePlan returns, the message in `err`).
+  // (code() 1, 2 or 3 as SimulatePlan returns, the message through the outcome).
   bool finished() const;
-  int code() const;  // kExitOk until finished
+  int code() const;  // kExitOk until finished; then the outcome's exit code
 
   // The model the world runs: the scene's, or with a sea state the one with its motion.
   const SceneModel& model() const;
@@ -60,6 +64,7 @@ class SimulatePlayer {
 
  private:
   struct Impl;
+  std::unique_ptr<Outcome> own_outcome_;  // the std::ostream form's; before impl_, which uses it
   std::unique_ptr<Impl> impl_;
 };
 

@@ -16,11 +16,13 @@
 
 namespace liftplan {
 
-// Compiles a scene file; a scene that does not compile fails the test with its diagnostics and
-// gives an empty model.
-inline SceneModel Compile(const std::string& path) {
+// Compiles a scene file with `--set` overrides; a scene that does not compile fails the test
+// with its diagnostics and gives an empty model.
+inline SceneModel Compile(const std::string& path, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(Override{s});
   Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, {}, diag);
+  std::optional<SceneModel> m = CompileScene(path, overrides, diag);
   EXPECT_TRUE(m) << diag.Format();
   return m ? *m : SceneModel{};
 }

@@ -26,15 +26,6 @@ const std::string kFourHook =
     std::string(LIFTPLAN_TEST_DATA_DIR) + "/statics/statics_four_hook.yaml";
 const std::string kSheerLeg = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/sheer_leg_platform.yaml";
 
-SceneModel CompileWith(const std::string& path, const std::vector<std::string>& sets) {
-  std::vector<Override> overrides;
-  for (const std::string& s : sets) overrides.push_back(Override{s});
-  Diagnostics diag;
-  std::optional<SceneModel> m = CompileScene(path, overrides, diag);
-  EXPECT_TRUE(m) << diag.Format();
-  return m ? *m : SceneModel{};
-}
-
 // The independent model's sling tensions with sling `shortened` (-1: none) `by` metres short.
 std::vector<double> IndependentTensions(int shortened, double by) {
   FourHookEnergy e;
@@ -74,7 +65,7 @@ class SkewLoadFactor : public ::testing::TestWithParam<double> {};
 
 TEST_P(SkewLoadFactor, FourHookLiftMatchesTheIndependentModel) {
   const double tolerance = GetParam();
-  const SceneModel m = CompileWith(
+  const SceneModel m = Compile(
       kFourHook, {"checks={sling_length_tolerance: " + std::to_string(tolerance * 1000) + " mm}"});
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(0);
@@ -103,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(Tolerances, SkewLoadFactor, ::testing::Values(0.02, 0.3
 // The sheer leg's four slings, 2 diameters short in turn, with the winches held: computed on
 // every step where the topside hangs clear, and applied where above 1.25.
 TEST(SkewLoadFactorSheerLeg, ComputedWhereTheTopsideHangs) {
-  const SceneModel m = CompileWith(kSheerLeg, {});
+  const SceneModel m = Compile(kSheerLeg);
   StaticPlan plan(m);
   const std::vector<StepResult> steps = plan.Run(2);
   ASSERT_EQ(steps.size(), 3u);
