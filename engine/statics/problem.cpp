@@ -394,17 +394,11 @@ void Problem::AddSupports(const Evaluation* frozen, Evaluation& out) const {
       const Vector3d p = poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
       const double depth = support_height_[b] - p.z();
       const bool closed = frozen != nullptr ? frozen->contact[b][k] != Contact::kOpen : depth > 0.0;
-      if (!closed) {
-        if (frozen != nullptr) {
-          const Vector3d p0 =
-              frozen->poses[b].Apply(model_.bodies[b].vertices[sup.vertices[k]].p_B);
-          if (p0.z() - support_height_[b] < 1.0) {
-            const Vector3d push(0, 0, 1e-3 * sup.stiffness * (p0.z() - p.z()));
-            out.forces.push_back({static_cast<int>(b), p, push, Vector3d::Zero(), kSupport});
-          }
-        }
-        continue;
-      }
+      // An open contact adds nothing, not even to the Jacobian: a made-up stiffness at a vertex
+      // about to land stiffens the soft modes of a hanging load (its pendulum and tilt, W / L)
+      // by more than their own stiffness, and Newton then crept without converging just above
+      // the plane. The line search's ratio test stops a step at the landing instead.
+      if (!closed) continue;
       const Vector3d& at = support_anchor_[b][k];
       // A vertex that stood on the plane already sticks there. One that lands during this
       // solve is held softly below where it hung: firm enough to make its place definite,

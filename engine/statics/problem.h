@@ -129,10 +129,10 @@ class Problem {
 
   // The balances at `state`. With `frozen` (the evaluation the Jacobian is taken about) every
   // kink keeps the branch it is on there: a taut rope stays elastic, a slack one carries
-  // nothing, a support contact keeps its mode. A slack rope and an open contact less than 1 m
-  // above its plane also get a thousandth of their stiffness, relaxed at `frozen` (no force
-  // there, so the residual the line search judges is unchanged): the Newton direction then
-  // sees the slack it takes up or the contact it makes, instead of overshooting the kink.
+  // nothing, a support contact keeps its mode. A slack rope also gets a thousandth of its
+  // stiffness, relaxed at `frozen` (no force there, so the residual the line search judges is
+  // unchanged): the Newton direction then sees the slack it takes up instead of overshooting
+  // the kink. An open contact gets nothing (AddSupports says why).
   void Evaluate(const State& state, Evaluation& out, const Evaluation* frozen = nullptr) const;
 
   // Row scale: what a unit of each equation is worth. Column scale: a unit step of each unknown.

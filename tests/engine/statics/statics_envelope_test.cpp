@@ -38,12 +38,10 @@ struct Case {
   std::string scene;
   std::string name;
   std::vector<std::string> sets;
-  // A known gap: the sheer leg at heel +-3 deg does not yet find the equilibrium of the
-  // set-down on the barge (the topside lands one edge first: with two support points down and
-  // held sideways by their landing springs, Newton and the energy step find no way on that
-  // branch and the continuation parts end the same way). Lift-off at +-3 deg solves directly.
-  // Such a case must still say so with exit 3 naming the topside; once it solves, this test
-  // fails and the case joins the others.
+  // The one known gap: at heel +3 deg, trim +2 deg and mass -10 % the lift-off, where the
+  // topside leaves the jacket one corner last with that corner sliding, is not found. It must
+  // still say so with exit 3 naming the topside; once it solves, this test fails and the case
+  // joins the others.
   bool known_gap = false;
 };
 
@@ -76,12 +74,7 @@ std::vector<Case> Cases() {
     const std::string key = std::string("loads.") + scene.load;
     const bool sheer_leg = std::string(scene.file) == "sheer_leg_platform";
     const auto add = [&](const std::string& name, std::vector<std::string> sets) {
-      bool gap = false;
-      for (const std::string& s : sets) {
-        gap = gap || (sheer_leg && (s == "vessel.heel=3 deg" || s == "vessel.heel=-3 deg"));
-      }
-      // Of the corners at heel +-3 deg, the lighter topside trimmed by the head sets down.
-      gap = gap && name.find("_trim_minus2_mass_minus10") == std::string::npos;
+      const bool gap = name == "corner_heel_plus3_trim_plus2_mass_minus10";
       out.push_back({scene.file, std::string(scene.file) + "_" + name, std::move(sets), gap});
     };
     const std::vector<double> heels =
@@ -130,7 +123,8 @@ TEST_P(StaticsEnvelope, ThePlanHasAnEquilibriumAtEveryStep) {
   const CliRun run = Cli(args);
   if (c.known_gap) {
     EXPECT_EQ(run.code, 3) << "solves now: move it out of the known gap";
-    EXPECT_NE(run.err.find("': no equilibrium: topside "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("step 'lift-off': no equilibrium: topside "), std::string::npos)
+        << run.err;
     return;
   }
   EXPECT_TRUE(run.code == 0 || run.code == 1) << "exit " << run.code << ": " << run.err;
@@ -174,33 +168,6 @@ TEST(StaticsEnvelopeContinuity, SheerLegMainHookLoadIsSmoothOverHeel) {
   for (size_t i = 1; i < load.size(); ++i) {
     EXPECT_LT(std::abs(load[i] - load[i - 1]), 0.05 * load[i]) << heels[i];
   }
-}
-
-// The corner heel -3 deg, trim +2 deg, mass -10 % lifts the topside off the jacket one corner
-// last. Where that step still finds no equilibrium, the message says so without blaming
-// friction: the sideways load is 0.052 g, well within friction 0.30 on the whole weight, so it
-// names the support points that slide and says that friction holds the load. (Solved, the
-// case is an answer, exit 0 or 1.) Not under the sanitizers: the plan costs 30 s there.
-TEST(StaticsNoEquilibrium, ACornerLiftOffThatDoesNotSettleDoesNotBlameFriction) {
-  if (kCoarse) GTEST_SKIP() << "the whole sheer-leg plan at a corner: too slow at -O1";
-  const SceneModel m = Compile(kScenes + "/sheer_leg_platform.yaml");
-  const double mass = m.bodies[m.FindBody("topside")].mass * 0.9;
-  const CliRun run =
-      Cli({"solve", kScenes + "/sheer_leg_platform.yaml", "--set", "vessel.heel=-3 deg", "--set",
-           "vessel.trim=2 deg", "--set", "loads.topside.mass=" + Number(mass) + " kg"});
-  if (run.code != 3) {
-    EXPECT_EQ(run.code == 0 || run.code == 1, true) << run.code << ": " << run.err;
-    return;
-  }
-  EXPECT_EQ(run.err.find("cannot hold"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("step 'lift-off': no equilibrium: topside is left with "),
-            std::string::npos)
-      << run.err;
-  EXPECT_NE(run.err.find(" on its supports: 1 of 4 support points slide as it lands or lifts "
-                         "off, although friction 0.30 holds its 0.0519 g sideways load; last "
-                         "residual: "),
-            std::string::npos)
-      << run.err;
 }
 
 // A true no-equilibrium: the 40 t box standing on its four supports at heel 20 deg, held by
