@@ -172,6 +172,31 @@ BasisRow SkewRow(const std::vector<StepResult>& steps, size_t lift) {
   return {"Skew load factor of the " + first.name, "up to " + FormatFixed(largest, 3), basis};
 }
 
+// Which sea state the load charts are read at: the curve for checks.hs where a chart has
+// curves per wave height, else the single in-air curve. The sea of the time domain is named
+// beside it, as it is a different thing (the charts are not read at it).
+BasisRow ChartSeaStateRow(const SceneModel& m) {
+  bool per_hs = false;
+  for (const LoadChart& lc : m.load_charts) per_hs = per_hs || !lc.hs.empty();
+  std::string sea;
+  if (m.environment.present) {
+    const Environment& e = m.environment;
+    sea = e.waves == Environment::Waves::kJonswap
+              ? "JONSWAP Hs " + FormatLength(e.hs) + ", Tp " + FormatFixed(e.tp, 1) + " s"
+              : "regular waves H " + FormatLength(e.height) + ", T " + FormatFixed(e.period, 1) +
+                    " s";
+    sea = "; the time domain runs in " + sea;
+  }
+  if (!per_hs) {
+    return {"Sea state the load charts are read at",
+            m.load_charts.empty() ? "no load charts" : "in air (one curve per chart)",
+            "no chart has curves per wave height" + sea};
+  }
+  return {"Sea state the load charts are read at",
+          m.checks.hs > 0.0 ? "Hs " + FormatLength(m.checks.hs) : "in air / harbour (Hs 0 m)",
+          (m.checks.hs > 0.0 ? "checks.hs in the scene" : "checks.hs not stated") + sea};
+}
+
 }  // namespace
 
 std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepResult>& steps) {
@@ -202,8 +227,7 @@ std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepRes
   rows.push_back({"Vessel heel / trim",
                   FormatAngle(m.vessel.heel) + " / " + FormatAngle(m.vessel.trim),
                   "static inclination of the scene"});
-  rows.push_back({"Significant wave height for sea-state charts", FormatLength(c.hs),
-                  c.hs > 0.0 ? "scene checks" : "in air / harbour"});
+  rows.push_back(ChartSeaStateRow(m));
   if (!steps.empty()) {
     for (size_t i = 0; i < steps.front().lifts.size(); ++i) {
       const LiftBasis& l = steps.front().lifts[i];

@@ -12,6 +12,7 @@
 
 #include "planner/checks.h"
 #include "planner/lifts.h"
+#include "planner/report_data.h"
 #include "planner/results.h"
 #include "planner/static_plan.h"
 #include "tests/test_support.h"
@@ -263,6 +264,27 @@ TEST(DesignBasis, DefaultsFollowTheGuidelineAndAreStated) {
       << r.out;
   const CliRun e4 = Cli({"solve", kScenes + "/e4_simple_crane.yaml", "--json"});
   EXPECT_NE(e4.out.find("\"clearance_basis\": \"stated\""), std::string::npos) << e4.out;
+}
+
+// The design basis says which sea state the load charts are read at, and keeps it apart from
+// the sea the time domain runs in.
+TEST(DesignBasis, SaysWhichSeaStateTheLoadChartsAreReadAt) {
+  const auto row = [](const std::string& scene) {
+    const SceneModel m = CompileWith(kScenes + "/" + scene, {});
+    for (const BasisRow& r : DesignBasis(m, {})) {
+      if (r.item == "Sea state the load charts are read at") return r;
+    }
+    return BasisRow{};
+  };
+  const BasisRow fpso = row("fpso_crane.yaml");
+  EXPECT_EQ(fpso.value, "in air (one curve per chart)");
+  EXPECT_EQ(fpso.basis, "no chart has curves per wave height");
+  const BasisRow waves = row("fpso_lift_in_waves.yaml");
+  EXPECT_EQ(waves.value, "in air (one curve per chart)");
+  EXPECT_EQ(waves.basis,
+            "no chart has curves per wave height; the time domain runs in JONSWAP Hs 5.00 m, "
+            "Tp 10.5 s");
+  EXPECT_EQ(row("e4_simple_crane.yaml").value, "no load charts");
 }
 
 // Hook heights as the plan sets them: above the deck, not from the keel datum.
