@@ -24,6 +24,14 @@
 //   an Armijo line search on the Lagrangian energy E - lambda . c. Gravity then takes up the
 //   slack or brings the load onto its supports, and Newton takes over again.
 // - Levenberg-Marquardt steps on the residual norm as the last resort (ch. 10.3).
+// - Pseudo-transient continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35, 1998; Coffey,
+//   Kelley & Keyes, SIAM J. Sci. Comput. 25, 2003, for the constrained, DAE form) where all of
+//   those give up: the implicit-Euler step of the gradient flow dq/dtau = F (the forces move
+//   the bodies downhill in energy), (J - P / tau) dx = -F with P the identity on the balance
+//   rows only (constraints and controller equations stay algebraic), every step taken, the
+//   pseudo time step grown by switched evolution relaxation (tau ~ 1 / |F|) until the step is
+//   Newton's. It needs no decrease of any merit, so it gets past the valleys where a far start
+//   (a body displaced off its pin, slings slack) leaves the line searches stuck.
 // - Continuation of the references from the warm start (statics.cpp) when a direct solve stalls.
 // This is the energy-minimisation view of tension-only cable nets (form finding: the
 // equilibrium minimises the total potential, slack members drop out of the active set) with
@@ -307,6 +315,48 @@ bool Newton::LevenbergStep(State& state, Evaluation& eval, const MatrixXd& Js) c
   return false;
 }
 
+bool Newton::PseudoTransient(State& state, Evaluation& eval, int& iterations, int max_iterations) {
+  const int nq = problem_.coordinate_count();
+  MatrixXd J;
+  Jacobian(state, eval, J);
+  if (!J.allFinite()) return false;
+  MatrixXd Js = row_scale_.asDiagonal() * J * col_scale_.asDiagonal();
+  // The first pseudo time step moves the stiffest balance by a hundredth of Newton's step.
+  double sigma = 0.0;
+  for (int i = 0; i < nq; ++i) sigma = std::max(sigma, std::abs(Js(i, i)));
+  if (!(sigma > 0.0)) return false;
+  sigma *= 1e-2;
+  double norm = eval.residual.cwiseProduct(row_scale_).norm();
+  for (; iterations < max_iterations; ++iterations) {
+    if (problem_.Converged(eval.residual, tolerances_)) return true;
+    MatrixXd M = Js;
+    for (int i = 0; i < nq; ++i) M(i, i) -= sigma;
+    Eigen::BDCSVD<MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    svd.setThreshold(1e-12);
+    const VectorXd Fs = eval.residual.cwiseProduct(row_scale_);
+    VectorXd dy = svd.solve(-Fs);
+    if (!dy.allFinite()) return false;
+    State next = state;
+    problem_.Step(next, LimitStep(dy).cwiseProduct(col_scale_));
+    Evaluation trial;
+    problem_.Evaluate(next, trial);
+    const double next_norm = trial.residual.cwiseProduct(row_scale_).norm();
+    if (!trial.residual.allFinite() || !(next_norm < 1e3 * norm)) {
+      sigma *= 10.0;  // too long a pseudo time step: shorten it and try again from here
+      continue;
+    }
+    state = std::move(next);
+    eval = std::move(trial);
+    for (size_t r = 0; r < eval.ropes.size(); ++r) state.touched[r] = eval.ropes[r].touched;
+    sigma *= next_norm / norm;
+    norm = next_norm;
+    Jacobian(state, eval, J);
+    if (!J.allFinite()) return false;
+    Js = row_scale_.asDiagonal() * J * col_scale_.asDiagonal();
+  }
+  return false;
+}
+
 // Stalled: over the last stall_window iterations the merit has not dropped by 1 % and the energy
 // has not dropped by the weight times 1 mm. The steps still accepted then creep along a kink (a
 // sling or tackle at the edge of going slack) or a valley of the merit without an equilibrium at
@@ -339,6 +389,10 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
     }
     progress.emplace_back(Merit(eval), eval.energy);
     if (Stalled(progress)) {
+      if (PseudoTransient(state, eval, out.iterations, max_iterations)) {
+        out.converged = true;
+        return out;
+      }
       out.failure = "no step reduces the force balance or the energy any further (" +
                     std::to_string(settings_.stall_window) + " iterations without progress)";
       return out;
@@ -374,6 +428,10 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
       accepted = LineSearch(state, eval, LimitStep(dy));
       if (!accepted) accepted = EnergyStep(state, eval, J);
       if (!accepted) accepted = LevenbergStep(state, eval, Js);
+    }
+    if (!accepted && PseudoTransient(state, eval, out.iterations, max_iterations)) {
+      out.converged = true;
+      return out;
     }
     if (!accepted) {
       out.failure = "no step reduces the force balance or the energy any further";

@@ -46,6 +46,8 @@ class Newton {
   bool ChordStep(State& state, Evaluation& eval) const;
   bool EnergyStep(State& state, Evaluation& eval, const Eigen::MatrixXd& J) const;
   bool LevenbergStep(State& state, Evaluation& eval, const Eigen::MatrixXd& Js) const;
+  // Pseudo-transient continuation from where the steps above gave up; see solver.cpp.
+  bool PseudoTransient(State& state, Evaluation& eval, int& iterations, int max_iterations);
   double LagrangianEnergy(const State& state, const Evaluation& eval) const;
   bool Stalled(const std::vector<std::pair<double, double>>& progress) const;
 

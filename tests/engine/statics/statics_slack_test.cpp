@@ -3,7 +3,8 @@
 // 30 Newton iterations and equal to an independent minimisation of the potential energy
 // (tests/engine/statics/statics_four_hook_energy.h). The sheer leg's hanging bodies, each displaced
 // 5 m and turned 10 deg from their equilibrium, come back to the same equilibrium within 1e-6 m
-// (five of the seven so far: the other two are held as a known gap below). Each fixture solves its
+// (all seven: the main hook off the pin to the main bar and the main bar itself by way of the
+// pseudo-transient steps of engine/statics/solver.cpp). Each fixture solves its
 // reference once; under the sanitizers (Debug, -O1) the displaced starts are those of the topside,
 // one hook and one spreader bar only.
 #include <gtest/gtest.h>
@@ -200,18 +201,6 @@ class SheerLegDisplaced : public testing::Test {
 };
 SheerLegDisplaced::Reference* SheerLegDisplaced::ref_ = nullptr;
 
-// A known gap: displaced from the hook that is not the main bar's parent (the pin to the other
-// hook then starts 5 m apart), or the main bar itself, Newton does not find the way back within
-// 200 iterations (the main slings go slack and the main hooks' height controllers lose their
-// tackles on the way). Such a start must still end in a failure that names the topside; once
-// it solves, this test fails and the body joins the others.
-bool KnownGap(const std::string& body) {
-  for (const char* gap : {"sheer_leg.main_sb", "spreader_main"}) {
-    if (body == gap) return true;
-  }
-  return false;
-}
-
 TEST_F(SheerLegDisplaced, EveryHangingBodyComesBackToTheSameEquilibrium) {
   const SceneModel& m = ref_->model;
   ASSERT_TRUE(ref_->step.statics.converged) << ref_->step.statics.failure;
@@ -226,11 +215,6 @@ TEST_F(SheerLegDisplaced, EveryHangingBodyComesBackToTheSameEquilibrium) {
     ++tried;
     // A body pinned to its parent moves only by the turn: its origin then moves 0.68 m.
     EXPECT_GT(moved, 0.5) << name;  // the start really was elsewhere
-    if (KnownGap(name)) {
-      EXPECT_FALSE(s.converged) << name << " solves now: take it out of the known gap";
-      EXPECT_EQ(s.failure.rfind("topside ", 0), 0u) << name << ": " << s.failure;
-      continue;
-    }
     ASSERT_TRUE(s.converged) << name << ": " << s.failure;
     ++solved;
     double worst = 0.0;
@@ -242,7 +226,7 @@ TEST_F(SheerLegDisplaced, EveryHangingBodyComesBackToTheSameEquilibrium) {
     EXPECT_LT(worst, 1e-6) << name;
   }
   EXPECT_EQ(tried, kCoarse ? 3 : 7);
-  EXPECT_EQ(solved, kCoarse ? 3 : 5);
+  EXPECT_EQ(solved, tried);
 }
 
 }  // namespace
