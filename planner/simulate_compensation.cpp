@@ -25,7 +25,10 @@ CompensationRunner::CompensationRunner(const SceneModel& m, const SceneWorld& wo
     s.max_speed = a.speed.At(world.ActuatorLoad(c.actuator));
     s.max_accel = a.acceleration;
     s.max_power = c.max_power;
-    const double tip0 = u.tip_body >= 0 ? TipWaveHeave(m, world, u.tip_body, u.tip_sheave) : 0.0;
+    // Held to a target, the feed-forward takes the tip's heave relative to the deck point.
+    const double tip0 = u.tip_body >= 0 ? TipWaveHeave(m, world, u.tip_body, u.tip_sheave) -
+                                              ReferenceHeave(c, world.time_sec())
+                                        : 0.0;
     u.control = std::make_unique<HeaveCompensator>(s, world.time_step_sec(), 0.0, tip0);
     units_.push_back(std::move(u));
   }
@@ -47,8 +50,10 @@ void CompensationRunner::Apply(SceneWorld& world, const std::vector<double>& pla
   for (Unit& u : units_) {
     const int body = u.spec->body;
     const double z = EarthPoint(world, world.BodyPose(body).p).z();
-    const double z_ref = u.z_from + ramp * (u.z_to - u.z_from);
-    const double tip = u.tip_body >= 0 ? TipWaveHeave(m_, world, u.tip_body, u.tip_sheave) : 0.0;
+    const double deck = ReferenceHeave(*u.spec, world.time_sec());
+    const double z_ref = u.z_from + ramp * (u.z_to - u.z_from) + deck;
+    const double tip =
+        u.tip_body >= 0 ? TipWaveHeave(m_, world, u.tip_body, u.tip_sheave) - deck : 0.0;
     const int a = u.spec->actuator;
     const double offset = u.control->Step(z, z_ref, tip, world.ActuatorLoad(a));
     world.SetActuatorTarget(a, planned[static_cast<size_t>(a)] + offset);

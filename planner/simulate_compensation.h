@@ -5,10 +5,13 @@
 //   EarthPoint),
 // - the reference: its planned height, z_A + s (z_B - z_A) along the step's ramp s from the last
 //   step's statics equilibrium (A) to this step's (B), calm water, so that a lift the plan makes
-//   is followed and only the waves' part is taken out,
+//   is followed and only the waves' part is taken out; held to a target vessel's deck point
+//   (HeaveCompensation::target), plus that point's heave (ReferenceHeave): the hook follows the
+//   deck,
 // - for the feed-forward, the heave the vessel's motion gives the crane tip (the sheave the hook's
 //   rope runs over last; for a load, its hook's): its earth height less its vessel-frame height,
-//   so that the tip's planned motion (a luff) is not taken out,
+//   so that the tip's planned motion (a luff) is not taken out; held to a target, less the deck
+//   point's heave (what the tip moves relative to the deck),
 // - the actuator's load for the power limit.
 // Its limits: the actuator's speed at the load it holds at the start of the run (its speed table
 // read there), its acceleration, and the compensator's max_power. The world then moves the

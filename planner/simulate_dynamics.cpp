@@ -59,6 +59,23 @@ Eigen::Vector3d EarthPoint(const SceneWorld& world, const Eigen::Vector3d& p_V) 
   return Eigen::Vector3d(q[0], q[1], q[2]) + RotationZYX(Eigen::Vector3d(q[3], q[4], q[5])) * p_V;
 }
 
+double ReferenceHeave(const HeaveCompensation& c, double t) {
+  const std::vector<double>& v = c.reference_heave;
+  if (c.target < 0 || v.empty() || !(c.reference_dt > 0.0)) return 0.0;
+  const double u = std::max(0.0, t / c.reference_dt);
+  const size_t k = static_cast<size_t>(std::floor(u));
+  if (k + 1 >= v.size()) return v.back();
+  // Cubic Hermite with central-difference slopes (Catmull-Rom): a continuous rate, so that the
+  // compensator's derivative and feed-forward lead see no steps at the samples.
+  const double f = u - static_cast<double>(k);
+  const double p0 = v[k], p1 = v[k + 1];
+  const double m0 = 0.5 * (p1 - (k > 0 ? v[k - 1] : p0 - (p1 - p0)));
+  const double m1 = 0.5 * ((k + 2 < v.size() ? v[k + 2] : p1 + (p1 - p0)) - p0);
+  const double f2 = f * f, f3 = f2 * f;
+  return (2 * f3 - 3 * f2 + 1) * p0 + (f3 - 2 * f2 + f) * m0 + (-2 * f3 + 3 * f2) * p1 +
+         (f3 - f2) * m1;
+}
+
 double HookLoad(const SceneModel& m, int hook, const std::vector<double>& tension,
                 const std::vector<bool>& active) {
   double load = 0.0;
@@ -88,6 +105,18 @@ DynamicsRecorder::DynamicsRecorder(const SceneModel& model, double time_step) : 
     for (size_t i = 0; i < tips_.size(); ++i) tip = tips_[i].hook == h ? static_cast<int>(i) : tip;
     load_tip_.push_back(tip);
   }
+  for (size_t c = 0; c < m_.heave_compensators.size(); ++c) {
+    if (m_.heave_compensators[c].target >= 0) decks_.push_back(static_cast<int>(c));
+  }
+  for (const std::vector<int>* list : {&hooks_, &loads_}) {
+    for (int b : *list) {
+      int held = -1;
+      for (int c : decks_) {
+        if (held < 0 && m_.heave_compensators[static_cast<size_t>(c)].body == b) held = c;
+      }
+      relative_.push_back(held);
+    }
+  }
 }
 
 void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>& from,
@@ -102,6 +131,11 @@ void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>&
   }
   residual_.assign(z_from_.size(), {});
   residual_max_.assign(z_from_.size(), 0.0);
+  rel_.assign(z_from_.size(), {});
+  rel_max_.assign(z_from_.size(), 0.0);
+  rel_hi_.assign(z_from_.size(), 0.0);
+  rel_lo_.assign(z_from_.size(), 0.0);
+  last_rel_.assign(z_from_.size(), 0.0);
   start_ = start_sec;
   steps_ = 0;
   active_ = rope_active;
@@ -112,7 +146,7 @@ void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>&
   max_.assign(hooks_.size(), 0.0);
   min_.assign(hooks_.size(), 0.0);
   load_samples_.assign(hooks_.size(), {});
-  const size_t nm = hooks_.size() + loads_.size() + tips_.size();
+  const size_t nm = hooks_.size() + loads_.size() + tips_.size() + decks_.size();
   heave_samples_.assign(nm, {});
   heave_max_.assign(nm, 0.0);
   heave_min_.assign(nm, 0.0);
@@ -130,6 +164,9 @@ void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>&
 void DynamicsRecorder::CsvRow(std::ostream& csv) const {
   for (double f : last_load_) csv << "," << FormatFixed(f, 3);
   for (double z : last_z_) csv << "," << FormatFixed(z, 6);
+  for (size_t i = 0; i < relative_.size(); ++i) {
+    if (relative_[i] >= 0) csv << "," << FormatFixed(last_rel_[i], 6);
+  }
 }
 
 void DynamicsCsvHeader(const SceneModel& m, std::ostream& csv) {
@@ -145,6 +182,16 @@ void DynamicsRecorder::CsvNames(std::ostream& csv) const {
   for (const Tip& tip : tips_) {
     const Body& b = m_.bodies[static_cast<size_t>(tip.body)];
     csv << "," << b.name << "." << b.sheaves[static_cast<size_t>(tip.sheave)].name << ".earth_z[m]";
+  }
+  for (int c : decks_) {
+    csv << "," << m_.heave_compensators[static_cast<size_t>(c)].name << ".deck_point.earth_z[m]";
+  }
+  size_t i = 0;
+  for (const std::vector<int>* list : {&hooks_, &loads_}) {
+    for (int b : *list) {
+      if (relative_[i++] >= 0)
+        csv << "," << m_.bodies[static_cast<size_t>(b)].name << ".relative_z[m]";
+    }
   }
 }
 
@@ -172,14 +219,14 @@ void DynamicsRecorder::Record(const SceneWorld& world, double ramp) {
     tip_V.push_back(X.Apply(m_.bodies[static_cast<size_t>(tip.body)].sheaves[tip.sheave].p_B));
   }
   size_t k = 0;
-  const auto heave = [&](const Eigen::Vector3d& p_V) {
-    const double z = EarthPoint(world, p_V).z();
+  const auto heave_z = [&](double z) {
     heave_max_[k] = first ? z : std::max(heave_max_[k], z);
     heave_min_[k] = first ? z : std::min(heave_min_[k], z);
     if (sample) heave_samples_[k].push_back(z);
     last_z_[k] = z;
     ++k;
   };
+  const auto heave = [&](const Eigen::Vector3d& p_V) { heave_z(EarthPoint(world, p_V).z()); };
   std::vector<Eigen::Vector3d> hanging;
   for (int h : hooks_) hanging.push_back(world.BodyPose(h).p);
   for (int l : loads_) hanging.push_back(world.BodyPose(l).p);
@@ -188,9 +235,22 @@ void DynamicsRecorder::Record(const SceneWorld& world, double ramp) {
         EarthPoint(world, hanging[i]).z() - (z_from_[i] + ramp * (z_to_[i] - z_from_[i]));
     residual_max_[i] = std::max(residual_max_[i], std::abs(r));
     if (sample) residual_[i].push_back(r);
+    if (relative_[i] < 0) continue;
+    const double rel =
+        r - ReferenceHeave(m_.heave_compensators[static_cast<size_t>(relative_[i])], t);
+    rel_max_[i] = std::max(rel_max_[i], std::abs(rel));
+    rel_hi_[i] = first ? rel : std::max(rel_hi_[i], rel);
+    rel_lo_[i] = first ? rel : std::min(rel_lo_[i], rel);
+    if (sample) rel_[i].push_back(rel);
+    last_rel_[i] = rel;
   }
   for (const Eigen::Vector3d& p : hanging) heave(p);
   for (const Eigen::Vector3d& p : tip_V) heave(p);
+  for (int c : decks_) {
+    const HeaveCompensation& hc = m_.heave_compensators[static_cast<size_t>(c)];
+    const TargetVessel& target = m_.environment.targets[static_cast<size_t>(hc.target)];
+    heave_z(target.at.z() + hc.target_point.z() + ReferenceHeave(hc, t));
+  }
   for (size_t j = 0; j < tip_V.size(); ++j) {
     const double wave = EarthPoint(world, tip_V[j]).z() - tip_V[j].z();
     tip_wave_max_[j] = std::max(tip_wave_max_[j], std::abs(wave));
@@ -275,6 +335,14 @@ StepDynamics DynamicsRecorder::Finish(double end_sec) {
       mr.has_residual = true;
       mr.residual_sigma = Statistics(residual_[j]).sigma;
       mr.residual_max = residual_max_[j];
+      if (relative_[j] >= 0) {
+        const HeaveCompensation& hc = m_.heave_compensators[static_cast<size_t>(relative_[j])];
+        mr.relative_to = hc.name;
+        mr.relative_target = m_.environment.targets[static_cast<size_t>(hc.target)].name;
+        mr.relative_sigma = Statistics(rel_[j]).sigma;
+        mr.relative_max = rel_max_[j];
+        mr.relative_amplitude = 0.5 * (rel_hi_[j] - rel_lo_[j]);
+      }
     }
     if (swing_index >= 0 && !dx_[static_cast<size_t>(swing_index)].empty()) {
       const std::vector<double>& x = dx_[static_cast<size_t>(swing_index)];
@@ -300,6 +368,8 @@ StepDynamics DynamicsRecorder::Finish(double end_sec) {
     motion(b.name + "." + b.sheaves[static_cast<size_t>(tips_[j].sheave)].name, -1);
     d.motions.back().tip_wave_heave = tip_wave_max_[j];
   }
+  for (int c : decks_)
+    motion(m_.heave_compensators[static_cast<size_t>(c)].name + ".deck_point", -1);
   for (size_t a = 0; a < actuator_peak_.size(); ++a) {
     d.actuators.push_back({static_cast<int>(a), actuator_peak_[a]});
   }
@@ -344,6 +414,15 @@ void StepDynamicsJson(const SceneModel& m, const StepDynamics& d, JsonWriter& w)
       w.Key("residual_heave").BeginObject();
       w.Key("sigma").Number(mr.residual_sigma);
       w.Key("max_abs").Number(mr.residual_max);
+      w.EndObject();
+    }
+    if (!mr.relative_to.empty()) {
+      w.Key("relative_heave").BeginObject();
+      w.Key("controller").String(mr.relative_to);
+      w.Key("target").String(mr.relative_target);
+      w.Key("sigma").Number(mr.relative_sigma);
+      w.Key("max_abs").Number(mr.relative_max);
+      w.Key("amplitude").Number(mr.relative_amplitude);
       w.EndObject();
     }
     if (mr.swing >= 0.0) w.Key("swing").Number(mr.swing);
@@ -404,6 +483,10 @@ std::string StepDynamicsText(const SceneModel& m, const StepDynamics& d) {
   for (const MotionResult& mr : d.motions) {
     o << sep << mr.name << " heave +/-" << FormatFixed(mr.heave_amplitude, 3) << " m";
     if (mr.has_residual) o << ", residual " << FormatFixed(mr.residual_max, 3) << " m";
+    if (!mr.relative_to.empty()) {
+      o << ", relative to " << mr.relative_to << "'s deck point " << FormatFixed(mr.relative_max, 3)
+        << " m";
+    }
     if (mr.swing >= 0.0) o << ", swing " << FormatFixed(mr.swing, 3) << " m";
     sep = "; ";
   }

@@ -15,6 +15,12 @@
 // - Residual heave of a hook or load: its earth height less its planned height, z_A + s (z_B -
 //   z_A) along the step's ramp s from the last step's statics equilibrium (A) to this step's (B):
 //   what the waves (and a heave compensator's shortfall) leave of the plan.
+// - Target deck point: the point a heave compensator holds to (`reference: {target, point}`);
+//   its motion entry, named "CONTROLLER.deck_point", is its earth height (the target's origin
+//   height plus the point's height on it plus its heave, HeaveCompensation::reference_heave).
+// - Relative heave of a hook or load held to a target: its residual heave less the deck point's
+//   heave, what is left of the planned height above the moving deck (whether the compensator is
+//   active or not: `active: false` gives the uncompensated case).
 // - Swing: the horizontal offset (vessel axes) of a hook or load from the crane tip its rope runs
 //   from, less its mean over the step; the largest magnitude, m.
 // - Extremes (max, min of hook loads, slack spans) are taken at every time step; mean, standard
@@ -61,6 +67,10 @@ struct MotionResult {
   // Hooks and loads: the earth height less the planned one (residual heave), m.
   double residual_sigma = 0.0, residual_max = 0.0;  // standard deviation; largest magnitude
   bool has_residual = false;
+  // Hooks and loads held to a target deck point: the residual heave relative to it, m.
+  std::string relative_to;      // the controller; empty: none
+  std::string relative_target;  // its target vessel
+  double relative_sigma = 0.0, relative_max = 0.0, relative_amplitude = 0.0;
 };
 
 struct SlackResult {
@@ -82,7 +92,7 @@ struct CompensationSaturation {
 struct StepDynamics {
   double duration = 0.0;  // s, of the step
   std::vector<HookLoadResult> hooks;
-  std::vector<MotionResult> motions;  // hooks, then loads, then crane tips
+  std::vector<MotionResult> motions;  // hooks, loads, crane tips, then target deck points
   std::vector<SlackResult> slack;
   std::vector<ActuatorPeak> actuators;
   std::vector<CompensationSaturation> saturation;
@@ -109,6 +119,11 @@ double TipEarthZ(const SceneModel& model, const SceneWorld& world, int body, int
 // What the vessel's motion adds to it: its earth height less its height in the vessel frame (the
 // plan moves the tip in the vessel frame; this is the waves' part).
 double TipWaveHeave(const SceneModel& model, const SceneWorld& world, int body, int sheave);
+
+// A heave compensator's target deck point heave at t (s of the run), a cubic (Catmull-Rom)
+// through its samples;
+// 0 for one held to the earth.
+double ReferenceHeave(const HeaveCompensation& c, double t);
 
 // Records a step's dynamics from the world, one call per time step.
 class DynamicsRecorder {
@@ -158,10 +173,16 @@ class DynamicsRecorder {
   std::vector<double> z_from_, z_to_;          // hooks, loads: planned heights
   std::vector<std::vector<double>> residual_;  // hooks, loads: samples
   std::vector<double> residual_max_;
+  std::vector<int> decks_;                // heave compensators held to a target
+  std::vector<int> relative_;             // hooks, loads: such a compensator of theirs, or -1
+  std::vector<std::vector<double>> rel_;  // hooks, loads: relative heave samples
+  std::vector<double> rel_max_, rel_hi_, rel_lo_, last_rel_;
 };
 
 // The CSV columns of a run in a sea state, after the checks: HOOK.load[N] per hook, then
-// NAME.earth_z[m] per hook, load and crane tip (earth axes, as above).
+// NAME.earth_z[m] per hook, load and crane tip (earth axes, as above), then with targets
+// CONTROLLER.deck_point.earth_z[m] per compensator held to one and NAME.relative_z[m] per hook or
+// load so held (its relative heave).
 void DynamicsCsvHeader(const SceneModel& model, std::ostream& csv);
 
 // Hook load of `hook` from line tensions (per rope) and which ropes are active.
@@ -170,7 +191,9 @@ double HookLoad(const SceneModel& model, int hook, const std::vector<double>& te
 
 // The "dynamics" object of a step in `simulate --json`: {"hooks": {NAME: {"static", "max",
 // "min", "mean", "sigma", "daf", and in a sea state "upcrossings", "mpm", "daf_mpm"}}, "motion":
-// {NAME: {"heave": {"mean", "sigma", "max", "min", "amplitude", ["mpm"]}, ["swing"]}},
+// {NAME: {"heave": {"mean", "sigma", "max", "min", "amplitude", ["mpm"]}, ["residual_heave":
+// {"sigma", "max_abs"}], ["relative_heave": {"controller", "target", "sigma", "max_abs",
+// "amplitude"}], ["swing"]}},
 // "slack_events": [{"rope", "start", "end", "retensioned", "snap_tension", "snap_time"}],
 // "saturation": [{"controller", "start", "end", "max_shortfall" (actuator units), "limits":
 // ["speed", "acceleration", "power"]}],

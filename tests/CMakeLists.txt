@@ -24,6 +24,7 @@ add_executable(liftplan_tests
   engine/waves/waves_test.cpp
   engine/waves/waves_scene_test.cpp
   engine/control/heave_compensator_test.cpp
+  engine/control/target_compensation_test.cpp
   planner/cli_boundary_test.cpp
   planner/cli_test.cpp
   planner/operability_test.cpp

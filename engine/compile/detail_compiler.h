@@ -162,7 +162,9 @@ class Compiler {
 
   void ReadAngleWithin(const DocNode* n, const std::string& what, double limit_deg, double& out);
 
-  void ReadHull(const DocNode* n);
+  // A box hull {length, beam, depth, center}; the center defaults to under the deck.
+  void ReadHull(const DocNode* n, const std::string& context, double deck_height, Vector3d& size,
+                Vector3d& center);
 
   void ReadMesh(const DocNode* n, const std::string& what, std::string& out);
 
@@ -184,6 +186,22 @@ class Compiler {
   void ReadRaoSource(const DocNode* n, const DocNode* reference);
 
   void ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* reference);
+
+  // The box barge's kg, gyradii and damping ratios from its `rao` mapping.
+  void ReadBargeCoefficients(MapReader& r, double& kg, double& roll_gyradius,
+                             double& pitch_gyradius, double& heave_damping, double& roll_damping,
+                             double& pitch_damping);
+
+  // Whether a box hull crosses the waterline z = 0 (an error at `loc` if not).
+  bool HullCrossesWaterline(const Vector3d& size, const Vector3d& center, const SourceLoc& loc,
+                            const std::string& what);
+
+  // `environment: targets:` and one target vessel.
+  void ReadTargets(const DocNode* n);
+  void ReadTarget(const DocNode::Entry& e);
+
+  // A heave compensator's `reference:` ('earth' or {target: NAME, point: [x, y, z]}).
+  bool ReadCompensationReference(const DocNode* n, const std::string& what, HeaveCompensation& c);
 
   // A crane's `controllers:` entry of `type: heave_compensation` (environment.cpp).
   void ReadHeaveCompensation(int crane, const DocNode::Entry& e, const std::string& context);

@@ -9,6 +9,16 @@
 //     rao: {file: fpso.4, ulen: 1 m} | {file: fpso_rao.csv}
 //        | {method: box_barge, kg: 14 m, ...}   # the hull from vessel.hull
 //     reference: [0 m, 0 m, 0 m]   # the point a file's RAOs are given about
+//     targets:                     # vessels that move in the same sea (a supply vessel)
+//       supply:
+//         deck_height: 3 m         # its frame: z = 0 its waterline
+//         hull: {length: 60 m, beam: 16 m, depth: 7 m}   # center: under the deck
+//         at: [0 m, 40 m, 0 m]     # its origin in the crane vessel's mean frame
+//         heading: 0 deg           # of its bow, crane vessel frame
+//         rao: {method: box_barge, kg: 4 m, ...}
+//
+// A heave compensator's `reference: {target: supply, point: [x, y, z]}` names a point of a
+// target's deck (its frame).
 //
 // The RAO file itself is read by the waves layer (engine/waves/environment.h), which every
 // command runs after compiling (planner/cli.cpp), so that `check` refuses what `simulate` would.
@@ -63,6 +73,7 @@ void Compiler::ReadEnvironment(const DocNode* n) {
                               "{method: box_barge, kg: ...}");
   const DocNode* reference = r.Get("reference");
   if (rao != nullptr) ReadRaoSource(rao, reference);
+  if (const DocNode* t = r.Get("targets")) ReadTargets(t);
   r.Finish();
   if (model_.vessel.has_motion) {
     Error(n->loc,
@@ -222,23 +233,41 @@ void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* 
                            ": box_barge takes the hull's length, beam and depth from "
                            "vessel.hull, which the scene does not give");
   } else {
-    const double keel = v.hull_center.z() - 0.5 * v.hull_size.z();
-    const double top = v.hull_center.z() + 0.5 * v.hull_size.z();
-    if (!(keel < 0.0 && top > 0.0)) {
-      Error(method->loc, r.What("method") +
-                             ": box_barge needs the hull to cross the waterline (z = 0 of the "
-                             "vessel frame), but vessel.hull spans z = " +
-                             std::to_string(keel) + " m to " + std::to_string(top) + " m");
-    }
+    HullCrossesWaterline(v.hull_size, v.hull_center, method->loc, r.What("method"));
     e.reference = Vector3d(v.hull_center.x(), v.hull_center.y(), 0.0);
   }
-  const DocNode* kg = r.Need("kg", "the centre of gravity above the keel, such as '14 m'");
-  ReadPositive(kg, Dimension::kLength, r.What("kg"), e.kg);
+  ReadBargeCoefficients(r, e.kg, e.roll_gyradius, e.pitch_gyradius, e.heave_damping, e.roll_damping,
+                        e.pitch_damping);
+  if (reference != nullptr) {
+    Error(reference->loc,
+          "environment: reference: the box barge's RAOs are about its waterplane centre; a "
+          "reference point is given only with an RAO file");
+  }
+  r.Finish();
+}
+
+bool Compiler::HullCrossesWaterline(const Vector3d& size, const Vector3d& center,
+                                    const SourceLoc& loc, const std::string& what) {
+  const double keel = center.z() - 0.5 * size.z();
+  const double top = center.z() + 0.5 * size.z();
+  if (keel < 0.0 && top > 0.0) return true;
+  Error(loc, what +
+                 ": box_barge needs the hull to cross the waterline (z = 0 of the "
+                 "vessel frame), but the hull spans z = " +
+                 std::to_string(keel) + " m to " + std::to_string(top) + " m");
+  return false;
+}
+
+void Compiler::ReadBargeCoefficients(MapReader& r, double& kg, double& roll_gyradius,
+                                     double& pitch_gyradius, double& heave_damping,
+                                     double& roll_damping, double& pitch_damping) {
+  const DocNode* k = r.Need("kg", "the centre of gravity above the keel, such as '14 m'");
+  ReadPositive(k, Dimension::kLength, r.What("kg"), kg);
   if (const DocNode* g = r.Get("roll_gyradius")) {
-    ReadPositive(g, Dimension::kLength, r.What("roll_gyradius"), e.roll_gyradius);
+    ReadPositive(g, Dimension::kLength, r.What("roll_gyradius"), roll_gyradius);
   }
   if (const DocNode* g = r.Get("pitch_gyradius")) {
-    ReadPositive(g, Dimension::kLength, r.What("pitch_gyradius"), e.pitch_gyradius);
+    ReadPositive(g, Dimension::kLength, r.What("pitch_gyradius"), pitch_gyradius);
   }
   const auto damping = [&](const char* key, double& out) {
     const DocNode* d = r.Get(key);
@@ -253,15 +282,66 @@ void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* 
     }
     out = value;
   };
-  damping("heave_damping", e.heave_damping);
-  damping("roll_damping", e.roll_damping);
-  damping("pitch_damping", e.pitch_damping);
-  if (reference != nullptr) {
-    Error(reference->loc,
-          "environment: reference: the box barge's RAOs are about its waterplane centre; a "
-          "reference point is given only with an RAO file");
+  damping("heave_damping", heave_damping);
+  damping("roll_damping", roll_damping);
+  damping("pitch_damping", pitch_damping);
+}
+
+void Compiler::ReadTargets(const DocNode* n) {
+  if (!n->IsMap() || n->entries.empty()) {
+    Error(n->loc, "environment: targets: expected a mapping of target vessels by name, found " +
+                      n->Describe());
+    return;
+  }
+  for (const DocNode::Entry& e : n->entries) ReadTarget(e);
+}
+
+void Compiler::ReadTarget(const DocNode::Entry& entry) {
+  const std::string context = "environment: target " + Quote(entry.key);
+  MapReader r(*this, &entry.value, context);
+  if (!r.valid()) return;
+  TargetVessel t;
+  t.name = entry.key;
+  t.loc = entry.key_loc;
+  double deck = 0.0;
+  if (const DocNode* d = r.Get("deck_height")) {
+    ReadQuantity(d, Dimension::kLength, r.What("deck_height"), deck);
+  }
+  const DocNode* hull = r.Need("hull", "its box hull {length, beam, depth, center}");
+  if (hull != nullptr) ReadHull(hull, r.What("hull"), deck, t.hull_size, t.hull_center);
+  const DocNode* at =
+      r.Need("at", "its origin in the crane vessel's mean frame, such as [0 m, 40 m, 0 m]");
+  if (at != nullptr) ReadVector3(at, Dimension::kLength, r.What("at"), t.at);
+  if (const DocNode* h = r.Get("heading")) {
+    ReadQuantity(h, Dimension::kAngle, r.What("heading"), t.heading);
+  }
+  const DocNode* rao = r.Need("rao", "its RAOs: {method: box_barge, kg: ...}");
+  if (rao != nullptr) {
+    MapReader q(*this, rao, r.What("rao"));
+    if (q.valid()) {
+      t.rao_loc = rao->loc;
+      if (const DocNode* f = q.Get("file")) {
+        Error(f->loc, q.What("file") +
+                          ": a target's RAOs from a file are not supported yet; expected "
+                          "'method: box_barge'");
+      }
+      const DocNode* method = q.Need("method", "'box_barge'");
+      std::string name;
+      if (method != nullptr && ReadString(method, q.What("method"), name) && name != "box_barge") {
+        Error(method->loc, q.What("method") + ": expected 'box_barge', got " + Quote(name) +
+                               Suggest(name, {"box_barge"}));
+      }
+      ReadBargeCoefficients(q, t.kg, t.roll_gyradius, t.pitch_gyradius, t.heave_damping,
+                            t.roll_damping, t.pitch_damping);
+      q.Finish();
+      if (hull != nullptr && t.hull_size.x() > 0.0 && t.hull_size.y() > 0.0 &&
+          t.hull_size.z() > 0.0) {
+        HullCrossesWaterline(t.hull_size, t.hull_center, hull->loc, r.What("hull"));
+      }
+    }
   }
   r.Finish();
+  model_.environment.targets.push_back(t);
 }
 
 }  // namespace detail
@@ -269,6 +349,41 @@ void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* 
 
 namespace liftplan {
 namespace detail {
+
+bool Compiler::ReadCompensationReference(const DocNode* n, const std::string& what,
+                                         HeaveCompensation& c) {
+  if (n->IsScalar()) {
+    if (n->scalar == "earth") return true;
+    Error(n->loc,
+          what + ": expected 'earth' or {target: NAME, point: [x, y, z]}, got " + Quote(n->scalar));
+    return false;
+  }
+  MapReader r(*this, n, what);
+  if (!r.valid()) return false;
+  bool ok = true;
+  std::string name;
+  const DocNode* t = r.Need("target", "the name of a target vessel of the environment");
+  if (t != nullptr && ReadString(t, r.What("target"), name)) {
+    const std::vector<TargetVessel>& targets = model_.environment.targets;
+    std::vector<std::string> names;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      names.push_back(targets[i].name);
+      if (targets[i].name == name) c.target = static_cast<int>(i);
+    }
+    if (c.target < 0) {
+      Error(t->loc, r.What("target") + ": expected a target of environment: targets, got " +
+                        Quote(name) + Suggest(name, names));
+      ok = false;
+    }
+  } else {
+    ok = false;
+  }
+  const DocNode* p =
+      r.Need("point", "a point of the target's deck, its frame, such as [0 m, 0 m, 3 m]");
+  ok = p != nullptr && ReadVector3(p, Dimension::kLength, r.What("point"), c.target_point) && ok;
+  r.Finish();
+  return ok;
+}
 
 bool IsHeaveCompensation(const DocNode& n) {
   if (!n.IsMap()) return false;
@@ -349,14 +464,7 @@ void Compiler::ReadHeaveCompensation(int crane, const DocNode::Entry& e,
     ok = false;
   }
   if (const DocNode* ref = r.Get("reference")) {
-    std::string what;
-    if (ReadString(ref, r.What("reference"), what) && what != "earth") {
-      Error(ref->loc, r.What("reference") +
-                          ": expected 'earth' (a target vessel's deck is not supported yet), "
-                          "got " +
-                          Quote(what));
-      ok = false;
-    }
+    ok = ReadCompensationReference(ref, r.What("reference"), c) && ok;
   }
   const auto non_negative = [&](const char* key, Dimension d, double& out) {
     if (const DocNode* x = r.Get(key)) ok = ReadNonNegative(x, d, r.What(key), out) && ok;

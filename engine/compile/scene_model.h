@@ -256,6 +256,23 @@ struct Vessel {
   SourceLoc loc;
 };
 
+// A target vessel of the environment (`environment: targets:`), such as a supply vessel alongside:
+// a box hull that moves in the same sea as the crane vessel on its own box-barge RAOs
+// (engine/waves/environment.h TargetPointHeave). Its frame: origin at `at` in the crane vessel's
+// mean frame, x toward its bow at `heading` from the crane vessel's x, z up, z = 0 its waterline.
+struct TargetVessel {
+  std::string name;
+  Eigen::Vector3d hull_size = Eigen::Vector3d::Zero();    // length, beam, depth, m
+  Eigen::Vector3d hull_center = Eigen::Vector3d::Zero();  // its frame, m
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();           // its origin, crane vessel frame, m
+  double heading = 0.0;                                   // rad, of its bow, vessel frame
+  double kg = 0.0;                                        // m above its keel
+  double roll_gyradius = 0.0, pitch_gyradius = 0.0;       // m; 0: the method's defaults
+  double heave_damping = 0.15, roll_damping = 0.10, pitch_damping = 0.15;
+  SourceLoc loc;      // its entry
+  SourceLoc rao_loc;  // its `rao`
+};
+
 // The sea state the time domain runs in (the scene's `environment:` section), as written: the
 // waves layer (engine/waves) reads the RAO file and synthesises the vessel's motion from it.
 // Statics (solve, sweep, report) are in calm water.
@@ -283,6 +300,7 @@ struct Environment {
   double heave_damping = 0.15, roll_damping = 0.10, pitch_damping = 0.15;
   // The point the RAOs are given about, vessel frame; the box barge's: its waterplane centre.
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();
+  std::vector<TargetVessel> targets;
   SourceLoc loc;        // the section
   SourceLoc waves_loc;  // its `waves`
   SourceLoc rao_loc;    // its `rao` (the file key for a file)
@@ -291,7 +309,8 @@ struct Environment {
 };
 
 // Active heave compensation (a crane's `controllers:` entry of `type: heave_compensation`): in
-// `simulate` in a sea state, it holds a hook or load at its planned height in earth axes by
+// `simulate` in a sea state, it holds a hook or load at its planned height in earth axes (or
+// relative to a point of a target vessel's deck that heaves in the same sea) by
 // adding to the planned target of a winch or luffing cylinder (engine/control/
 // heave_compensator.h; planner/simulate_compensation.h). Statics do not see it.
 struct HeaveCompensation {
@@ -306,6 +325,14 @@ struct HeaveCompensation {
   // d (measured height) / d (actuator value): a winch's -1 / parts; a cylinder's as stated.
   double conversion = 0.0;
   double max_power = 0.0;  // W; 0: no limit
+  // The reference: the earth (target -1), or a point of a target vessel's deck (its frame), whose
+  // heave is added to the planned height. The heave's samples (from t = 0 at a step of
+  // reference_dt) are filled in by the waves layer for the time domain (engine/waves/
+  // environment.h WithEnvironmentMotion).
+  int target = -1;
+  Eigen::Vector3d target_point = Eigen::Vector3d::Zero();
+  double reference_dt = 0.0;
+  std::vector<double> reference_heave;
   SourceLoc loc;
 };
 

@@ -48,7 +48,10 @@ void Compiler::ReadVessel(const DocNode* n) {
   if (const DocNode* x = r.Get("deck_height")) {
     ReadQuantity(x, Dimension::kLength, r.What("deck_height"), v.deck_height);
   }
-  if (const DocNode* x = r.Get("hull")) ReadHull(x);
+  if (const DocNode* x = r.Get("hull")) {
+    ReadHull(x, "vessel: hull", model_.vessel.deck_height, model_.vessel.hull_size,
+             model_.vessel.hull_center);
+  }
   if (const DocNode* x = r.Get("mesh")) {
     ReadMesh(x, r.What("mesh"), v.mesh);
     v.mesh_loc = x->loc;
@@ -70,19 +73,19 @@ void Compiler::ReadAngleWithin(const DocNode* n, const std::string& what, double
   out = a;
 }
 
-void Compiler::ReadHull(const DocNode* n) {
-  MapReader r(*this, n, "vessel: hull");
+void Compiler::ReadHull(const DocNode* n, const std::string& context, double deck_height,
+                        Vector3d& size, Vector3d& center) {
+  MapReader r(*this, n, context);
   if (!r.valid()) return;
-  Vessel& v = model_.vessel;
   ReadPositive(r.Need("length", "a positive length such as '70 m'"), Dimension::kLength,
-               r.What("length"), v.hull_size.x());
+               r.What("length"), size.x());
   ReadPositive(r.Need("beam", "a positive length such as '32 m'"), Dimension::kLength,
-               r.What("beam"), v.hull_size.y());
+               r.What("beam"), size.y());
   ReadPositive(r.Need("depth", "a positive length such as '6 m'"), Dimension::kLength,
-               r.What("depth"), v.hull_size.z());
-  v.hull_center = Vector3d(0.0, 0.0, v.deck_height - 0.5 * v.hull_size.z());
+               r.What("depth"), size.z());
+  center = Vector3d(0.0, 0.0, deck_height - 0.5 * size.z());
   if (const DocNode* c = r.Get("center")) {
-    ReadVector3(c, Dimension::kLength, r.What("center"), v.hull_center);
+    ReadVector3(c, Dimension::kLength, r.What("center"), center);
   }
   r.Finish();
 }

@@ -8,7 +8,7 @@
 namespace liftplan {
 namespace {
 
-constexpr double kG = 9.80665;
+constexpr double kG = kStandardGravity;
 
 double Sinc(double u) { return std::abs(u) < 1e-6 ? 1.0 - u * u / 6.0 : std::sin(u) / u; }
 

@@ -1,11 +1,14 @@
 #include "engine/waves/environment.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/base/numbers.h"
+#include "engine/model/kinematics.h"
 #include "engine/waves/box_barge.h"
 
 namespace liftplan {
@@ -15,6 +18,17 @@ std::string Fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+// Periods 1 s to 40 s by 0.25 s, headings 0 to 180 deg by 15 deg (mirrored port to starboard).
+RaoTable BargeTable(const BoxBarge& b) {
+  std::vector<double> periods, headings;
+  for (int i = 0; i <= 156; ++i) periods.push_back(1.0 + 0.25 * i);
+  for (int i = 0; i <= 12; ++i) headings.push_back(i * 15.0 * kPi / 180.0);
+  RaoTable t = BoxBargeRaos(b, periods, headings);
+  t.file = "box_barge";
+  t.reference = b.reference;
+  return t;
 }
 
 RaoTable BoxBargeTable(const SceneModel& model) {
@@ -31,31 +45,76 @@ RaoTable BoxBargeTable(const SceneModel& model) {
   b.roll_damping = e.roll_damping;
   b.pitch_damping = e.pitch_damping;
   b.reference = e.reference;
-  // Periods 1 s to 40 s by 0.25 s, headings 0 to 180 deg by 15 deg (mirrored port to starboard).
-  std::vector<double> periods, headings;
-  for (int i = 0; i <= 156; ++i) periods.push_back(1.0 + 0.25 * i);
-  for (int i = 0; i <= 12; ++i) headings.push_back(i * 15.0 * kPi / 180.0);
-  RaoTable t = BoxBargeRaos(b, periods, headings);
-  t.file = "box_barge";
-  t.reference = e.reference;
-  return t;
+  return BargeTable(b);
+}
+
+BoxBarge TargetBarge(const TargetVessel& v) {
+  BoxBarge b;
+  b.length = v.hull_size.x();
+  b.beam = v.hull_size.y();
+  b.draft = -(v.hull_center.z() - 0.5 * v.hull_size.z());
+  b.kg = v.kg;
+  b.roll_gyradius = v.roll_gyradius;
+  b.pitch_gyradius = v.pitch_gyradius;
+  b.heave_damping = v.heave_damping;
+  b.roll_damping = v.roll_damping;
+  b.pitch_damping = v.pitch_damping;
+  b.reference = Eigen::Vector3d(v.hull_center.x(), v.hull_center.y(), 0.0);
+  return b;
+}
+
+bool Stable(const BoxBarge& b, const SourceLoc& loc, const std::string& what, Diagnostics& diag) {
+  const double gm_t = 0.5 * b.draft + b.beam * b.beam / (12.0 * b.draft) - b.kg;
+  if (gm_t > 0.0) return true;
+  diag.Error(loc, what + ": kg: the box barge (beam " + Fixed(b.beam, 1) + " m, draft " +
+                      Fixed(b.draft, 2) +
+                      " m) has a metacentric height GM = KB + BM - KG = " + Fixed(gm_t, 2) +
+                      " m with kg " + Fixed(b.kg, 2) + " m: expected a stable hull (GM > 0)");
+  return false;
 }
 
 bool BoxBargeStable(const SceneModel& model, Diagnostics& diag) {
   const Environment& e = model.environment;
   const Vessel& v = model.vessel;
-  const double draft = -(v.hull_center.z() - 0.5 * v.hull_size.z());
-  const double bm_t = v.hull_size.y() * v.hull_size.y() / (12.0 * draft);
-  const double gm_t = 0.5 * draft + bm_t - e.kg;
-  if (gm_t > 0.0) return true;
-  diag.Error(e.rao_loc, "environment: rao: kg: the box barge (beam " + Fixed(v.hull_size.y(), 1) +
-                            " m, draft " + Fixed(draft, 2) +
-                            " m) has a metacentric height GM = KB + BM - KG = " + Fixed(gm_t, 2) +
-                            " m with kg " + Fixed(e.kg, 2) + " m: expected a stable hull (GM > 0)");
-  return false;
+  BoxBarge b;
+  b.beam = v.hull_size.y();
+  b.draft = -(v.hull_center.z() - 0.5 * v.hull_size.z());
+  b.kg = e.kg;
+  return Stable(b, e.rao_loc, "environment: rao", diag);
+}
+
+// The 0.5 (1 - cos(pi t / T_b)) build-up of a series sampled at t_k = k dt.
+double BuildUp(const Environment& e, double t) {
+  return t < e.build_up ? 0.5 * (1.0 - std::cos(kPi * t / e.build_up)) : 1.0;
 }
 
 }  // namespace
+
+bool TargetPointHeave(const SceneModel& model, int target, const Eigen::Vector3d& point,
+                      double max_dt, SampledSeries& out, Diagnostics& diag) {
+  const Environment& e = model.environment;
+  const TargetVessel& v = e.targets[static_cast<size_t>(target)];
+  const BoxBarge b = TargetBarge(v);
+  if (!Stable(b, v.rao_loc, "environment: target '" + v.name + "': rao", diag)) return false;
+  const RaoTable table = BargeTable(b);
+  // The box barge's RAOs are relative to the elevation at its waterplane centre: the waves are
+  // seen from there, in the target's axes.
+  const double c = std::cos(v.heading), s = std::sin(v.heading);
+  const Eigen::Vector3d& r = b.reference;
+  const double x = v.at.x() + c * r.x() - s * r.y(), y = v.at.y() + s * r.x() + c * r.y();
+  const MotionSeries m =
+      VesselMotion(table, SeenFrom(EnvironmentWaves(e), x, y, v.heading), max_dt);
+  out.dt = m.time.size() > 1 ? m.time[1] - m.time[0] : max_dt;
+  out.values.resize(m.time.size());
+  for (size_t k = 0; k < m.time.size(); ++k) {
+    const std::array<double, 6>& q = m.q[k];
+    // The target's yaw about the crane vessel's z does not change heights: its own frame will do.
+    const Eigen::Vector3d p =
+        Eigen::Vector3d(q[0], q[1], q[2]) + RotationZYX(Eigen::Vector3d(q[3], q[4], q[5])) * point;
+    out.values[k] = BuildUp(e, m.time[k]) * (p.z() - point.z());
+  }
+  return true;
+}
 
 bool EnvironmentRaos(const SceneModel& model, RaoTable& table, Diagnostics& diag) {
   const Environment& e = model.environment;
@@ -102,6 +161,9 @@ void CheckEnvironment(const SceneModel& model, Diagnostics& diag) {
   if (!model.environment.present) return;
   RaoTable table;
   EnvironmentRaos(model, table, diag);
+  for (const TargetVessel& v : model.environment.targets) {
+    Stable(TargetBarge(v), v.rao_loc, "environment: target '" + v.name + "': rao", diag);
+  }
 }
 
 WaveRecord EnvironmentWaves(const Environment& e) {
@@ -120,10 +182,8 @@ WaveRecord EnvironmentWaves(const Environment& e) {
 MotionSeries EnvironmentMotion(const SceneModel& model, const RaoTable& table, double max_dt) {
   const Environment& e = model.environment;
   MotionSeries m = VesselMotion(table, EnvironmentWaves(e), max_dt);
-  for (size_t k = 0; k < m.time.size(); ++k) {
-    const double t = m.time[k];
-    if (!(t < e.build_up)) break;
-    const double ramp = 0.5 * (1.0 - std::cos(kPi * t / e.build_up));
+  for (size_t k = 0; k < m.time.size() && m.time[k] < e.build_up; ++k) {
+    const double ramp = BuildUp(e, m.time[k]);
     for (double& q : m.q[k]) q *= ramp;
   }
   m.file = e.waves == Environment::Waves::kRegular
@@ -141,6 +201,13 @@ bool WithEnvironmentMotion(const SceneModel& model, double max_dt, SceneModel& o
   if (!EnvironmentRaos(model, table, diag)) return false;
   out.vessel.motion = EnvironmentMotion(model, table, max_dt);
   out.vessel.has_motion = true;
+  for (HeaveCompensation& c : out.heave_compensators) {
+    if (c.target < 0) continue;
+    SampledSeries heave;
+    if (!TargetPointHeave(model, c.target, c.target_point, max_dt, heave, diag)) return false;
+    c.reference_dt = heave.dt;
+    c.reference_heave = std::move(heave.values);
+  }
   return true;
 }
 

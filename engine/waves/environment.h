@@ -32,8 +32,19 @@ WaveRecord EnvironmentWaves(const Environment& environment);
 // with the build-up above.
 MotionSeries EnvironmentMotion(const SceneModel& model, const RaoTable& table, double max_dt);
 
+// The heave of a point of a target vessel (environment.targets[target]; the point in its frame)
+// over the environment's duration, sampled from t = 0 at a step of at most max_dt, with the
+// build-up: the target moves on the box-barge RAOs of its hull (waves/box_barge.h) in the
+// environment's waves seen from its waterplane centre, in its axes (SeenFrom: the same
+// components, each one's phase there and heading relative to its bow), through VesselMotion; the
+// value is the point's height less its height at rest. False (with diag) for an unstable hull.
+bool TargetPointHeave(const SceneModel& model, int target, const Eigen::Vector3d& point,
+                      double max_dt, SampledSeries& out, Diagnostics& diag);
+
 // The model with its environment's motion as the vessel's prescribed motion (has_motion set,
-// motion.file naming the sea state), for the time domain; false (with diag) as EnvironmentRaos.
+// motion.file naming the sea state), for the time domain, and the deck point heave of every
+// heave compensator that holds to a target (HeaveCompensation::reference_heave); false (with
+// diag) as EnvironmentRaos or TargetPointHeave.
 bool WithEnvironmentMotion(const SceneModel& model, double max_dt, SceneModel& out,
                            Diagnostics& diag);
 

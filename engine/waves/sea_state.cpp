@@ -72,6 +72,16 @@ WaveRecord Irregular(const IrregularSea& sea, double duration, uint64_t seed) {
   return r;
 }
 
+WaveRecord SeenFrom(const WaveRecord& record, double x, double y, double heading) {
+  WaveRecord r = record;
+  for (WaveComponent& c : r.components) {
+    const double k = c.omega * c.omega / kStandardGravity;
+    c.phase -= k * (x * std::cos(c.heading) + y * std::sin(c.heading));
+    c.heading -= heading;
+  }
+  return r;
+}
+
 double Elevation(const WaveRecord& record, double t) {
   double eta = 0.0;
   for (const WaveComponent& c : record.components)

@@ -55,6 +55,13 @@ struct WaveRecord {
 WaveRecord Regular(const RegularWave& wave, double duration);
 WaveRecord Irregular(const IrregularSea& sea, double duration, uint64_t seed);
 
+// The record as seen from a frame whose origin is at (x, y) of the vessel frame and whose x axis
+// points at `heading` (rad, from the vessel's x toward its y): each component's phase shifted to
+// that point, p - k (x cos b + y sin b) with the deep-water wave number k = w^2 / g (the elevation
+// there is sum_i a_i cos(w_i t + p_i - k_i . r)), and its heading made relative to that x axis,
+// b - heading. A second vessel's RAOs then apply to it as to the vessel's own.
+WaveRecord SeenFrom(const WaveRecord& record, double x, double y, double heading);
+
 // eta(t) at the vessel origin, by direct summation.
 double Elevation(const WaveRecord& record, double t);
 

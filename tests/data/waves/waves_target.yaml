@@ -1,0 +1,67 @@
+# Heave compensation relative to a target vessel: the crane and vessel of
+# waves_compensation.yaml (a unit heave RAO in a regular wave of 1 m, 10 s, head sea) beside a
+# supply vessel, a 60 m x 16 m box of 4 m draft on its box-barge RAOs, its waterplane centre 20 m
+# forward and 40 m to port of the crane vessel's origin; the hoist winch holds the load
+# at its planned height above a point of the supply vessel's deck 10 m forward of its centre.
+liftplan: 1
+name: regular wave, heave compensation relative to a supply vessel's deck
+vessel:
+  deck_height: 3 m
+  vertices: {winch: [0 m, 0 m, 3 m]}
+  hull: {length: 60 m, beam: 20 m, depth: 6 m, center: [0 m, 0 m, 0 m]}
+environment:
+  waves: {type: regular, height: 1 m, period: 10 s, heading: 180 deg}
+  duration: 45 s
+  rao: {file: waves_unit_heave.csv}
+  targets:
+    supply:
+      deck_height: 3 m
+      hull: {length: 60 m, beam: 16 m, depth: 7 m}
+      at: [20 m, 40 m, 0 m]
+      heading: 0 deg
+      rao: {method: box_barge, kg: 4 m}
+cranes:
+  crane:
+    base: [0 m, 0 m, 3 m]
+    bodies:
+      jib:
+        offset: [0 m, 0 m, 3 m]
+        mass: 10 t
+        shape: {box: [1 m, 1 m, 20 m], center: [0 m, 0 m, 10 m]}
+        sheaves: {tip: {position: [8 m, 0 m, 20 m], axis: [0, 1, 0], diameter: 1 m}}
+    hooks:
+      hook:
+        parent: vessel
+        offset: [8.5 m, 0 m, 13 m]
+        mass: 1 t
+        shape: {sphere: 0.3 m}
+        vertices: {top: [0 m, 0 m, 0.3 m], eye: [0 m, 0 m, -0.3 m]}
+    actuators:
+      winch: {type: winch, body: vessel, vertex: winch, speed: 1 m/s}
+    ropes:
+      hoist:
+        path: [{winch: winch}, {sheave: tip, on: jib}, {thimble: top, on: hook}]
+        ea: 1e8 N
+        damping: 5 %
+    controllers:
+      ahc:
+        type: heave_compensation
+        load: payload
+        actuator: winch
+        kp: 0.3
+        ti: 0 s
+        td: 0 s
+        delay: 0.2 s
+        reference: {target: supply, point: [10 m, 0 m, 3 m]}
+loads:
+  payload:
+    parent: crane.hook
+    at: eye
+    joint: pinned
+    mass: 2 t
+    cog: [0 m, 0 m, -0.5 m]
+    shape: {box: [1 m, 1 m, 1 m], center: [0 m, 0 m, -0.5 m]}
+checks: {max_tilt: 20 deg}  # the load swings with the hook in the waves
+plan:
+  - name: hang
+    wait: 40 s
