@@ -194,7 +194,8 @@ class Compiler {
 
   // Whether a box hull crosses the waterline z = 0 (an error at `loc` if not).
   bool HullCrossesWaterline(const Vector3d& size, const Vector3d& center, const SourceLoc& loc,
-                            const std::string& what);
+                            const std::string& what, const std::string& frame,
+                            const std::string& hull);
 
   // `environment: targets:` and one target vessel.
   void ReadTargets(const DocNode* n);

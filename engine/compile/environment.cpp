@@ -233,7 +233,8 @@ void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* 
                            ": box_barge takes the hull's length, beam and depth from "
                            "vessel.hull, which the scene does not give");
   } else {
-    HullCrossesWaterline(v.hull_size, v.hull_center, method->loc, r.What("method"));
+    HullCrossesWaterline(v.hull_size, v.hull_center, method->loc, r.What("method"),
+                         "the vessel frame", "vessel.hull");
     e.reference = Vector3d(v.hull_center.x(), v.hull_center.y(), 0.0);
   }
   ReadBargeCoefficients(r, e.kg, e.roll_gyradius, e.pitch_gyradius, e.heave_damping, e.roll_damping,
@@ -247,14 +248,14 @@ void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* 
 }
 
 bool Compiler::HullCrossesWaterline(const Vector3d& size, const Vector3d& center,
-                                    const SourceLoc& loc, const std::string& what) {
+                                    const SourceLoc& loc, const std::string& what,
+                                    const std::string& frame, const std::string& hull) {
   const double keel = center.z() - 0.5 * size.z();
   const double top = center.z() + 0.5 * size.z();
   if (keel < 0.0 && top > 0.0) return true;
-  Error(loc, what +
-                 ": box_barge needs the hull to cross the waterline (z = 0 of the "
-                 "vessel frame), but the hull spans z = " +
-                 std::to_string(keel) + " m to " + std::to_string(top) + " m");
+  Error(loc, what + ": box_barge needs the hull to cross the waterline (z = 0 of " + frame +
+                 "), but " + hull + " spans z = " + std::to_string(keel) + " m to " +
+                 std::to_string(top) + " m");
   return false;
 }
 
@@ -336,7 +337,8 @@ void Compiler::ReadTarget(const DocNode::Entry& entry) {
       q.Finish();
       if (hull != nullptr && t.hull_size.x() > 0.0 && t.hull_size.y() > 0.0 &&
           t.hull_size.z() > 0.0) {
-        HullCrossesWaterline(t.hull_size, t.hull_center, hull->loc, r.What("hull"));
+        HullCrossesWaterline(t.hull_size, t.hull_center, hull->loc, r.What("hull"), "its frame",
+                             "its hull");
       }
     }
   }

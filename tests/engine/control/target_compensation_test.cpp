@@ -205,7 +205,7 @@ TEST(TargetCompensation, IsRefusedWhereItCannotBeHonoured) {
               HasSubstr("environment: target 'supply': hull: box_barge needs the hull to cross the "
                         "waterline"));
   EXPECT_THAT(Errors({{"environment.targets.supply.draft=4 m"}}),
-              HasSubstr("environment: target 'supply'"));
+              HasSubstr("--set:1:28: error: environment: target 'supply': unknown key 'draft'"));
 }
 
 }  // namespace

@@ -151,7 +151,7 @@ TEST(WavesScene, BadValuesAreRefusedWhereTheyWereWritten) {
 TEST(WavesScene, UnknownAndUnhonouredKeysAreRefused) {
   EXPECT_EQ(Errors(WithLine(7, "  seed: 7\n  current: 1 m/s")),
             "scene.yaml:8:3: error: environment: unknown key 'current' (known keys: build_up, "
-            "duration, rao, reference, seed, waves)\n");
+            "duration, rao, reference, seed, targets, waves)\n");
   EXPECT_EQ(Errors(WithLine(6, "  waves: {type: regular, height: 2 m, period: 8 s, hs: 3 m}")),
             "scene.yaml:6:52: error: environment: waves: unknown key 'hs' (known keys: heading, "
             "height, period, type)\n");
