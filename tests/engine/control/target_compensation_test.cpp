@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/base/numbers.h"
@@ -63,9 +64,12 @@ std::vector<SimulatedStep> RunScene(const SceneModel& m, std::ostream* csv = nul
 // and (X, Y) that centre in the crane vessel's frame; amplitude and phase from a projection over
 // whole periods after the build-up, and every sample.
 TEST(TargetCompensation, TheDeckPointHeavesAsItsRaoAtItsPosition) {
-  for (const double heading_deg : {0.0, 30.0}) {
+  // The target's heading, and its hull's centre forward of its origin (the waterplane centre
+  // then lies at at + Rz(heading) (cx, 0) in the crane vessel's frame).
+  for (const auto& [heading_deg, cx] : {std::pair{0.0, 0.0}, std::pair{30.0, 5.0}}) {
     const SceneModel m = CompileWith(
-        {{"environment.targets.supply.heading=" + std::to_string(heading_deg) + " deg"}});
+        {{"environment.targets.supply.heading=" + std::to_string(heading_deg) + " deg"},
+         {"environment.targets.supply.hull.center=[" + std::to_string(cx) + " m, 0 m, -0.5 m]"}});
     ASSERT_EQ(m.environment.targets.size(), 1u);
     const TargetVessel& v = m.environment.targets[0];
     const Eigen::Vector3d point(10.0, 5.0, 3.0);
@@ -81,10 +85,10 @@ TEST(TargetCompensation, TheDeckPointHeavesAsItsRaoAtItsPosition) {
     const double psi = heading_deg * kPi / 180.0, beta = kPi;
     const RaoTable t = BoxBargeRaos(b, {10.0}, {beta - psi});
     const std::complex<double> h = t.At(2, 10.0, beta - psi) + t.At(3, 10.0, beta - psi) * 5.0 -
-                                   t.At(4, 10.0, beta - psi) * 10.0;
+                                   t.At(4, 10.0, beta - psi) * (10.0 - cx);
     const double w = 2.0 * kPi / 10.0, k = w * w / 9.80665;
-    // The hull is centred under the target's origin: its waterplane centre is `at`.
-    const double shift = -k * (20.0 * std::cos(beta) + 40.0 * std::sin(beta));
+    const double X = 20.0 + cx * std::cos(psi), Y = 40.0 + cx * std::sin(psi);
+    const double shift = -k * (X * std::cos(beta) + Y * std::sin(beta));
     const std::complex<double> expected = 0.5 * h * std::polar(1.0, shift);
 
     double c = 0.0, s = 0.0, worst = 0.0;
@@ -102,9 +106,10 @@ TEST(TargetCompensation, TheDeckPointHeavesAsItsRaoAtItsPosition) {
     // x = Re(A e^(i w t)) = Re(A) cos - Im(A) sin: A = (2 / n) (c - i s).
     const std::complex<double> fitted = 2.0 / n * std::complex<double>(c, -s);
     std::printf(
-        "[measured] target heading %.0f deg: deck point heave %.4f m at %.2f deg (RAO %.4f m at "
+        "[measured] target heading %.0f deg, hull centre %.0f m forward: deck point heave %.4f m "
+        "at %.2f deg (RAO %.4f m at "
         "%.2f deg, position shift %.2f deg); largest sample difference %.2e m\n",
-        heading_deg, std::abs(fitted), std::arg(fitted) * 180.0 / kPi, std::abs(expected),
+        heading_deg, cx, std::abs(fitted), std::arg(fitted) * 180.0 / kPi, std::abs(expected),
         std::arg(expected) * 180.0 / kPi, shift * 180.0 / kPi, worst);
     EXPECT_GT(std::abs(expected), 0.1);
     EXPECT_NEAR(std::abs(fitted), std::abs(expected), 2e-3 * std::abs(expected) + 1e-4);
