@@ -118,6 +118,8 @@ void GuiSession::ShowPlayerState() {
   for (GuiControl& g : controls_) {
     g.value = MeasureController(*model_, g.controller, s.poses, s.actuator_value);
   }
+  // And the tugger sliders show each line's tension in the world at this instant.
+  for (GuiTugger& t : tuggers_) t.value = s.ropes[static_cast<size_t>(t.rope)].line_tension;
 }
 
 }  // namespace liftplan

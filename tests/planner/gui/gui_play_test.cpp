@@ -191,6 +191,41 @@ TEST(GuiPlay, TheStatePlayedToTIsSimulatesRowAtT) {
   }
 }
 
+// While the plan plays in time the (greyed-out) tugger sliders show each line's tension in the
+// world at that instant, as simulate's CSV has it: the spreader's aft tugger, whose tension the
+// heading controller drives, 29.9 s into the plan, in the turn to port (23.3 kN there, 50 kN in
+// the hoist before it, where the play began).
+TEST(GuiPlay, TuggerSlidersShowTheWorldsTensionAtTheInstant) {
+  std::string error;
+  std::unique_ptr<GuiSession> session = GuiSession::Open(
+      std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/spreader_yaw_tuggers.yaml", {}, error);
+  ASSERT_TRUE(session) << error;
+  const SceneModel& m = session->model();
+  const Reference ref = Simulate(m, Fast());
+  ASSERT_EQ(ref.code, kExitOk);
+  const int aft = m.FindRope("tugger_aft");
+  ASSERT_GE(aft, 0);
+  const auto slider = [&]() {
+    for (const GuiTugger& t : session->tuggers()) {
+      if (t.rope == aft) return t.value;
+    }
+    ADD_FAILURE() << "no slider for tugger_aft";
+    return -1.0;
+  };
+  ASSERT_TRUE(session->StartTimePlay(error, Fast())) << error;
+  for (const char* at : {"10.000000", "29.900000"}) {
+    const int64_t target = std::llround(std::stod(at) / 0.01);
+    session->AdvanceTime(target - session->player()->time_steps());
+    const std::string key = FormatFixed(session->player()->time_sec(), 6);
+    ASSERT_EQ(key, at);
+    ASSERT_TRUE(ref.rows.count(key)) << key;
+    const double world = session->result().statics.ropes[static_cast<size_t>(aft)].line_tension;
+    EXPECT_EQ(slider(), world) << key;
+    EXPECT_EQ(ref.rows.at(key)[Column(ref, "tugger_aft.tension[N]")], FormatFixed(world, 3)) << key;
+  }
+  EXPECT_NEAR(slider(), 23304.066, 1e-3);
+}
+
 // At the instant simulate found a check's worst, the window shows that check with that value,
 // bit for bit: the same StepChecker on the same state.
 TEST(GuiPlay, TheWorstInstantOfACheckShowsItsWorstValue) {
