@@ -181,7 +181,10 @@ WaveRecord EnvironmentWaves(const Environment& e) {
 
 MotionSeries EnvironmentMotion(const SceneModel& model, const RaoTable& table, double max_dt) {
   const Environment& e = model.environment;
-  MotionSeries m = VesselMotion(table, EnvironmentWaves(e), max_dt);
+  // The RAOs' phases are relative to the wave at the point they are given about (the box
+  // barge's waterplane centre, a file's `reference`), so the waves are seen from there.
+  const Eigen::Vector3d& r = table.reference;
+  MotionSeries m = VesselMotion(table, SeenFrom(EnvironmentWaves(e), r.x(), r.y(), 0.0), max_dt);
   for (size_t k = 0; k < m.time.size() && m.time[k] < e.build_up; ++k) {
     const double ramp = BuildUp(e, m.time[k]);
     for (double& q : m.q[k]) q *= ramp;

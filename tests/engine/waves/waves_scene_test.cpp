@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/base/numbers.h"
 #include "engine/compile/compiler.h"
 #include "engine/compile/document.h"
 #include "engine/waves/environment.h"
@@ -219,6 +222,50 @@ TEST(WavesScene, ThePeakPeriodAndHeadingMustLieInTheRaoTable) {
   EXPECT_EQ(Errors(text),
             "scene.yaml:6:10: error: environment: waves: the RAO table waves_quarter.csv does "
             "not cover the heading 150.0 deg (it holds 0.0 to 90.0 deg)\n");
+}
+
+}  // namespace
+}  // namespace liftplan
+
+namespace liftplan {
+namespace {
+
+// The RAOs' phases are those of the wave at the point they are given about: the vessel of
+// waves_compensation.yaml heaves on a unit heave RAO given about (X, 0, 0), in the regular head
+// sea (1 m, 10 s, heading 180 deg), so its heave is 0.5 cos(w t - k X cos 180 deg): the crest
+// reaches a point forward of the origin first. Amplitude and phase from a projection over two
+// whole periods after the build-up.
+TEST(WavesMotion, TheRaosPhaseIsThatOfTheWaveAtTheirReferencePoint) {
+  const std::string scene = std::string(LIFTPLAN_TEST_DATA_DIR) + "/waves/waves_compensation.yaml";
+  for (const double x : {0.0, -20.0, 35.0}) {
+    Diagnostics diag;
+    const std::optional<SceneModel> m = CompileScene(
+        scene, {Override{"environment.reference=[" + std::to_string(x) + " m, 0 m, 0 m]"}}, diag);
+    ASSERT_TRUE(m) << diag.Format();
+    RaoTable table;
+    ASSERT_TRUE(EnvironmentRaos(*m, table, diag)) << diag.Format();
+    const MotionSeries motion = EnvironmentMotion(*m, table, 0.05);
+    const double w = 2.0 * kPi / 10.0, k = w * w / 9.80665;
+    double c = 0.0, s = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < motion.time.size(); ++i) {
+      const double t = motion.time[i];
+      if (t < 20.0 - 1e-9 || t > 40.0 - 1e-9) continue;
+      c += motion.q[i][2] * std::cos(w * t);
+      s += motion.q[i][2] * std::sin(w * t);
+      ++n;
+    }
+    ASSERT_GT(n, 100);
+    const std::complex<double> fitted = 2.0 / n * std::complex<double>(c, -s);
+    const double phase = k * x;  // -k x cos(180 deg)
+    std::printf(
+        "[measured] RAO reference x = %.0f m: heave %.4f m at %.2f deg (expected 0.5 m at "
+        "%.2f deg)\n",
+        x, std::abs(fitted), std::arg(fitted) * 180.0 / kPi,
+        std::remainder(phase, 2.0 * kPi) * 180.0 / kPi);
+    EXPECT_NEAR(std::abs(fitted), 0.5, 2e-3) << x;
+    EXPECT_NEAR(std::remainder(std::arg(fitted) - phase, 2.0 * kPi), 0.0, 5e-3) << x;
+  }
 }
 
 }  // namespace
