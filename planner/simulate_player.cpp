@@ -118,6 +118,17 @@ class Runner {
   }
   // The checks of the last time step, and the running step's active ropes.
   const std::vector<CheckResult>& last() const { return last_; }
+  // The checks of the last time step, each with the worst instant of the running step so far.
+  std::vector<CheckResult> SoFar() const {
+    std::vector<CheckResult> out = last_;
+    for (CheckResult& c : out) {
+      const auto it = worst_.find({c.kind, c.subject});
+      if (it == worst_.end()) continue;
+      c.along_move = true;
+      c.worst = it->second.worst;
+    }
+    return out;
+  }
   const std::vector<bool>& rope_active() const { return rope_active_; }
 
   void Begin(SimulatedStep& step) {
@@ -704,6 +715,10 @@ SceneState SimulatePlayer::State() const {
 
 const std::vector<CheckResult>& SimulatePlayer::instant_checks() const {
   return impl_->runner ? impl_->runner->last() : impl_->no_checks;
+}
+
+std::vector<CheckResult> SimulatePlayer::checks_so_far() const {
+  return impl_->runner ? impl_->runner->SoFar() : std::vector<CheckResult>{};
 }
 
 const std::vector<SimulatedStep>& SimulatePlayer::steps() const { return impl_->steps; }

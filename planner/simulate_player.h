@@ -58,6 +58,9 @@ class SimulatePlayer {
   // at the last time step (the StepChecker with the step's time-domain basis; empty at t = 0).
   SceneState State() const;
   const std::vector<CheckResult>& instant_checks() const;
+  // The same checks, each with the worst instant of the running step so far in `worst` (its
+  // time s into the step; `along_move` set): what simulate reports for the step when it ends.
+  std::vector<CheckResult> checks_so_far() const;
   // The steps done so far, as SimulatePlan returns them.
   const std::vector<SimulatedStep>& steps() const;
   std::vector<SimulatedStep> TakeSteps();

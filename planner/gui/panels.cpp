@@ -366,6 +366,11 @@ void GuiWindow::ChecksPanel() {
       if (c.utilisation > 0.0) UtilisationBar(c.utilisation);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(c.text.c_str());
+      if (c.along_move && session_.time_play()) {
+        // Played in time: the worst instant of the step so far, as simulate will report it.
+        ImGui::TextDisabled("%s worst so far, %.2f s into the step: %s", c.worst.ok ? "ok" : "FAIL",
+                            c.worst.time, c.worst.text.c_str());
+      }
       if (!c.ok) ImGui::PopStyleColor();
     }
     ImGui::EndTable();

@@ -113,7 +113,7 @@ void GuiSession::ShowPlayerState() {
   r.actuator_value = s.actuator_value;
   r.actuator_load = s.actuator_load;
   r.support_reaction = s.support_reaction;
-  result_.checks = player_->instant_checks();
+  result_.checks = player_->checks_so_far();
   // The (greyed-out) sliders follow the world: each controller measured on its state.
   for (GuiControl& g : controls_) {
     g.value = MeasureController(*model_, g.controller, s.poses, s.actuator_value);

@@ -226,6 +226,52 @@ TEST(GuiPlay, TuggerSlidersShowTheWorldsTensionAtTheInstant) {
   EXPECT_NEAR(slider(), 23304.066, 1e-3);
 }
 
+// While the plan plays in time each check also carries the worst instant of the running step so
+// far; at the step's last time step that is the worst simulate reports for the step, bit for bit.
+TEST(GuiPlay, EachCheckCarriesTheWorstOfTheStepSoFar) {
+  std::unique_ptr<GuiSession> session = OpenSlew();
+  ASSERT_TRUE(session);
+  const Reference ref = Simulate(session->model(), Fast());
+  ASSERT_GE(ref.steps.size(), 2u);
+  std::string error;
+  ASSERT_TRUE(session->StartTimePlay(error, Fast())) << error;
+  const SimulatedStep& slew = ref.steps[1];
+  // Half way through the slew, then at its last time step.
+  std::map<std::string, double> earlier;  // the worst so far half way, by kind and subject
+  for (const double t : {0.5 * (slew.start_sec + slew.end_sec), slew.end_sec}) {
+    session->AdvanceTime(std::llround(t / 0.01) - session->player()->time_steps());
+    ASSERT_EQ(session->result().name, slew.name) << t;
+    const std::vector<CheckResult>& shown = session->result().checks;
+    ASSERT_FALSE(shown.empty());
+    int matched = 0;
+    for (const CheckResult& c : shown) {
+      EXPECT_TRUE(c.along_move) << c.kind << " " << c.subject;
+      EXPECT_GE(c.worst.utilisation, c.utilisation) << c.kind << " " << c.subject;
+      EXPECT_LE(c.worst.time, t - slew.start_sec + 1e-9) << c.kind << " " << c.subject;
+      if (t != slew.end_sec) {
+        earlier[c.kind + " " + c.subject] = c.worst.utilisation;
+        continue;
+      }
+      for (const CheckResult& r : slew.checks) {
+        if (r.kind != c.kind || r.subject != c.subject) continue;
+        EXPECT_EQ(c.worst.time, r.worst.time) << c.kind << " " << c.subject;
+        EXPECT_EQ(c.worst.value, r.worst.value) << c.kind << " " << c.subject;
+        EXPECT_EQ(c.worst.utilisation, r.worst.utilisation) << c.kind << " " << c.subject;
+        EXPECT_EQ(c.worst.ok, r.worst.ok) << c.kind << " " << c.subject;
+        EXPECT_EQ(c.worst.text, r.worst.text) << c.kind << " " << c.subject;
+        EXPECT_GE(c.worst.utilisation, earlier[c.kind + " " + c.subject]) << c.kind;
+        ++matched;
+      }
+    }
+    if (t == slew.end_sec) {
+      EXPECT_EQ(matched, static_cast<int>(shown.size()));
+    }
+  }
+  double largest = 0.0;
+  for (const auto& [key, u] : earlier) largest = std::max(largest, u);
+  EXPECT_GT(largest, 0.0);
+}
+
 // At the instant simulate found a check's worst, the window shows that check with that value,
 // bit for bit: the same StepChecker on the same state.
 TEST(GuiPlay, TheWorstInstantOfACheckShowsItsWorstValue) {
