@@ -46,6 +46,15 @@ inline std::string ReadFile(const std::filesystem::path& p) {
   return s.str();
 }
 
+// `text` with its line `line` (1-based) replaced by `replacement` (which may hold several
+// lines): the scene-text tests that expect an error at a given line edit their base scene so.
+inline std::string WithLine(const std::string& text, int line, const std::string& replacement) {
+  size_t begin = 0;
+  for (int i = 1; i < line; ++i) begin = text.find('\n', begin) + 1;
+  const size_t end = text.find('\n', begin);
+  return text.substr(0, begin) + replacement + text.substr(end);
+}
+
 // A fresh temporary folder named PREFIX.XXXXXX, removed with everything in it at the end.
 class TempFolder {
  public:

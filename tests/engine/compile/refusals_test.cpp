@@ -49,11 +49,7 @@ plan:
 
 // kPost with line `line` (1-based) replaced by `text` (which may hold several lines).
 std::string WithLine(int line, const std::string& text) {
-  std::string s = kPost;
-  size_t begin = 0;
-  for (int i = 1; i < line; ++i) begin = s.find('\n', begin) + 1;
-  const size_t end = s.find('\n', begin);
-  return s.substr(0, begin) + text + s.substr(end);
+  return liftplan::WithLine(kPost, line, text);
 }
 
 // The compiler's messages for a scene text named scene.yaml; "" when it compiles.

@@ -67,11 +67,7 @@ plan:
 )";
 
 std::string WithLine(int line, const std::string& text) {
-  std::string s = kScene;
-  size_t begin = 0;
-  for (int i = 1; i < line; ++i) begin = s.find('\n', begin) + 1;
-  const size_t end = s.find('\n', begin);
-  return s.substr(0, begin) + text + s.substr(end);
+  return liftplan::WithLine(kScene, line, text);
 }
 
 // The compiler's and the environment's messages for a scene text at tests/data/waves/scene.yaml (so
