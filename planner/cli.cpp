@@ -12,6 +12,7 @@
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
 #include "engine/waves/environment.h"
+#include "planner/cli_options.h"
 #include "planner/expect.h"
 #include "planner/gui/gui.h"
 #include "planner/operability_cli.h"
@@ -157,38 +158,21 @@ constexpr const char* kGuiUsage =
     "  --script FILE  run the UI actions in FILE frame by frame (for tests and demonstrations;\n"
     "                 see docs/gui.md), then stay open unless it ends with 'quit'\n";
 
-struct Options {
-  std::string command;
-  std::string scene;
-  std::vector<Override> overrides;
-  bool json = false;
-  bool help = false;
-  std::string vary;
-  std::string step;
-  std::string expect;
-  std::string write_expect;
-  std::string dt;           // simulate
-  std::string csv;          // simulate
-  std::string out;          // report
-  std::string date_option;  // report --date
-  std::string date;         // report: --date or SOURCE_DATE_EPOCH, YYYY-MM-DD, or empty
-  std::string script;       // gui --script
-};
-
-// A value option of one command, `--NAME VALUE` or `--NAME=VALUE`, kept in one field.
+// A value option of one command, `--NAME VALUE` or `--NAME=VALUE`, kept in one field (the last
+// one given, or the only one) or, repeatable, in a list.
 struct ValueOption {
   const char* name;
-  std::string Options::*field;
-  bool once;          // a second one is refused
-  const char* needs;  // the command does not run without it: what to give; or nullptr
+  std::string CliOptions::*field;  // or nullptr, and then `list`
+  bool once;                       // a second one is refused
+  const char* needs;               // the command does not run without it: what to give; or nullptr
+  std::vector<std::string> CliOptions::*list = nullptr;  // each one, in order
 };
 
 // A command that runs on a compiled scene: its result to `out`, every message through `outcome`.
-using Handler = void (*)(const SceneModel& model, const Options& o, std::ostream& out,
+using Handler = void (*)(const SceneModel& model, const CliOptions& o, std::ostream& out,
                          Outcome& outcome);
-// A command that reads its own arguments (operability, merge).
-using OwnParser = int (*)(const std::vector<std::string>& args, std::ostream& out,
-                          std::ostream& err);
+// A command that runs on folders instead of a scene (merge).
+using FolderHandler = void (*)(const CliOptions& o, std::ostream& out, Outcome& outcome);
 
 // One row per command: everything the command line knows of it.
 struct Command {
@@ -196,27 +180,28 @@ struct Command {
   const char* summary;  // its lines in 'liftplan --help'
   const char* usage;    // 'liftplan NAME --help'
   std::vector<ValueOption> options;
-  bool json;                            // takes --json
-  bool (*prepare)(Options&, Outcome&);  // after parsing: combinations of options; or nullptr
-  bool refuses_for_every_command;       // `check`: refuses what any command would refuse
-  Handler run;                          // or nullptr, and then:
-  OwnParser own;
+  bool json;                               // takes --json
+  bool (*prepare)(CliOptions&, Outcome&);  // after parsing: combinations of options; or nullptr
+  bool refuses_for_every_command;          // `check`: refuses what any command would refuse
+  Handler run;                             // on the compiled SCENE; or nullptr, and then:
+  FolderHandler run_on_folders;            // on `liftplan NAME DIR...`
 };
 
-void RunCheck(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
-void RunSolve(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
-void RunSweep(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
-void RunSimulate(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
-void RunReport(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
-void RunGuiCommand(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome);
+void RunCheck(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome);
+void RunSolve(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome);
+void RunSweep(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome);
+void RunSimulate(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome);
+void RunReport(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome);
+void RunGuiCommand(const SceneModel& model, const CliOptions& o, std::ostream& out,
+                   Outcome& outcome);
 
-bool PrepareSolve(Options& o, Outcome& outcome) {
+bool PrepareSolve(CliOptions& o, Outcome& outcome) {
   if (o.expect.empty() || o.write_expect.empty()) return true;
   outcome.Error(Fault::kBadInput, "solve: expected --expect or --write-expect, not both");
   return false;
 }
 
-bool PrepareReport(Options& o, Outcome& outcome) {
+bool PrepareReport(CliOptions& o, Outcome& outcome) {
   std::string error;
   if (ResolveReportDate(o.date_option, std::getenv("SOURCE_DATE_EPOCH"), o.date, error))
     return true;
@@ -238,8 +223,8 @@ const Command kCommands[] = {
     {"solve",
      "  solve SCENE     the static equilibrium at the end of every plan step\n",
      kSolveUsage,
-     {{"--expect", &Options::expect, false, nullptr},
-      {"--write-expect", &Options::write_expect, false, nullptr}},
+     {{"--expect", &CliOptions::expect, false, nullptr},
+      {"--write-expect", &CliOptions::write_expect, false, nullptr}},
      true,
      PrepareSolve,
      false,
@@ -249,9 +234,9 @@ const Command kCommands[] = {
      "  sweep SCENE --vary CONTROLLER=START:STOP:STEP [--step NAME]\n"
      "                  the equilibrium of one step for each value of one controller\n",
      kSweepUsage,
-     {{"--vary", &Options::vary, true, "--vary CONTROLLER=START:STOP:STEP"},
-      {"--step", &Options::step, false, nullptr},
-      {"--report", &Options::out, false, nullptr}},
+     {{"--vary", &CliOptions::vary, true, "--vary CONTROLLER=START:STOP:STEP"},
+      {"--step", &CliOptions::step, false, nullptr},
+      {"--report", &CliOptions::out, false, nullptr}},
      true,
      nullptr,
      false,
@@ -261,7 +246,7 @@ const Command kCommands[] = {
      "  simulate SCENE [--dt SEC] [--csv FILE]\n"
      "                  the plan run in time, step by step, at the actuators' speed limits\n",
      kSimulateUsage,
-     {{"--dt", &Options::dt, false, nullptr}, {"--csv", &Options::csv, false, nullptr}},
+     {{"--dt", &CliOptions::dt, false, nullptr}, {"--csv", &CliOptions::csv, false, nullptr}},
      true,
      nullptr,
      false,
@@ -271,8 +256,8 @@ const Command kCommands[] = {
      "  report SCENE --out DIR\n"
      "                  a report folder: HTML page, a PNG snapshot per step, plots, results\n",
      kReportUsage,
-     {{"--out", &Options::out, false, "--out DIR"},
-      {"--date", &Options::date_option, false, nullptr}},
+     {{"--out", &CliOptions::out, false, "--out DIR"},
+      {"--date", &CliOptions::date_option, false, nullptr}},
      true,
      PrepareReport,
      false,
@@ -281,7 +266,7 @@ const Command kCommands[] = {
     {"gui",
      "  gui SCENE       the interactive window: controllers, live checks, the plan by hand\n",
      kGuiUsage,
-     {{"--script", &Options::script, false, nullptr}},
+     {{"--script", &CliOptions::script, false, nullptr}},
      false,
      nullptr,
      false,
@@ -292,21 +277,34 @@ const Command kCommands[] = {
      "                  every plan step in a grid of sea states, on every core (--jobs N) or\n"
      "                  a shard of them (--shard K/N): GO / NO-GO tables and heatmaps\n",
      kOperabilityUsage,
-     {},
+     {{"--hs", &CliOptions::hs, true, "--hs START:STOP:STEP"},
+      {"--tp", &CliOptions::tp, true, "--tp START:STOP:STEP"},
+      {"--heading", &CliOptions::heading, true, "--heading START:STOP:STEP"},
+      {"--step", nullptr, false, nullptr, &CliOptions::steps},
+      {"--seeds", &CliOptions::seeds, true, nullptr},
+      {"--duration", &CliOptions::duration, true, nullptr},
+      {"--dt", &CliOptions::dt, true, nullptr},
+      {"--gamma", &CliOptions::gamma, true, nullptr},
+      {"--max-swing", &CliOptions::max_swing, true, nullptr},
+      {"--max-tip-heave", &CliOptions::max_tip_heave, true, nullptr},
+      {"--jobs", &CliOptions::jobs, true, nullptr},
+      {"--shard", &CliOptions::shard, true, nullptr},
+      {"--out", &CliOptions::out, true, "--out DIR"},
+      {"--case", &CliOptions::case_index, true, nullptr}},
      false,
      nullptr,
      false,
-     nullptr,
-     RunOperabilityCommand},
+     RunOperability,
+     nullptr},
     {"merge",
      "  merge DIR...    the operability tables from the folders of a study's shards\n",
      kMergeUsage,
-     {},
+     {{"--out", &CliOptions::out, true, nullptr}},
      false,
      nullptr,
      false,
      nullptr,
-     RunOperabilityCommand},
+     RunMerge},
 };
 
 const Command* FindCommand(const std::string& name) {
@@ -335,7 +333,7 @@ std::string CommandList(const char* last_separator) {
 
 // Reads the arguments of `command` into `o`. False when the run ends here: after the help or
 // the version (nothing in `outcome`), or with the error in `outcome`.
-bool ParseArgs(const std::vector<std::string>& args, const Command& command, Options& o,
+bool ParseArgs(const std::vector<std::string>& args, const Command& command, CliOptions& o,
                std::ostream& out, Outcome& outcome) {
   o.command = command.name;
   const auto value_of = [&](size_t& i, const std::string& a, const std::string& name,
@@ -349,6 +347,10 @@ bool ParseArgs(const std::vector<std::string>& args, const Command& command, Opt
       value = args[++i];
     } else {
       value = a.substr(name.size() + 1);
+    }
+    if (value.empty()) {
+      outcome.Error(Fault::kBadInput, name + ": expected a value, found none");
+      return false;
     }
     return true;
   };
@@ -371,6 +373,10 @@ bool ParseArgs(const std::vector<std::string>& args, const Command& command, Opt
       o.overrides.push_back(Override{value});
     } else if (option != nullptr) {
       if (!value_of(i, a, option->name, value)) return false;
+      if (option->list != nullptr) {
+        (o.*(option->list)).push_back(value);
+        continue;
+      }
       std::string& field = o.*(option->field);
       if (option->once && !field.empty()) {
         outcome.Error(Fault::kBadInput, o.command + ": expected one " + option->name +
@@ -382,6 +388,8 @@ bool ParseArgs(const std::vector<std::string>& args, const Command& command, Opt
       outcome.Error(Fault::kBadInput, o.command + ": unknown option '" + a + "' (see 'liftplan " +
                                           o.command + " --help')");
       return false;
+    } else if (command.run_on_folders != nullptr) {
+      o.folders.push_back(a);
     } else if (o.scene.empty()) {
       o.scene = a;
     } else {
@@ -394,13 +402,19 @@ bool ParseArgs(const std::vector<std::string>& args, const Command& command, Opt
     out << command.usage;
     return false;
   }
-  if (o.scene.empty()) {
+  if (command.run_on_folders != nullptr && o.folders.empty()) {
+    outcome.Error(Fault::kBadInput, o.command +
+                                        ": expected one or more study folders (see 'liftplan " +
+                                        o.command + " --help')");
+    return false;
+  }
+  if (command.run_on_folders == nullptr && o.scene.empty()) {
     outcome.Error(Fault::kBadInput,
                   o.command + ": expected a scene file (see 'liftplan " + o.command + " --help')");
     return false;
   }
   for (const ValueOption& v : command.options) {
-    if (v.needs == nullptr || !(o.*(v.field)).empty()) continue;
+    if (v.needs == nullptr || v.field == nullptr || !(o.*(v.field)).empty()) continue;
     outcome.Error(Fault::kBadInput, o.command + ": expected " + v.needs);
     return false;
   }
@@ -428,7 +442,7 @@ void CheckMeshes(const SceneModel& model, Diagnostics& diagnostics) {
   }
 }
 
-std::optional<SceneModel> Compile(const Options& o, const Command& command, Outcome& outcome) {
+std::optional<SceneModel> Compile(const CliOptions& o, const Command& command, Outcome& outcome) {
   Diagnostics diagnostics;
   std::optional<SceneModel> model = CompileScene(o.scene, o.overrides, diagnostics);
   if (model) {
@@ -441,11 +455,11 @@ std::optional<SceneModel> Compile(const Options& o, const Command& command, Outc
   return model;
 }
 
-void RunCheck(const SceneModel& model, const Options& o, std::ostream& out, Outcome&) {
+void RunCheck(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome&) {
   out << (o.json ? CheckSummaryJson(model) : CheckSummaryText(model));
 }
 
-void RunSolve(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
+void RunSolve(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome) {
   if (model.plan.empty()) {
     outcome.Error(Fault::kBadInput, "solve: the scene has no plan steps to solve");
     return;
@@ -535,7 +549,7 @@ bool ParseVary(const SceneModel& model, const std::string& text, int& controller
   return true;
 }
 
-void RunSweep(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
+void RunSweep(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome) {
   if (model.plan.empty()) {
     outcome.Error(Fault::kBadInput, "sweep: the scene has no plan steps");
     return;
@@ -602,7 +616,8 @@ void RunSweep(const SceneModel& model, const Options& o, std::ostream& out, Outc
   ReportFailedChecks(points, outcome);
 }
 
-void RunSimulate(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
+void RunSimulate(const SceneModel& model, const CliOptions& o, std::ostream& out,
+                 Outcome& outcome) {
   SimulateOptions options;
   if (!o.dt.empty()) {
     const QuantityResult q = ParseQuantity(o.dt, Dimension::kTime);
@@ -624,7 +639,7 @@ void RunSimulate(const SceneModel& model, const Options& o, std::ostream& out, O
   RunSimulate(model, options, out, outcome);
 }
 
-void RunReport(const SceneModel& model, const Options& o, std::ostream& out, Outcome& outcome) {
+void RunReport(const SceneModel& model, const CliOptions& o, std::ostream& out, Outcome& outcome) {
   std::string results_json;
   WriteReport(model, o.out, outcome.stream(), outcome, o.json ? &results_json : nullptr,
               ReportOptions{o.overrides, o.date});
@@ -632,17 +647,16 @@ void RunReport(const SceneModel& model, const Options& o, std::ostream& out, Out
 }
 
 // The window compiles the scene itself (GuiSession::Open) and says why it stopped.
-void RunGuiCommand(const SceneModel&, const Options& o, std::ostream& out, Outcome& outcome) {
+void RunGuiCommand(const SceneModel&, const CliOptions& o, std::ostream&, Outcome& outcome) {
   GuiWindowOptions window;
   window.script = o.script;
-  outcome.Record(RunGui(o.scene, o.overrides, window, out, outcome.stream()));
+  RunGui(o.scene, o.overrides, window, outcome);
 }
 
 }  // namespace
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const Command* command = args.empty() ? nullptr : FindCommand(args[0]);
-  if (command != nullptr && command->own != nullptr) return command->own(args, out, err);
   Outcome outcome(err);
   if (args.empty()) {
     const std::string usage = Usage();
@@ -662,8 +676,13 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                                         CommandList(" or ") + " (see 'liftplan --help')");
     return outcome.ExitCode();
   }
-  Options o;
+  CliOptions o;
+  o.args = args;
   if (!ParseArgs(args, *command, o, out, outcome)) return outcome.ExitCode();
+  if (command->run_on_folders != nullptr) {
+    command->run_on_folders(o, out, outcome);
+    return outcome.ExitCode();
+  }
   const std::optional<SceneModel> model = Compile(o, *command, outcome);
   if (model) command->run(*model, o, out, outcome);
   return outcome.ExitCode();

@@ -12,12 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <sstream>
 
-#include "engine/compile/compiler.h"
 #include "engine/compile/units.h"
-#include "engine/waves/environment.h"
 #include "planner/cli.h"
 #include "planner/operability.h"
 #include "planner/operability_files.h"
@@ -62,87 +59,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Args {
-  std::vector<std::string> all;  // as given, for the workers
-  std::string scene;
-  std::vector<Override> overrides;
-  std::string hs, tp, heading, seeds, duration, dt, gamma, max_swing, max_tip_heave, jobs, shard;
-  std::vector<std::string> steps;
-  std::string out;
-  std::string case_index;         // a worker: the one case to run
-  std::vector<std::string> dirs;  // merge
-};
-
 bool Fail(Outcome& outcome, const std::string& what) {
   outcome.Error(Fault::kBadInput, what);
   return false;
-}
-
-bool ParseOptions(const std::vector<std::string>& args, Args& a, std::ostream& out,
-                  Outcome& outcome, bool& help) {
-  const std::string command = args[0];
-  const bool merge = command == "merge";
-  std::map<std::string, std::string*> single = {{"--out", &a.out}};
-  if (!merge) {
-    single.insert({{"--hs", &a.hs},
-                   {"--tp", &a.tp},
-                   {"--heading", &a.heading},
-                   {"--seeds", &a.seeds},
-                   {"--duration", &a.duration},
-                   {"--dt", &a.dt},
-                   {"--gamma", &a.gamma},
-                   {"--max-swing", &a.max_swing},
-                   {"--max-tip-heave", &a.max_tip_heave},
-                   {"--jobs", &a.jobs},
-                   {"--shard", &a.shard},
-                   {"--case", &a.case_index}});
-  }
-  a.all = args;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "-h" || arg == "--help") {
-      out << (merge ? kMergeUsage : kOperabilityUsage);
-      help = true;
-      return true;
-    }
-    std::string name = arg, value;
-    const size_t eq = arg.find('=');
-    const bool dashed = arg.rfind("--", 0) == 0;
-    if (dashed && eq != std::string::npos) {
-      name = arg.substr(0, eq);
-      value = arg.substr(eq + 1);
-    }
-    const bool takes_value =
-        single.count(name) || (!merge && (name == "--step" || name == "--set"));
-    if (dashed && takes_value && eq == std::string::npos) {
-      if (i + 1 >= args.size())
-        return Fail(outcome, command + ": " + name +
-                                 ": expected a value after it, found the end of "
-                                 "the command line");
-      value = args[++i];
-    }
-    if (single.count(name)) {
-      if (!single[name]->empty())
-        return Fail(outcome, command + ": " + name + " given twice ('" + *single[name] + "', '" +
-                                 value + "')");
-      if (value.empty()) return Fail(outcome, command + ": " + name + ": expected a value");
-      *single[name] = value;
-    } else if (!merge && name == "--step") {
-      a.steps.push_back(value);
-    } else if (!merge && name == "--set") {
-      a.overrides.push_back(Override{value});
-    } else if (!arg.empty() && arg[0] == '-') {
-      return Fail(outcome, command + ": unknown option '" + arg + "' (see 'liftplan " + command +
-                               " --help')");
-    } else if (merge) {
-      a.dirs.push_back(arg);
-    } else if (a.scene.empty()) {
-      a.scene = arg;
-    } else {
-      return Fail(outcome, command + ": expected one scene file, got a second: '" + arg + "'");
-    }
-  }
-  return true;
 }
 
 bool ParseCount(const std::string& name, const std::string& text, int lo, int hi, int& v,
@@ -171,8 +90,8 @@ bool ParsePositive(const std::string& name, const std::string& text, Dimension d
 }
 
 // The study from the options and the scene; false (message in outcome) for bad input.
-bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int& jobs, int& shard_k,
-               int& shard_n, Outcome& outcome) {
+bool MakeStudy(const CliOptions& a, const SceneModel& model, OperabilityStudy& s, int& jobs,
+               int& shard_k, int& shard_n, Outcome& outcome) {
   const struct {
     const char* name;
     const std::string& text;
@@ -182,8 +101,6 @@ bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int&
                 {"--tp", a.tp, Dimension::kTime, s.tp},
                 {"--heading", a.heading, Dimension::kAngle, s.headings}};
   for (const auto& r : ranges) {
-    if (r.text.empty())
-      return Fail(outcome, std::string("operability: expected ") + r.name + " START:STOP:STEP");
     std::string error;
     if (!ParseGridRange(r.text, r.d, r.values, error, 1000))
       return Fail(outcome, std::string("operability: ") + r.name + " " + r.text + ": " + error);
@@ -236,7 +153,6 @@ bool MakeStudy(const Args& a, const SceneModel& model, OperabilityStudy& s, int&
     if (!ParseShard(a.shard, shard_k, shard_n, error))
       return Fail(outcome, "operability: --shard: " + error);
   }
-  if (a.out.empty()) return Fail(outcome, "operability: expected --out DIR");
   const std::string refused = CheckStudyAgainstScene(model, s);
   if (!refused.empty()) {
     outcome.ErrorLine(Fault::kBadInput, refused);  // with its place in the RAO file, or not
@@ -303,8 +219,8 @@ void Progress(std::ostream& out, int done, int total) {
 
 // Runs the pending cases, `jobs` worker processes at a time; the first that fails stops the
 // study (in `outcome`).
-void RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pending, int jobs,
-                std::ostream& out, Outcome& outcome) {
+void RunWorkers(const CliOptions& a, const StudyInfo& info, const std::vector<int>& pending,
+                int jobs, std::ostream& out, Outcome& outcome) {
   std::ostream& err = outcome.stream();
   char exe[4096];
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
@@ -323,7 +239,7 @@ void RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pe
   while (next < pending.size() || !running.empty()) {
     while (!outcome.Failed() && next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const int index = pending[next++];
-      std::vector<std::string> argv = a.all;
+      std::vector<std::string> argv = a.args;
       argv.insert(argv.end(), {"--case", std::to_string(index)});
       std::vector<char*> cargv;
       cargv.push_back(exe);
@@ -376,7 +292,8 @@ void RunWorkers(const Args& a, const StudyInfo& info, const std::vector<int>& pe
 }
 
 // A worker: one case, its file written whole.
-void RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, Outcome& outcome) {
+void RunCase(const CliOptions& a, const SceneModel& model, const StudyInfo& info,
+             Outcome& outcome) {
   const std::vector<OperabilityCase> cases = EnumerateCases(info.study);
   int index = -1;
   if (!ParseCount("--case", a.case_index, 0, std::max(0, info.cases - 1), index, outcome)) return;
@@ -394,24 +311,19 @@ void RunCase(const Args& a, const SceneModel& model, const StudyInfo& info, Outc
   }
 }
 
-void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
+}  // namespace
+
+void RunOperability(const SceneModel& model, const CliOptions& a, std::ostream& out,
+                    Outcome& outcome) {
   std::ostream& err = outcome.stream();  // progress, and the messages of the study's parts
-  if (a.scene.empty()) {
-    return outcome.Error(Fault::kBadInput,
-                         "operability: expected a scene file (see 'liftplan operability --help')");
-  }
-  Diagnostics diagnostics;
-  std::optional<SceneModel> model = CompileScene(a.scene, a.overrides, diagnostics);
-  if (model) CheckEnvironment(*model, diagnostics);
-  if (!model || diagnostics.HasErrors()) return outcome.Refuse(diagnostics);
   OperabilityStudy study;
   int jobs = 1, shard_k = 1, shard_n = 1;
-  if (!MakeStudy(a, *model, study, jobs, shard_k, shard_n, outcome)) return;
+  if (!MakeStudy(a, model, study, jobs, shard_k, shard_n, outcome)) return;
   StudyInfo info;
   std::string error;
-  if (!MakeStudyInfo(*model, a.overrides, study, info, error))
+  if (!MakeStudyInfo(model, a.overrides, study, info, error))
     return outcome.Error(Fault::kBadInput, "operability: " + error);
-  if (!a.case_index.empty()) return RunCase(a, *model, info, outcome);
+  if (!a.case_index.empty()) return RunCase(a, model, info, outcome);
   if (!CheckOutDir(a.out, info, outcome)) return;
   std::error_code ec;
   fs::create_directory(a.out, ec);
@@ -443,29 +355,14 @@ void Operability(const Args& a, std::ostream& out, Outcome& outcome) {
     err << "operability: tables in " << (fs::path(a.out) / "operability.html").string() << "\n";
 }
 
-}  // namespace
-
-int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& out,
-                          std::ostream& err) {
-  Outcome outcome(err);
-  Args a;
-  bool help = false;
-  if (!ParseOptions(args, a, out, outcome, help) || help) return outcome.ExitCode();
-  if (args[0] == "operability") {
-    Operability(a, out, outcome);
-    return outcome.ExitCode();
-  }
-  if (a.dirs.empty()) {
-    outcome.Error(Fault::kBadInput,
-                  "merge: expected one or more study folders (see 'liftplan merge --help')");
-    return outcome.ExitCode();
-  }
-  const std::string target = a.out.empty() ? a.dirs[0] : a.out;
-  WriteOperabilityTables(a.dirs, target, outcome);
+void RunMerge(const CliOptions& o, std::ostream&, Outcome& outcome) {
+  const std::string target = o.out.empty() ? o.folders[0] : o.out;
+  WriteOperabilityTables(o.folders, target, outcome);
   const int code = outcome.ExitCode();
-  if (code == kExitOk || code == kExitNotConverged)
-    err << "merge: tables in " << (fs::path(target) / "operability.html").string() << "\n";
-  return code;
+  if (code == kExitOk || code == kExitNotConverged) {
+    outcome.stream() << "merge: tables in " << (fs::path(target) / "operability.html").string()
+                     << "\n";
+  }
 }
 
 }  // namespace liftplan

@@ -11,14 +11,18 @@
 #pragma once
 
 #include <ostream>
-#include <string>
-#include <vector>
+
+#include "engine/compile/scene_model.h"
+#include "planner/cli_options.h"
+#include "planner/outcome.h"
 
 namespace liftplan {
 
-// args[0] is "operability" or "merge". Returns an exit code of cli.h.
-int RunOperabilityCommand(const std::vector<std::string>& args, std::ostream& out,
-                          std::ostream& err);
+// `liftplan operability SCENE ...` on the compiled scene, and `liftplan merge DIR...`: the
+// options as the command table parsed them, every message and the exit code through `outcome`.
+void RunOperability(const SceneModel& model, const CliOptions& o, std::ostream& out,
+                    Outcome& outcome);
+void RunMerge(const CliOptions& o, std::ostream& out, Outcome& outcome);
 
 // The help texts of the two commands.
 extern const char kOperabilityUsage[];

@@ -1,11 +1,11 @@
 // `liftplan gui SCENE`: the interactive window (window.h), as the command line calls it.
 #pragma once
 
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include "engine/compile/document.h"
+#include "planner/outcome.h"
 
 namespace liftplan {
 
@@ -19,9 +19,10 @@ struct GuiWindowOptions {
   double live_view_scale = 0.5;
 };
 
-// Opens the scene in the window and runs it until it is closed or its script quits. Exit 2 with
-// how to run it when there is no display, on a scene that does not compile or a bad script.
-int RunGui(const std::string& scene, const std::vector<Override>& overrides,
-           const GuiWindowOptions& options, std::ostream& out, std::ostream& err);
+// Opens the scene in the window and runs it until it is closed or its script quits. Exit 2
+// (through `outcome`, with the message) with how to run it when there is no display, on a scene
+// that does not compile or a bad script.
+void RunGui(const std::string& scene, const std::vector<Override>& overrides,
+            const GuiWindowOptions& options, Outcome& outcome);
 
 }  // namespace liftplan

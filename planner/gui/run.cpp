@@ -224,37 +224,30 @@ bool GuiWindow::RunScript(const std::vector<ScriptAction>& actions, const std::s
   return true;
 }
 
-int RunGui(const std::string& scene, const std::vector<Override>& overrides,
-           const GuiWindowOptions& options, std::ostream& out, std::ostream& err) {
+void RunGui(const std::string& scene, const std::vector<Override>& overrides,
+            const GuiWindowOptions& options, Outcome& outcome) {
   std::vector<ScriptAction> actions;
   std::string error;
   if (!options.script.empty() && !ReadScript(options.script, actions, error)) {
-    err << error << "\n";
-    return kExitBadInput;
+    return outcome.ErrorLine(Fault::kBadInput, error);  // FILE:LINE:COL: error: ...
   }
   std::unique_ptr<GuiSession> session = GuiSession::Open(scene, overrides, error);
   if (!session) {
-    err << error;
-    return kExitBadInput;
+    while (!error.empty() && error.back() == '\n') error.pop_back();
+    return outcome.Error(Fault::kBadInput, "gui: " + error);
   }
   std::unique_ptr<GuiWindow> window = GuiWindow::Open(*session, options, error);
-  if (!window) {
-    err << "liftplan: error: gui: " << error << "\n";
-    return kExitBadInput;
-  }
+  if (!window) return outcome.Error(Fault::kBadInput, "gui: " + error);
   bool quit = false;
   if (!actions.empty() && !window->RunScript(actions, options.script, quit, error)) {
-    err << error << "\n";
-    return kExitBadInput;
+    return outcome.ErrorLine(Fault::kBadInput, error);  // FILE:LINE: error: VERB: ...
   }
-  (void)out;
   // Interactive: a frame when something happened, else at least every 30 ms (solves and
   // plots keep going while a slider is held still).
   while (!quit) {
     glfwWaitEventsTimeout(window->busy() ? 0.0 : 0.03);
     if (!window->Frame()) break;
   }
-  return kExitOk;
 }
 
 }  // namespace liftplan

@@ -255,6 +255,58 @@ TEST(CliBoundary, ARequiredOptionAndAOnceOnlyOptionAreRefusedFromTheTable) {
             "line\n");
 }
 
+TEST(CliBoundary, OperabilityAndMergeTakeTheirOptionsFromTheTableToo) {
+  const std::string fpso = kScenes + "fpso_lift_in_waves.yaml";
+  TempFolder tmp("cli_table");
+  const std::string out = (tmp.path() / "study").string();
+  const std::vector<std::string> grid = {
+      "operability", fpso,        "--hs",      "1m:2m:1m",
+      "--tp",        "8s:10s:2s", "--heading", "0deg:90deg:90deg"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = grid;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Cli(args);
+  };
+  // A required option, named by its row before the scene is compiled.
+  const CliRun no_out = with({});
+  EXPECT_EQ(no_out.code, kExitBadInput);
+  EXPECT_EQ(no_out.err, "liftplan: error: operability: expected --out DIR\n");
+  const CliRun no_tp = Cli({"operability", fpso, "--hs", "1m:2m:1m", "--out", out});
+  EXPECT_EQ(no_tp.err, "liftplan: error: operability: expected --tp START:STOP:STEP\n");
+  // A once-only option given twice, in the words every command uses.
+  const CliRun twice = with({"--out", out, "--jobs", "2", "--jobs=3"});
+  EXPECT_EQ(twice.code, kExitBadInput);
+  EXPECT_EQ(twice.err, "liftplan: error: operability: expected one --jobs, got a second: '3'\n");
+  // --step repeats: each one is kept, and each is checked against the plan.
+  const CliRun steps = with({"--out", out, "--step", "hold", "--step=lower"});
+  EXPECT_EQ(steps.code, kExitBadInput);
+  EXPECT_EQ(steps.err,
+            "liftplan: error: operability: --step: the plan has no step 'lower'; its steps: "
+            "'hang-5deg', 'lift-15m', 'hold'\n");
+  const CliRun again = with({"--out", out, "--step", "hold", "--step", "hold"});
+  EXPECT_EQ(again.err, "liftplan: error: operability: --step 'hold' given twice\n");
+  // merge: folders, not a scene, and its own --out once.
+  const CliRun merge = Cli({"merge", "a", "b", "--out", "c", "--out", "d"});
+  EXPECT_EQ(merge.code, kExitBadInput);
+  EXPECT_EQ(merge.err, "liftplan: error: merge: expected one --out, got a second: 'd'\n");
+  const CliRun merge_hs = Cli({"merge", "a", "--hs", "1m:2m:1m"});
+  EXPECT_EQ(merge_hs.err,
+            "liftplan: error: merge: unknown option '--hs' (see 'liftplan merge --help')\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliBoundary, AnOptionWithAnEmptyValueIsRefusedNotTakenAsAbsent) {
+  // `--jobs=` would otherwise leave the default in force, and `--step=` mean the last step.
+  const CliRun sweep = Cli({"sweep", kE4, "--vary", "crane.slew=0deg:10deg:5deg", "--step="});
+  EXPECT_EQ(sweep.code, kExitBadInput);
+  EXPECT_EQ(sweep.err, "liftplan: error: --step: expected a value, found none\n");
+  const CliRun set = Cli({"solve", kE4, "--set", ""});
+  EXPECT_EQ(set.code, kExitBadInput);
+  EXPECT_EQ(set.err, "liftplan: error: --set: expected a value, found none\n");
+  const CliRun jobs = Cli({"operability", kE4, "--jobs="});
+  EXPECT_EQ(jobs.err, "liftplan: error: --jobs: expected a value, found none\n");
+}
+
 // --- `check` refuses what any command would refuse -------------------------------------------
 
 // A plan whose waits alone outlast the sea state's record: simulate (and report, which runs
