@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/base/numbers.h"
+#include "engine/model/controllers.h"
 
 namespace liftplan::statics_detail {
 namespace {
@@ -564,7 +565,8 @@ VectorXd Problem::RowScale() const {
   for (const ConstraintRow& r : rows_) {
     s[k++] = (r.kind == ConstraintRow::Kind::kCylinder || r.dof < 3) ? 1.0 / arm : 1.0;
   }
-  for (const Equation& e : equations_) s[k++] = IsAngle(e.controller) ? 1.0 : 1.0 / arm;
+  for (const Equation& e : equations_)
+    s[k++] = IsAngleController(model_, e.controller) ? 1.0 : 1.0 / arm;
   return s;
 }
 
@@ -783,12 +785,6 @@ double Problem::ControllerValue(int controller, const std::vector<Pose>& poses,
     default:
       return config.actuator[c.actuators[0]];
   }
-}
-
-bool Problem::IsAngle(int controller) const {
-  const Controller::Kind k = model_.controllers[controller].kind;
-  return k == Controller::Kind::kLuffAngle || k == Controller::Kind::kSlewAngle ||
-         k == Controller::Kind::kSpreaderYaw;
 }
 
 }  // namespace liftplan::statics_detail

@@ -162,7 +162,6 @@ class Problem {
   std::string TuggerHint(const Configuration& config) const;
   double ControllerValue(int controller, const std::vector<Pose>& poses,
                          const Configuration& config) const;
-  bool IsAngle(int controller) const;
 
  private:
   void AddGravity(const std::vector<Pose>& poses, Evaluation& out) const;
