@@ -25,6 +25,7 @@ add_library(liftplan_planner STATIC
   simulate_compensation.cpp
   simulate_dynamics.cpp
   static_plan.cpp
+  step_inputs.cpp
   summary.cpp
   version.cpp
 )

@@ -16,6 +16,7 @@
 #include "planner/simulate_compensation.h"
 #include "planner/simulate_dynamics.h"
 #include "planner/static_plan.h"
+#include "planner/step_inputs.h"
 
 namespace liftplan {
 namespace {
@@ -301,21 +302,17 @@ bool OutsideRange(const SceneModel& model, const SimulatedStep& s, Outcome& outc
   return false;
 }
 
-// The step's rigging, tuggers and support planes, as the step sets them.
-void ApplyStepInputs(const PlanStep& plan_step, SceneWorld& world) {
-  for (int r : plan_step.attach) world.SetRopeActive(r, true);
-  for (int r : plan_step.detach) world.SetRopeActive(r, false);
-  for (const PlanStep::TuggerTension& t : plan_step.tuggers) {
-    world.SetTuggerTension(t.rope, t.tension);
+// The step's rigging, tuggers and support planes, into the world.
+struct WorldInputs : StepInputSink {
+  SceneWorld& world;
+  explicit WorldInputs(SceneWorld& w) : world(w) {}
+  void SetRopeActive(int rope, bool active) override { world.SetRopeActive(rope, active); }
+  void SetTuggerTension(int rope, double tension) override {
+    world.SetTuggerTension(rope, tension);
   }
-  for (const PlanStep::SupportHeight& sh : plan_step.supports) {
-    if (sh.remove) {
-      world.RemoveSupportPlane(sh.body);
-    } else {
-      world.SetSupportHeight(sh.body, sh.height);
-    }
-  }
-}
+  void SetSupportHeight(int body, double height) override { world.SetSupportHeight(body, height); }
+  void RemoveSupportPlane(int body) override { world.RemoveSupportPlane(body); }
+};
 
 // Every failing check, with the step and the instant where it is worst; exit 1 when any.
 void ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, Outcome& outcome) {
@@ -468,7 +465,8 @@ struct SimulatePlayer::Impl {
     rope_active = runner->rope_active();
     s.start_sec = world->time_sec();
 
-    ApplyStepInputs(plan_step, *world);
+    WorldInputs inputs(*world);
+    ApplyStepInputs(plan_step, inputs);
     const size_t na = model.actuators.size();
     from.assign(na, 0.0);
     to.assign(na, 0.0);

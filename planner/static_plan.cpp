@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "planner/step_inputs.h"
+
 namespace liftplan {
 
 std::string NoEquilibriumText(const StepResult& step, const std::string& what) {
@@ -94,12 +96,16 @@ void StaticPlan::ApplyStep(const PlanStep& step) {
     }
     if (!replaced) targets_.push_back({s.controller, s.value});
   }
-  for (int r : step.attach) rope_active_[r] = true;
-  for (int r : step.detach) rope_active_[r] = false;
-  for (const PlanStep::TuggerTension& t : step.tuggers) tugger_tension_[t.rope] = t.tension;
-  for (const PlanStep::SupportHeight& s : step.supports) {
-    support_height_[s.body] = s.remove ? std::nan("") : s.height;
-  }
+  // Rigging, tuggers and support planes into the statics inputs (a removed plane: NaN).
+  struct Inputs : StepInputSink {
+    StaticPlan& p;
+    explicit Inputs(StaticPlan& plan) : p(plan) {}
+    void SetRopeActive(int rope, bool active) override { p.rope_active_[rope] = active; }
+    void SetTuggerTension(int rope, double tension) override { p.tugger_tension_[rope] = tension; }
+    void SetSupportHeight(int body, double height) override { p.support_height_[body] = height; }
+    void RemoveSupportPlane(int body) override { p.support_height_[body] = std::nan(""); }
+  } inputs(*this);
+  ApplyStepInputs(step, inputs);
 }
 
 // A step that changes several references by a lot (landing a load while four hooks come
