@@ -91,6 +91,32 @@ std::string LegendEntry(const ChartSeries& s, const std::string& colour, double 
   return o;
 }
 
+// A point's label, 11 px text, as the box it covers: [x0, x1] x [y0, y1], y down.
+struct LabelBox {
+  double x0, x1, y0, y1;
+};
+
+// The baseline y for a label of `chars` characters at (x, y): moved up a line at a time while
+// it would cover one placed before (two steps at nearly the same point of a load chart), or,
+// when that leaves the plot's top, down from where it was.
+double PlaceLabel(std::vector<LabelBox>& placed, double x, double y, size_t chars, double top) {
+  const double w = 6.5 * static_cast<double>(chars), h = 11.0, line = 12.0;
+  const auto free_at = [&](double baseline) {
+    for (const LabelBox& b : placed) {
+      if (x < b.x1 && x + w > b.x0 && baseline - h < b.y1 && baseline > b.y0) return false;
+    }
+    return true;
+  };
+  double at = y;
+  while (!free_at(at) && at - line - h >= top) at -= line;
+  if (!free_at(at)) {
+    at = y;
+    for (int i = 0; i < 50 && !free_at(at); ++i) at += line;
+  }
+  placed.push_back({x, x + w, at - h, at});
+  return at;
+}
+
 // Marks at the same x (a step of no duration and the next) share one line, their labels joined
 // by commas.
 std::vector<LineChart::Mark> MergedMarks(const std::vector<LineChart::Mark>& in) {
@@ -210,6 +236,7 @@ std::string SvgLineChart(const LineChart& c) {
        ") rotate(-90)\" text-anchor=\"middle\">" + EscapeXml(c.y_label) + "</text>\n";
 
   // Series.
+  std::vector<LabelBox> labels;
   for (size_t k = 0; k < c.series.size(); ++k) {
     const ChartSeries& s = c.series[k];
     const std::string colour = kColours[k % (sizeof kColours / sizeof kColours[0])];
@@ -240,8 +267,9 @@ std::string SvgLineChart(const LineChart& c) {
              "\"/>\n";
       }
       if (i < s.labels.size() && !s.labels[i].empty()) {
-        o += "<text x=\"" + Num(X(xv) + 6) + "\" y=\"" + Num(Y(s.y[i]) - 6) +
-             "\" font-size=\"11\" fill=\"" + colour + "\">" + EscapeXml(s.labels[i]) + "</text>\n";
+        const double ly = PlaceLabel(labels, X(xv) + 6, Y(s.y[i]) - 6, s.labels[i].size(), top);
+        o += "<text x=\"" + Num(X(xv) + 6) + "\" y=\"" + Num(ly) + "\" font-size=\"11\" fill=\"" +
+             colour + "\">" + EscapeXml(s.labels[i]) + "</text>\n";
       }
     }
     // Legend: three entries a row below the plot.

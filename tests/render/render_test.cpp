@@ -354,6 +354,36 @@ TEST(RenderSvg, PointsLinesLabelsAndMarks) {
   EXPECT_NE(svg.find(">3</text>"), std::string::npos);
 }
 
+// Two points at nearly the same place (two plan steps a few centimetres apart on a load chart)
+// keep their labels apart: the second moves up a line; one far away stays by its point.
+TEST(RenderSvg, LabelsOfPointsCloseTogetherDoNotCoverEachOther) {
+  LineChart c;
+  c.title = "load chart";
+  c.x = {10.0, 10.05, 30.0};
+  ChartSeries points;
+  points.name = "steps";
+  points.style = ChartSeries::Style::kPoints;
+  points.y = {50.0, 50.1, 20.0};
+  points.labels = {"1", "2", "3"};
+  c.series = {points};
+  const std::string svg = SvgLineChart(c);
+  // The baseline y of each label's <text>.
+  const auto label_y = [&](const std::string& label) {
+    const size_t end = svg.find(">" + label + "</text>");
+    EXPECT_NE(end, std::string::npos) << label;
+    const size_t at = svg.rfind(" y=\"", end);
+    return std::stod(svg.substr(at + 4));
+  };
+  const auto circle_y = [&](size_t n) {
+    size_t at = 0;
+    for (size_t i = 0; i <= n; ++i) at = svg.find("<circle", at + 1);
+    return std::stod(svg.substr(svg.find("cy=\"", at) + 4));
+  };
+  EXPECT_NEAR(label_y("1"), circle_y(0) - 6, 1e-6);
+  EXPECT_LE(label_y("2"), label_y("1") - 11);  // a line above: the boxes do not meet
+  EXPECT_NEAR(label_y("3"), circle_y(2) - 6, 1e-6);
+}
+
 // Writes review images of every shipped scene when LIFTPLAN_RENDER_REVIEW names a folder.
 // Every camera preset frames the working area of every shipped scene: the crane's colour fills
 // a fair part of the picture, and the hooks are in it. With LIFTPLAN_RENDER_REVIEW=DIR the
