@@ -23,6 +23,7 @@ add_executable(liftplan_tests
   engine/physics/scene_world_supports_test.cpp
   engine/waves/waves_test.cpp
   engine/waves/waves_scene_test.cpp
+  engine/waves/target_rao_file_test.cpp
   engine/control/heave_compensator_test.cpp
   engine/control/target_compensation_test.cpp
   planner/cli_boundary_test.cpp

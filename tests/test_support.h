@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>  // mkdtemp
 
+#include <algorithm>
+#include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -53,6 +56,30 @@ inline std::string WithLine(const std::string& text, int line, const std::string
   for (int i = 1; i < line; ++i) begin = text.find('\n', begin) + 1;
   const size_t end = text.find('\n', begin);
   return text.substr(0, begin) + replacement + text.substr(end);
+}
+
+// A harmonic fitted to a series sampled at t = k dt over [t0, t1): the complex amplitude A of
+// x(t) = Re(A e^(i w t)) by projection (whole periods: A = (2 / n) sum x (cos - i sin)), the
+// samples used, and the largest difference of a sample from Re(expected e^(i w t)).
+struct HarmonicFit {
+  std::complex<double> amplitude;
+  int samples = 0;
+  double worst = 0.0;
+};
+inline HarmonicFit FitHarmonic(const std::vector<double>& x, double dt, double w, double t0,
+                               double t1, std::complex<double> expected) {
+  HarmonicFit f;
+  double c = 0.0, s = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) * dt;
+    if (t < t0 - 1e-9 || t > t1 - 1e-9) continue;
+    c += x[i] * std::cos(w * t);
+    s += x[i] * std::sin(w * t);
+    ++f.samples;
+    f.worst = std::max(f.worst, std::abs(x[i] - std::real(expected * std::polar(1.0, w * t))));
+  }
+  if (f.samples > 0) f.amplitude = 2.0 / f.samples * std::complex<double>(c, -s);
+  return f;
 }
 
 // A fresh temporary folder named PREFIX.XXXXXX, removed with everything in it at the end.

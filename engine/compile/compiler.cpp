@@ -137,6 +137,7 @@ std::optional<SceneModel> Compiler::Run(const DocNode& root) {
   if (diag_.HasErrors()) return std::nullopt;
 
   CheckActuatorUse();
+  CheckTargetUse();
   CheckDeterminacy();
   if (!diag_.HasErrors()) CheckEngineLimits();
   if (diag_.HasErrors()) return std::nullopt;

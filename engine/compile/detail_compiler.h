@@ -185,6 +185,11 @@ class Compiler {
 
   void ReadRaoSource(const DocNode* n, const DocNode* reference);
 
+  // `rao: {file: NAME.4 | NAME.csv, ulen: L}`: the file's kind and resolved path; false when
+  // it was refused.
+  bool ReadRaoFile(MapReader& r, const DocNode* file, RaoSource& kind, std::string& path,
+                   double& ulen, SourceLoc& loc);
+
   void ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* reference);
 
   // The box barge's kg, gyradii and damping ratios from its `rao` mapping.
@@ -343,6 +348,7 @@ class Compiler {
   };
 
   void CheckActuatorUse();
+  void CheckTargetUse();
 
   // Over-determination: at most six suppressed DOF per body over all its couplings.
   // Under-determination: every body must be held, through couplings that fix its translations,

@@ -181,31 +181,7 @@ void Compiler::ReadRaoSource(const DocNode* n, const DocNode* reference) {
     return;
   }
   if (file != nullptr) {
-    std::string name;
-    if (ReadString(file, r.What("file"), name)) {
-      const fs::path path = (fs::path(file->loc.file).parent_path() / name).lexically_normal();
-      const std::string ext = path.extension().string();
-      std::error_code ec;
-      if (ext != ".4" && ext != ".csv") {
-        Error(file->loc, r.What("file") +
-                             ": expected a WAMIT '.4' file or a '.csv' RAO table, "
-                             "got " +
-                             Quote(name));
-      } else if (!fs::is_regular_file(path, ec)) {
-        Error(file->loc, r.What("file") + ": cannot read " + Quote(path.string()));
-      } else {
-        e.rao_file = path.string();
-        e.rao = ext == ".4" ? Environment::RaoSource::kWamit4 : Environment::RaoSource::kCsv;
-        e.rao_loc = file->loc;
-      }
-      if (const DocNode* u = r.Get("ulen")) {
-        if (ext != ".4") {
-          Error(u->loc, r.What("ulen") + ": only a WAMIT '.4' file has a length scale");
-        } else {
-          ReadPositive(u, Dimension::kLength, r.What("ulen"), e.ulen);
-        }
-      }
-    }
+    ReadRaoFile(r, file, e.rao, e.rao_file, e.ulen, e.rao_loc);
     if (reference != nullptr) {
       ReadVector3(reference, Dimension::kLength, "environment: reference", e.reference);
     }
@@ -213,6 +189,38 @@ void Compiler::ReadRaoSource(const DocNode* n, const DocNode* reference) {
     return;
   }
   ReadBoxBarge(r, method, reference);
+}
+
+bool Compiler::ReadRaoFile(MapReader& r, const DocNode* file, RaoSource& kind, std::string& path,
+                           double& ulen, SourceLoc& loc) {
+  std::string name;
+  if (!ReadString(file, r.What("file"), name)) return false;
+  const fs::path p = (fs::path(file->loc.file).parent_path() / name).lexically_normal();
+  const std::string ext = p.extension().string();
+  std::error_code ec;
+  bool ok = false;
+  if (ext != ".4" && ext != ".csv") {
+    Error(file->loc, r.What("file") +
+                         ": expected a WAMIT '.4' file or a '.csv' RAO table, "
+                         "got " +
+                         Quote(name));
+  } else if (!fs::is_regular_file(p, ec)) {
+    Error(file->loc, r.What("file") + ": cannot read " + Quote(p.string()));
+  } else {
+    path = p.string();
+    kind = ext == ".4" ? RaoSource::kWamit4 : RaoSource::kCsv;
+    loc = file->loc;
+    ok = true;
+  }
+  if (const DocNode* u = r.Get("ulen")) {
+    if (ext != ".4") {
+      Error(u->loc, r.What("ulen") + ": only a WAMIT '.4' file has a length scale");
+      ok = false;
+    } else {
+      ok = ReadPositive(u, Dimension::kLength, r.What("ulen"), ulen) && ok;
+    }
+  }
+  return ok;
 }
 
 void Compiler::ReadBoxBarge(MapReader& r, const DocNode* method, const DocNode* reference) {
@@ -304,42 +312,71 @@ void Compiler::ReadTarget(const DocNode::Entry& entry) {
   TargetVessel t;
   t.name = entry.key;
   t.loc = entry.key_loc;
-  double deck = 0.0;
-  if (const DocNode* d = r.Get("deck_height")) {
-    ReadQuantity(d, Dimension::kLength, r.What("deck_height"), deck);
-  }
-  const DocNode* hull = r.Need("hull", "its box hull {length, beam, depth, center}");
-  if (hull != nullptr) ReadHull(hull, r.What("hull"), deck, t.hull_size, t.hull_center);
   const DocNode* at =
       r.Need("at", "its origin in the crane vessel's mean frame, such as [0 m, 40 m, 0 m]");
   if (at != nullptr) ReadVector3(at, Dimension::kLength, r.What("at"), t.at);
   if (const DocNode* h = r.Get("heading")) {
     ReadQuantity(h, Dimension::kAngle, r.What("heading"), t.heading);
   }
-  const DocNode* rao = r.Need("rao", "its RAOs: {method: box_barge, kg: ...}");
+  const DocNode* rao =
+      r.Need("rao", "its RAOs: {file: NAME.4}, {file: NAME.csv} or {method: box_barge, kg: ...}");
+  const DocNode* file = nullptr;
+  const DocNode* method = nullptr;
   if (rao != nullptr) {
     MapReader q(*this, rao, r.What("rao"));
     if (q.valid()) {
       t.rao_loc = rao->loc;
-      if (const DocNode* f = q.Get("file")) {
-        Error(f->loc, q.What("file") +
-                          ": a target's RAOs from a file are not supported yet; expected "
-                          "'method: box_barge'");
+      file = q.Get("file");
+      method = q.Get("method");
+      if ((file == nullptr) == (method == nullptr)) {
+        Error(rao->loc, r.What("rao") +
+                            ": expected either 'file' (a WAMIT .4 or CSV RAO table) or 'method: "
+                            "box_barge', found " +
+                            (file ? "both" : "neither"));
+        file = method = nullptr;  // and its other keys are not called unknown
+      } else if (file != nullptr) {
+        ReadRaoFile(q, file, t.rao, t.rao_file, t.ulen, t.rao_loc);
+        q.Finish();
+      } else {
+        std::string name;
+        if (ReadString(method, q.What("method"), name) && name != "box_barge") {
+          Error(method->loc, q.What("method") + ": expected 'box_barge', got " + Quote(name) +
+                                 Suggest(name, {"box_barge"}));
+        }
+        ReadBargeCoefficients(q, t.kg, t.roll_gyradius, t.pitch_gyradius, t.heave_damping,
+                              t.roll_damping, t.pitch_damping);
+        q.Finish();
       }
-      const DocNode* method = q.Need("method", "'box_barge'");
-      std::string name;
-      if (method != nullptr && ReadString(method, q.What("method"), name) && name != "box_barge") {
-        Error(method->loc, q.What("method") + ": expected 'box_barge', got " + Quote(name) +
-                               Suggest(name, {"box_barge"}));
-      }
-      ReadBargeCoefficients(q, t.kg, t.roll_gyradius, t.pitch_gyradius, t.heave_damping,
-                            t.roll_damping, t.pitch_damping);
-      q.Finish();
-      if (hull != nullptr && t.hull_size.x() > 0.0 && t.hull_size.y() > 0.0 &&
-          t.hull_size.z() > 0.0) {
-        HullCrossesWaterline(t.hull_size, t.hull_center, hull->loc, r.What("hull"), "its frame",
-                             "its hull");
-      }
+    }
+  }
+  // A file's RAOs are the vessel: it needs no hull, and the point they are about is stated.
+  // The box barge's come from its hull and are about its waterplane centre.
+  const char* only_barge = ": only the box-barge method reads the hull; RAOs from a file need none";
+  double deck = 0.0;
+  if (const DocNode* d = r.Get("deck_height")) {
+    if (file != nullptr) {
+      Error(d->loc, r.What("deck_height") + only_barge);
+    } else {
+      ReadQuantity(d, Dimension::kLength, r.What("deck_height"), deck);
+    }
+  }
+  if (file != nullptr) {
+    if (const DocNode* hull = r.Get("hull")) Error(hull->loc, r.What("hull") + only_barge);
+    if (const DocNode* ref = r.Get("reference")) {
+      ReadVector3(ref, Dimension::kLength, r.What("reference"), t.reference);
+    }
+  } else {
+    if (const DocNode* ref = r.Get("reference")) {
+      Error(ref->loc, r.What("reference") +
+                          ": the box barge's RAOs are about its waterplane centre; a reference "
+                          "point goes with RAOs from a file");
+    }
+    const DocNode* hull = r.Need("hull", "its box hull {length, beam, depth, center}");
+    if (hull != nullptr) ReadHull(hull, r.What("hull"), deck, t.hull_size, t.hull_center);
+    if (hull != nullptr && method != nullptr && t.hull_size.x() > 0.0 && t.hull_size.y() > 0.0 &&
+        t.hull_size.z() > 0.0) {
+      HullCrossesWaterline(t.hull_size, t.hull_center, hull->loc, r.What("hull"), "its frame",
+                           "its hull");
     }
   }
   r.Finish();

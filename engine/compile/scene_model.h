@@ -256,10 +256,14 @@ struct Vessel {
   SourceLoc loc;
 };
 
+// Where a vessel's RAOs come from: a WAMIT .4 file, a CSV table or the box-barge method.
+enum class RaoSource { kWamit4, kCsv, kBoxBarge };
+
 // A target vessel of the environment (`environment: targets:`), such as a supply vessel alongside:
-// a box hull that moves in the same sea as the crane vessel on its own box-barge RAOs
-// (engine/waves/environment.h TargetPointHeave). Its frame: origin at `at` in the crane vessel's
-// mean frame, x toward its bow at `heading` from the crane vessel's x, z up, z = 0 its waterline.
+// it moves in the same sea as the crane vessel on its own RAOs, from a file or from the
+// box-barge method of its hull (engine/waves/environment.h TargetPointHeave). Its frame: origin
+// at `at` in the crane vessel's mean frame, x toward its bow at `heading` from the crane
+// vessel's x, z up, z = 0 its waterline.
 struct TargetVessel {
   std::string name;
   Eigen::Vector3d hull_size = Eigen::Vector3d::Zero();    // length, beam, depth, m
@@ -269,8 +273,12 @@ struct TargetVessel {
   double kg = 0.0;                                        // m above its keel
   double roll_gyradius = 0.0, pitch_gyradius = 0.0;       // m; 0: the method's defaults
   double heave_damping = 0.15, roll_damping = 0.10, pitch_damping = 0.15;
-  SourceLoc loc;      // its entry
-  SourceLoc rao_loc;  // its `rao`
+  RaoSource rao = RaoSource::kBoxBarge;  // with a file, no hull: the file is the vessel
+  std::string rao_file;                  // resolved path (WAMIT .4 or CSV)
+  double ulen = 1.0;                     // WAMIT's length scale, m
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // a file's RAOs are about it, its frame
+  SourceLoc loc;                                        // its entry
+  SourceLoc rao_loc;                                    // its `rao`
 };
 
 // The sea state the time domain runs in (the scene's `environment:` section), as written: the
@@ -278,7 +286,7 @@ struct TargetVessel {
 // Statics (solve, sweep, report) are in calm water.
 struct Environment {
   enum class Waves { kRegular, kJonswap };
-  enum class RaoSource { kWamit4, kCsv, kBoxBarge };
+  using RaoSource = liftplan::RaoSource;
   bool present = false;
   Waves waves = Waves::kRegular;
   double height = 0.0;     // regular: crest to trough, m

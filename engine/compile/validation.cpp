@@ -1,4 +1,4 @@
-// Whole-model checks: actuator use and the determinacy of every body.
+// Whole-model checks: actuator and target use, and the determinacy of every body.
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -50,6 +50,23 @@ void Compiler::CheckActuatorUse() {
     if (a.kind == Actuator::Kind::kWinch && !winch_used[i]) {
       Error(a.loc, actuator_decls_[i].context + ": no rope starts or ends at this winch");
     }
+  }
+}
+
+// A target vessel moves only the reference of a heave compensator: one nothing holds to would
+// be read and then do nothing.
+void Compiler::CheckTargetUse() {
+  const std::vector<TargetVessel>& targets = model_.environment.targets;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    bool used = false;
+    for (const HeaveCompensation& c : model_.heave_compensators) {
+      used = used || c.target == static_cast<int>(i);
+    }
+    if (used) continue;
+    Error(targets[i].loc, "environment: target " + Quote(targets[i].name) +
+                              ": no heave_compensation controller holds to it; a target is the "
+                              "reference of one, 'reference: {target: " +
+                              targets[i].name + ", point: [x, y, z]}'");
   }
 }
 

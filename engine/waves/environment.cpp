@@ -88,19 +88,70 @@ double BuildUp(const Environment& e, double t) {
   return t < e.build_up ? 0.5 * (1.0 - std::cos(kPi * t / e.build_up)) : 1.0;
 }
 
+// Refuses a table whose periods do not bracket the environment's governing period, or that does
+// not cover `heading` (the waves' heading relative to the vessel's bow; every heading a
+// short-crested sea spreads over).
+void CheckCoverage(const RaoTable& table, const Environment& e, double heading, Diagnostics& diag) {
+  const double tp = e.GoverningPeriod();
+  if (tp < table.periods.front() || tp > table.periods.back()) {
+    diag.Error(e.waves_loc, "environment: waves: the period " + Fixed(tp, 2) +
+                                " s lies outside the RAO table's periods (" +
+                                Fixed(table.periods.front(), 2) + " s to " +
+                                Fixed(table.periods.back(), 2) + " s of " + table.file + ")");
+  }
+  bool covered = table.CoversHeading(heading);
+  if (e.spreading > 0.0) {
+    for (int d = -180; d <= 180 && covered; ++d) {
+      covered = table.CoversHeading(heading + d * kPi / 180.0);
+    }
+  }
+  if (!covered) {
+    diag.Error(
+        e.waves_loc,
+        "environment: waves: the RAO table " + table.file + " does not cover the heading " +
+            Fixed(heading * 180.0 / kPi, 1) + " deg" +
+            (e.spreading > 0.0 ? " and every heading a short-crested sea spreads over" : "") +
+            " (it holds " + Fixed(table.headings.front() * 180.0 / kPi, 1) + " to " +
+            Fixed(table.headings.back() * 180.0 / kPi, 1) + " deg)");
+  }
+}
+
+// A target vessel's RAO table: its file, or the box barge of its hull.
+bool TargetRaos(const SceneModel& model, const TargetVessel& v, RaoTable& table,
+                Diagnostics& diag) {
+  const size_t errors = diag.errors().size();
+  switch (v.rao) {
+    case RaoSource::kWamit4:
+      if (!ReadWamit4(v.rao_file, v.ulen, table, diag)) return false;
+      table.reference = v.reference;
+      break;
+    case RaoSource::kCsv:
+      if (!ReadRaoCsv(v.rao_file, table, diag)) return false;
+      table.reference = v.reference;
+      break;
+    case RaoSource::kBoxBarge: {
+      const BoxBarge b = TargetBarge(v);
+      if (!Stable(b, v.rao_loc, "environment: target '" + v.name + "': rao", diag)) return false;
+      table = BargeTable(b);
+      return true;  // its periods and headings cover every sea
+    }
+  }
+  CheckCoverage(table, model.environment, model.environment.heading - v.heading, diag);
+  return diag.errors().size() == errors;
+}
+
 }  // namespace
 
 bool TargetPointHeave(const SceneModel& model, int target, const Eigen::Vector3d& point,
                       double max_dt, SampledSeries& out, Diagnostics& diag) {
   const Environment& e = model.environment;
   const TargetVessel& v = e.targets[static_cast<size_t>(target)];
-  const BoxBarge b = TargetBarge(v);
-  if (!Stable(b, v.rao_loc, "environment: target '" + v.name + "': rao", diag)) return false;
-  const RaoTable table = BargeTable(b);
-  // The box barge's RAOs are relative to the elevation at its waterplane centre: the waves are
-  // seen from there, in the target's axes.
+  RaoTable table;
+  if (!TargetRaos(model, v, table, diag)) return false;
+  // The RAOs are relative to the elevation at their reference point (the box barge's
+  // waterplane centre, a file's `reference`): the waves are seen from there, in its axes.
   const double c = std::cos(v.heading), s = std::sin(v.heading);
-  const Eigen::Vector3d& r = b.reference;
+  const Eigen::Vector3d& r = table.reference;
   const double x = v.at.x() + c * r.x() - s * r.y(), y = v.at.y() + s * r.x() + c * r.y();
   const MotionSeries m =
       VesselMotion(table, SeenFrom(EnvironmentWaves(e), x, y, v.heading), max_dt);
@@ -132,28 +183,7 @@ bool EnvironmentRaos(const SceneModel& model, RaoTable& table, Diagnostics& diag
       break;
   }
   if (e.rao != Environment::RaoSource::kBoxBarge) table.reference = e.reference;
-  const double tp = e.GoverningPeriod();
-  if (tp < table.periods.front() || tp > table.periods.back()) {
-    diag.Error(e.waves_loc, "environment: waves: the period " + Fixed(tp, 2) +
-                                " s lies outside the RAO table's periods (" +
-                                Fixed(table.periods.front(), 2) + " s to " +
-                                Fixed(table.periods.back(), 2) + " s of " + table.file + ")");
-  }
-  bool covered = table.CoversHeading(e.heading);
-  if (e.spreading > 0.0) {
-    for (int d = -180; d <= 180 && covered; ++d) {
-      covered = table.CoversHeading(e.heading + d * kPi / 180.0);
-    }
-  }
-  if (!covered) {
-    diag.Error(
-        e.waves_loc,
-        "environment: waves: the RAO table " + table.file + " does not cover the heading " +
-            Fixed(e.heading * 180.0 / kPi, 1) + " deg" +
-            (e.spreading > 0.0 ? " and every heading a short-crested sea spreads over" : "") +
-            " (it holds " + Fixed(table.headings.front() * 180.0 / kPi, 1) + " to " +
-            Fixed(table.headings.back() * 180.0 / kPi, 1) + " deg)");
-  }
+  CheckCoverage(table, e, e.heading, diag);
   return diag.errors().size() == errors;
 }
 
@@ -162,7 +192,8 @@ void CheckEnvironment(const SceneModel& model, Diagnostics& diag) {
   RaoTable table;
   EnvironmentRaos(model, table, diag);
   for (const TargetVessel& v : model.environment.targets) {
-    Stable(TargetBarge(v), v.rao_loc, "environment: target '" + v.name + "': rao", diag);
+    RaoTable target;
+    TargetRaos(model, v, target, diag);
   }
 }
 

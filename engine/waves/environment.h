@@ -34,10 +34,12 @@ MotionSeries EnvironmentMotion(const SceneModel& model, const RaoTable& table, d
 
 // The heave of a point of a target vessel (environment.targets[target]; the point in its frame)
 // over the environment's duration, sampled from t = 0 at a step of at most max_dt, with the
-// build-up: the target moves on the box-barge RAOs of its hull (waves/box_barge.h) in the
-// environment's waves seen from its waterplane centre, in its axes (SeenFrom: the same
-// components, each one's phase there and heading relative to its bow), through VesselMotion; the
-// value is the point's height less its height at rest. False (with diag) for an unstable hull.
+// build-up: the target moves on its RAOs (its file's, about its `reference`, or the box-barge
+// RAOs of its hull, waves/box_barge.h, about its waterplane centre) in the environment's waves
+// seen from that point, in its axes (SeenFrom: the same components, each one's phase there and
+// heading relative to its bow), through VesselMotion; the value is the point's height less its
+// height at rest. False (with diag) for an unstable hull, or a file that cannot be read or does
+// not cover the sea's governing period or the heading off the target's bow.
 bool TargetPointHeave(const SceneModel& model, int target, const Eigen::Vector3d& point,
                       double max_dt, SampledSeries& out, Diagnostics& diag);
 

@@ -19,6 +19,7 @@
 #include "engine/waves/box_barge.h"
 #include "engine/waves/environment.h"
 #include "planner/simulate.h"
+#include "tests/test_support.h"
 
 namespace liftplan {
 namespace {
@@ -91,20 +92,11 @@ TEST(TargetCompensation, TheDeckPointHeavesAsItsRaoAtItsPosition) {
     const double shift = -k * (X * std::cos(beta) + Y * std::sin(beta));
     const std::complex<double> expected = 0.5 * h * std::polar(1.0, shift);
 
-    double c = 0.0, s = 0.0, worst = 0.0;
-    int n = 0;
-    for (size_t i = 0; i < heave.values.size(); ++i) {
-      const double time = static_cast<double>(i) * heave.dt;
-      if (time < 20.0 - 1e-9 || time > 40.0 - 1e-9) continue;
-      c += heave.values[i] * std::cos(w * time);
-      s += heave.values[i] * std::sin(w * time);
-      ++n;
-      const double want = std::real(expected * std::polar(1.0, w * time));
-      worst = std::max(worst, std::abs(heave.values[i] - want));
-    }
+    const HarmonicFit fit = FitHarmonic(heave.values, heave.dt, w, 20.0, 40.0, expected);
+    const int n = fit.samples;
+    const double worst = fit.worst;
     ASSERT_EQ(n, 400);
-    // x = Re(A e^(i w t)) = Re(A) cos - Im(A) sin: A = (2 / n) (c - i s).
-    const std::complex<double> fitted = 2.0 / n * std::complex<double>(c, -s);
+    const std::complex<double> fitted = fit.amplitude;
     std::printf(
         "[measured] target heading %.0f deg, hull centre %.0f m forward: deck point heave %.4f m "
         "at %.2f deg (RAO %.4f m at "
@@ -201,8 +193,8 @@ TEST(TargetCompensation, IsRefusedWhereItCannotBeHonoured) {
               HasSubstr("environment: target 'supply': rao: method: expected 'box_barge', got "
                         "'wamit'"));
   EXPECT_THAT(Errors({{"environment.targets.supply.rao.file=supply.4"}}),
-              HasSubstr("environment: target 'supply': rao: file: a target's RAOs from a file are "
-                        "not supported yet"));
+              HasSubstr("environment: target 'supply': rao: expected either 'file' (a WAMIT .4 "
+                        "or CSV RAO table) or 'method: box_barge', found both"));
   EXPECT_THAT(Errors({{"environment.targets.supply.rao.kg=12 m"}}),
               HasSubstr("environment: target 'supply': rao: kg: the box barge (beam 16.0 m, draft "
                         "4.00 m) has a metacentric height GM"));
