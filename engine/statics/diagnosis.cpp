@@ -1,9 +1,12 @@
-// Why a statics solve found no equilibrium, in physical terms.
+// Why a statics solve found no equilibrium, in physical terms (and the friction law of the
+// support points, ReturnMap, whose limit the diagnosis reports).
 #include "engine/statics/diagnosis.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "engine/base/numbers.h"
 
 namespace liftplan::statics_detail {
 namespace {
@@ -40,6 +43,63 @@ std::vector<double> Scores(const Problem& problem, const Eigen::VectorXd& F,
 }
 
 }  // namespace
+
+std::string Problem::Infeasible(const Configuration& config) const {
+  for (size_t i = 0; i < equations_.size(); ++i) {
+    const Controller& c = model_.controllers[equations_[i].controller];
+    for (int a : c.actuators) {
+      const Actuator& act = model_.actuators[a];
+      if (act.kind != Actuator::Kind::kTuggerWinch || config.actuator[a] >= 0.0) continue;
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "controller '%s' at %.2f deg needs tugger '%s' to push with %.1f kN; a "
+                    "tugger line only pulls (command a smaller yaw, or change the tension of "
+                    "the tuggers that hold against it)",
+                    c.name.c_str(), equations_[i].value * 180.0 / kPi, act.name.c_str(),
+                    -config.actuator[a] / 1000.0);
+      return text;
+    }
+  }
+  return "";
+}
+
+std::string Problem::TuggerHint(const Configuration& config) const {
+  std::string out;
+  for (const Equation& e : equations_) {
+    const Controller& c = model_.controllers[e.controller];
+    if (c.kind != Controller::Kind::kSpreaderYaw) continue;
+    std::string tuggers;
+    for (int a : c.actuators) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%s tugger '%s' at %.1f kN", tuggers.empty() ? "" : ",",
+                    model_.actuators[a].name.c_str(), config.actuator[a] / 1000.0);
+      tuggers += text;
+    }
+    out += " (controller '" + c.name + "' last had" + tuggers +
+           ": the yaw may be more than the tuggers can hold)";
+  }
+  return out;
+}
+
+Friction ReturnMap(const Eigen::Vector2d& slide, double kt, double mu, double normal,
+                   const Contact* mode) {
+  Friction f;
+  const Eigen::Vector2d trial = -kt * slide;
+  const double cap = mu * std::max(normal, 0.0);
+  const double t = trial.norm();
+  f.slip = mode != nullptr ? *mode == Contact::kSlip : t > cap;
+  if (!f.slip || !(t > 0.0)) {
+    f.slip = f.slip && t > 0.0;
+    f.force = trial;
+    f.energy = 0.5 * kt * slide.squaredNorm();
+    return f;
+  }
+  f.force = cap * trial / t;
+  // The elastic part up to the cone and the work of friction beyond it, at this normal force.
+  const double s0 = cap / kt;
+  f.energy = 0.5 * kt * s0 * s0 + cap * (slide.norm() - s0);
+  return f;
+}
 
 void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettings& settings,
               const State& start, const State& state, const Evaluation& eval,

@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "engine/base/numbers.h"
@@ -180,6 +179,14 @@ bool Problem::UpdateSlip(const Evaluation& eval) {
     }
   }
   return changed;
+}
+
+bool Problem::has_supports() const {
+  for (size_t b = 0; b < model_.bodies.size(); ++b) {
+    if (!model_.bodies[b].supports.vertices.empty() && std::isfinite(support_height_[b]))
+      return true;
+  }
+  return false;
 }
 
 void Problem::ClearSlip() {
@@ -412,10 +419,16 @@ void Problem::AddSupports(const Evaluation* frozen, Evaluation& out) const {
       // with friction mu N against the direction it was found sliding in. That force is smooth
       // in q; its energy term is exact for the tangential part only (friction dissipates).
       const Eigen::Vector2d& dir = slip_[b][k];
-      const bool slip = dir.squaredNorm() > 0.0;
+      bool slip = dir.squaredNorm() > 0.0;
       Eigen::Vector2d tangential = -kt * slide;
       out.energy += 0.5 * sup.stiffness * depth * depth;
-      if (slip) {
+      if (return_mapping_) {
+        const Contact* mode = frozen != nullptr ? &frozen->contact[b][k] : nullptr;
+        const Friction f = ReturnMap(slide, kt, mu, normal, mode);
+        tangential = f.force;
+        out.energy += f.energy;
+        slip = f.slip;
+      } else if (slip) {
         tangential = -mu * normal * dir;
         out.energy += mu * normal * dir.dot(slide);
       } else {
@@ -715,43 +728,6 @@ std::vector<std::string> Problem::Unsettled(const VectorXd& F, double force_tol,
       const std::string& name = model_.bodies[unknowns_[j].body].name;
       if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
     }
-  }
-  return out;
-}
-
-std::string Problem::Infeasible(const Configuration& config) const {
-  for (size_t i = 0; i < equations_.size(); ++i) {
-    const Controller& c = model_.controllers[equations_[i].controller];
-    for (int a : c.actuators) {
-      const Actuator& act = model_.actuators[a];
-      if (act.kind != Actuator::Kind::kTuggerWinch || config.actuator[a] >= 0.0) continue;
-      char text[200];
-      std::snprintf(text, sizeof text,
-                    "controller '%s' at %.2f deg needs tugger '%s' to push with %.1f kN; a "
-                    "tugger line only pulls (command a smaller yaw, or change the tension of "
-                    "the tuggers that hold against it)",
-                    c.name.c_str(), equations_[i].value * 180.0 / kPi, act.name.c_str(),
-                    -config.actuator[a] / 1000.0);
-      return text;
-    }
-  }
-  return "";
-}
-
-std::string Problem::TuggerHint(const Configuration& config) const {
-  std::string out;
-  for (const Equation& e : equations_) {
-    const Controller& c = model_.controllers[e.controller];
-    if (c.kind != Controller::Kind::kSpreaderYaw) continue;
-    std::string tuggers;
-    for (int a : c.actuators) {
-      char text[160];
-      std::snprintf(text, sizeof text, "%s tugger '%s' at %.1f kN", tuggers.empty() ? "" : ",",
-                    model_.actuators[a].name.c_str(), config.actuator[a] / 1000.0);
-      tuggers += text;
-    }
-    out += " (controller '" + c.name + "' last had" + tuggers +
-           ": the yaw may be more than the tuggers can hold)";
   }
   return out;
 }

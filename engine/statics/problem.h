@@ -60,6 +60,26 @@ struct State {
 // How a support vertex bears on its plane.
 enum class Contact { kOpen, kStick, kSlip };
 
+// Coulomb friction at one support vertex by return mapping (Simo & Hughes, Computational
+// Inelasticity, 1998, ch. 2; Wriggers, Computational Contact Mechanics, 2nd ed., 2006, ch. 5):
+// the trial force of the stick spring, -kt slide; inside the cone |f| <= mu N it sticks, else
+// it is projected onto the cone along the trial force. `mode` (the frozen branch, may be null)
+// keeps stick or slip as it was where the Jacobian is taken. Why this law: it is Coulomb's
+// exactly for one increment from where the vertex stood, bounded by mu N (so it vanishes with
+// the normal force at a lift-off or landing, where an uncapped stick spring jumps), turning
+// with the slide, and back to stick when the slide falls inside the cone; its consistent
+// tangent is the derivative of the projection, which central differences on the frozen branch
+// give. A regularised law (mu N tanh(|s| / eps)) creeps below the cone and needs eps driven to
+// zero, with the same ill-conditioning. It is the last resort of a solve (statics.cpp), after
+// the active set of UpdateSlip, whose answers it keeps.
+struct Friction {
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();  // N, tangential, vessel x and y
+  double energy = 0.0;                              // J, at the current normal force
+  bool slip = false;
+};
+Friction ReturnMap(const Eigen::Vector2d& slide, double kt, double mu, double normal,
+                   const Contact* mode);
+
 struct Evaluation {
   std::vector<Pose> poses;
   std::vector<AppliedForce> forces;
@@ -92,6 +112,10 @@ class Problem {
   bool UpdateSlip(const Evaluation& eval);
   // Every vertex sticks again (a solve that starts over from the warm start).
   void ClearSlip();
+  // Friction by return mapping inside Evaluate instead (ReturnMap): the last resort of a solve
+  // whose active set did not settle.
+  void SetReturnMapping(bool on) { return_mapping_ = on; }
+  bool return_mapping() const { return return_mapping_; }
 
   int size() const { return static_cast<int>(unknowns_.size()); }
   double weight() const { return weight_; }
@@ -116,6 +140,9 @@ class Problem {
   // The rope-weight lumps for the geometry of `eval`.
   RopeLumps LumpsFor(const Evaluation& eval) const;
   void SetLumps(const RopeLumps& lumps) { lumps_ = lumps; }
+  const RopeLumps& lumps() const { return lumps_; }
+  // Whether any body stands on a support plane in this solve (its supports and a height).
+  bool has_supports() const;
   // The largest change of a lumped weight between two lump sets, N.
   double LumpChange(const RopeLumps& a, const RopeLumps& b) const;
 
@@ -183,6 +210,7 @@ class Problem {
   std::vector<double> support_height_;
   std::vector<std::vector<Eigen::Vector3d>> support_anchor_;  // per body and support vertex
   std::vector<std::vector<Eigen::Vector2d>> slip_;  // per vertex: slide direction, 0 sticks
+  bool return_mapping_ = false;
   std::vector<Unknown> unknowns_;
   int coordinate_count_ = 0;
   std::vector<ConstraintRow> rows_;

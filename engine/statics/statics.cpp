@@ -1,6 +1,7 @@
 // StaticsSolver: one solve as named stages over the problem of problem.h (set up the warm
 // start, solve directly with the rope-weight fixed point, continue the references in parts
-// when that stalls, diagnose a failure, then the loads at every coupling and crane base).
+// when that stalls, then once more with friction by return mapping where there are supports,
+// diagnose a failure, then the loads at every coupling and crane base).
 #include "engine/statics/statics.h"
 
 #include <Eigen/Dense>
@@ -36,7 +37,7 @@ NewtonOutcome SolveWithLumps(Problem& problem, Newton& newton, const StaticsResu
     total = out;
     if (!out.converged) return total;
     const statics_detail::RopeLumps next = problem.LumpsFor(eval);
-    const bool slipped = problem.UpdateSlip(eval);
+    const bool slipped = !problem.return_mapping() && problem.UpdateSlip(eval);
     const bool lumps_moved = problem.LumpChange(next, lumps) > 0.1 * tol.force_tolerance;
     if (!slipped && !lumps_moved) return total;
     lumps = next;
@@ -62,6 +63,32 @@ NewtonOutcome Continue(Problem& problem, Newton& newton, const StaticsResult& to
   }
   problem.SetReferences(from, 1.0);
   return total;
+}
+
+// The solve again from the warm start with friction by return mapping (statics_detail::ReturnMap):
+// the last resort of a solve whose support points did not settle on stick or slip with the
+// active set. The friction force then never exceeds mu N, so it vanishes with the normal force
+// as a point lifts off or lands and follows the way the point slides. On success `state` and
+// `eval` are its answer; else the problem is left as it was (the active set's friction and
+// lumps, for the diagnosis of the last iterate).
+NewtonOutcome ReturnMapped(Problem& problem, Newton& newton, const StaticsResult& tol,
+                           const State& start, int max_iterations, State& state, Evaluation& eval) {
+  const statics_detail::RopeLumps lumps = problem.lumps();
+  problem.SetReturnMapping(true);
+  State trial = start;
+  Evaluation trial_eval;
+  problem.Evaluate(trial, trial_eval);
+  problem.SetLumps(problem.LumpsFor(trial_eval));
+  problem.Evaluate(trial, trial_eval);
+  const NewtonOutcome out = SolveWithLumps(problem, newton, tol, trial, trial_eval, max_iterations);
+  if (out.converged) {
+    state = std::move(trial);
+    eval = std::move(trial_eval);
+  } else {
+    problem.SetReturnMapping(false);
+    problem.SetLumps(lumps);
+  }
+  return out;
 }
 
 // Loads: rope states, and the wrench at every coupling from the leaves to the vessel.
@@ -245,6 +272,17 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
         outcome = o;
         break;
       }
+      outcome.iterations = o.iterations;
+    }
+  }
+  // Stage 3b: where the active set of the friction did not settle, friction by return mapping.
+  if (!outcome.converged && !outcome.nonfinite && !outcome.runaway && problem.has_supports()) {
+    NewtonOutcome o =
+        ReturnMapped(problem, newton, result, start, settings_.max_iterations, state, eval);
+    o.iterations += outcome.iterations;
+    if (o.converged) {
+      outcome = o;
+    } else {
       outcome.iterations = o.iterations;
     }
   }

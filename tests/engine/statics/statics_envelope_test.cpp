@@ -38,11 +38,6 @@ struct Case {
   std::string scene;
   std::string name;
   std::vector<std::string> sets;
-  // The one known gap: at heel +3 deg, trim +2 deg and mass -10 % the lift-off, where the
-  // topside leaves the jacket one corner last with that corner sliding, is not found. It must
-  // still say so with exit 3 naming the topside; once it solves, this test fails and the case
-  // joins the others.
-  bool known_gap = false;
 };
 
 std::string Number(double v) {
@@ -74,8 +69,7 @@ std::vector<Case> Cases() {
     const std::string key = std::string("loads.") + scene.load;
     const bool sheer_leg = std::string(scene.file) == "sheer_leg_platform";
     const auto add = [&](const std::string& name, std::vector<std::string> sets) {
-      const bool gap = name == "corner_heel_plus3_trim_plus2_mass_minus10";
-      out.push_back({scene.file, std::string(scene.file) + "_" + name, std::move(sets), gap});
+      out.push_back({scene.file, std::string(scene.file) + "_" + name, std::move(sets)});
     };
     const std::vector<double> heels =
         kCoarse ? std::vector<double>{-3, 3} : std::vector<double>{-3, -2, -1, 0, 1, 2, 3};
@@ -121,12 +115,6 @@ TEST_P(StaticsEnvelope, ThePlanHasAnEquilibriumAtEveryStep) {
     args.push_back(s);
   }
   const CliRun run = Cli(args);
-  if (c.known_gap) {
-    EXPECT_EQ(run.code, 3) << "solves now: move it out of the known gap";
-    EXPECT_NE(run.err.find("step 'lift-off': no equilibrium: topside "), std::string::npos)
-        << run.err;
-    return;
-  }
   EXPECT_TRUE(run.code == 0 || run.code == 1) << "exit " << run.code << ": " << run.err;
   EXPECT_EQ(run.out.find("nan"), std::string::npos);
 }
