@@ -15,6 +15,7 @@ add_executable(liftplan_tests
   engine/statics/statics_energy_test.cpp
   engine/statics/statics_envelope_test.cpp
   engine/statics/statics_slack_test.cpp
+  engine/statics/statics_support_friction_test.cpp
   engine/physics/physics_test.cpp
   engine/physics/scene_world_test.cpp
   engine/physics/scene_world_failure_test.cpp
