@@ -4,6 +4,7 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "render/private/renderer_impl.h"
@@ -29,29 +30,63 @@ void DrawParts(const GpuMesh& g) {
 }
 
 // The lit program's uniforms of the frame: camera, sun, ambient light, fog, shadow map.
-void SetLitUniforms(const Renderer::Impl& I, const Frame& frame, const RenderOptions& options) {
+void SetLitUniforms(const Renderer::Impl& I, GLuint lit, const Frame& frame,
+                    const RenderOptions& options) {
   const double framing_distance = (frame.camera.target - frame.camera.eye).norm();
   const Eigen::Matrix4f vp_f = ToFloat(frame.view_proj);
   const Eigen::Vector3f sun_f = frame.sun.cast<float>();
   const Eigen::Vector3f eye_f = frame.camera.eye.cast<float>();
   const Eigen::Vector3f sky_ambient(0.50f, 0.55f, 0.62f);
   const Eigen::Vector3f ground_ambient(0.28f, 0.28f, 0.29f);
-  glUniformMatrix4fv(glGetUniformLocation(I.lit, "uViewProj"), 1, GL_FALSE, vp_f.data());
-  glUniformMatrix4fv(glGetUniformLocation(I.lit, "uLightViewProj"), 1, GL_FALSE,
+  glUniformMatrix4fv(glGetUniformLocation(lit, "uViewProj"), 1, GL_FALSE, vp_f.data());
+  glUniformMatrix4fv(glGetUniformLocation(lit, "uLightViewProj"), 1, GL_FALSE,
                      frame.light_view_proj.data());
-  glUniform3fv(glGetUniformLocation(I.lit, "uSunDir"), 1, sun_f.data());
-  glUniform3fv(glGetUniformLocation(I.lit, "uEye"), 1, eye_f.data());
-  glUniform3fv(glGetUniformLocation(I.lit, "uSkyAmbient"), 1, sky_ambient.data());
-  glUniform3fv(glGetUniformLocation(I.lit, "uGroundAmbient"), 1, ground_ambient.data());
-  glUniform3fv(glGetUniformLocation(I.lit, "uFogColour"), 1, kSkyHorizon.data());
-  glUniform1f(glGetUniformLocation(I.lit, "uFogDistance"),
+  glUniform3fv(glGetUniformLocation(lit, "uSunDir"), 1, sun_f.data());
+  glUniform3fv(glGetUniformLocation(lit, "uEye"), 1, eye_f.data());
+  glUniform3fv(glGetUniformLocation(lit, "uSkyAmbient"), 1, sky_ambient.data());
+  glUniform3fv(glGetUniformLocation(lit, "uGroundAmbient"), 1, ground_ambient.data());
+  glUniform3fv(glGetUniformLocation(lit, "uFogColour"), 1, kSkyHorizon.data());
+  glUniform1f(glGetUniformLocation(lit, "uFogDistance"),
               static_cast<float>(std::max(200.0, 12.0 * framing_distance)));
-  glUniform1i(glGetUniformLocation(I.lit, "uShadows"), options.shadows ? 1 : 0);
-  glUniform1f(glGetUniformLocation(I.lit, "uShadowTexel"), 1.0f / I.shadow_size);
-  glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 40.0f);
+  glUniform1i(glGetUniformLocation(lit, "uShadows"), options.shadows ? 1 : 0);
+  glUniform1f(glGetUniformLocation(lit, "uShadowTexel"), 1.0f / I.shadow_size);
+  glUniform1f(glGetUniformLocation(lit, "uShininess"), 40.0f);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, I.shadow_texture);
-  glUniform1i(glGetUniformLocation(I.lit, "uShadow"), 0);
+  glUniform1i(glGetUniformLocation(lit, "uShadow"), 0);
+}
+
+// The pixels (x0, y0, x1, y1, GL's bottom-up rows, clamped to the frame) that hold every
+// highlighted item, grown by `margin` px: the projection of the corners of each item's mesh
+// bounds. False when a corner lies behind the eye, where the projection does not bound it.
+bool HighlightBounds(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
+                     int margin, int box[4]) {
+  double lo_x = frame.width, lo_y = frame.height, hi_x = 0.0, hi_y = 0.0;
+  for (const Item& it : items) {
+    if (!it.highlight) continue;
+    Eigen::Vector3f lo, hi;
+    if (!I.meshes[it.mesh].Bounds(lo, hi)) continue;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d p_M((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                (c & 4) ? hi.z() : lo.z());
+      const Eigen::Vector4d q = frame.view_proj * (it.X_WM * p_M).homogeneous();
+      if (!(q.w() > 1e-9)) return false;
+      const double x = (0.5 * q.x() / q.w() + 0.5) * frame.width;
+      const double y = (0.5 * q.y() / q.w() + 0.5) * frame.height;
+      lo_x = std::min(lo_x, x);
+      lo_y = std::min(lo_y, y);
+      hi_x = std::max(hi_x, x);
+      hi_y = std::max(hi_y, y);
+    }
+  }
+  const auto clamp_px = [](double v, int n) {
+    return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n)));
+  };
+  box[0] = clamp_px(std::floor(lo_x) - margin, frame.width);
+  box[1] = clamp_px(std::floor(lo_y) - margin, frame.height);
+  box[2] = clamp_px(std::ceil(hi_x) + margin, frame.width);
+  box[3] = clamp_px(std::ceil(hi_y) + margin, frame.height);
+  return true;
 }
 
 }  // namespace
@@ -96,13 +131,14 @@ void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Fra
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glUseProgram(I.lit);
-  SetLitUniforms(I, frame, options);
-  const GLint colour_loc = glGetUniformLocation(I.lit, "uColour");
-  const GLint spec_loc = glGetUniformLocation(I.lit, "uSpecular");
+  const GLuint lit = options.shadows ? I.lit : I.lit_unshadowed;
+  glUseProgram(lit);
+  SetLitUniforms(I, lit, frame, options);
+  const GLint colour_loc = glGetUniformLocation(lit, "uColour");
+  const GLint spec_loc = glGetUniformLocation(lit, "uSpecular");
 
   const auto draw_item = [&](const Item& it) {
-    SetModelUniforms(I.lit, it.X_WM);
+    SetModelUniforms(lit, it.X_WM);
     glUniform1f(spec_loc, it.specular);
     const GpuMesh& g = I.gpu_meshes[it.mesh];
     glBindVertexArray(g.vao);
@@ -124,9 +160,9 @@ void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Fra
                false,
                0.35f,
                false};
-    glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 120.0f);
+    glUniform1f(glGetUniformLocation(lit, "uShininess"), 120.0f);
     draw_item(water);
-    glUniform1f(glGetUniformLocation(I.lit, "uShininess"), 40.0f);
+    glUniform1f(glGetUniformLocation(lit, "uShininess"), 40.0f);
   }
   for (const Item& it : items) draw_item(it);
 }
@@ -157,7 +193,18 @@ void HighlightPass(const Renderer::Impl& I, const std::vector<Item>& items, cons
   glUniform1i(glGetUniformLocation(I.halo, "uMask"), 0);
   glUniform3fv(glGetUniformLocation(I.halo, "uColour"), 1, kHighlight.data());
   glBindVertexArray(I.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // The halo's pixels lie within 3 px of the mask; the shader discards every other one. So it
+  // runs only over the mask's bounds on the screen, grown by that much (37 mask reads a pixel).
+  int box[4];
+  if (HighlightBounds(I, items, frame, 3 + 1, box)) {
+    if (box[2] <= box[0] || box[3] <= box[1]) return;  // no highlighted item on the screen
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box[0], box[1], box[2] - box[0], box[3] - box[1]);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
 }
 
 void MarkerPass(const Renderer::Impl& I, const std::vector<Eigen::Vector3d>& markers_V,

@@ -58,6 +58,9 @@ uniform float uSpecular;
 uniform float uShininess;
 out vec4 fragColour;
 float Shadow(float ndl) {
+#ifdef NO_SHADOW_MAP
+  return 1.0;
+#else
   if (uShadows == 0) return 1.0;
   vec3 p = vLight.xyz / vLight.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
@@ -67,6 +70,7 @@ float Shadow(float ndl) {
     for (int j = -1; j <= 1; ++j)
       s += texture(uShadow, vec3(p.xy + vec2(i, j) * uShadowTexel, p.z - bias));
   return s / 9.0;
+#endif
 }
 void main() {
   vec3 n = normalize(vNormal);
@@ -236,7 +240,7 @@ Renderer::~Renderer() {
     glDeleteBuffers(1, &g.vbo);
     glDeleteBuffers(1, &g.ebo);
   }
-  for (GLuint p : {I.lit, I.depth, I.mask, I.sky, I.overlay, I.marker, I.halo}) {
+  for (GLuint p : {I.lit, I.lit_unshadowed, I.depth, I.mask, I.sky, I.overlay, I.marker, I.halo}) {
     glDeleteProgram(p);
   }
   const GLuint vaos[] = {I.empty_vao, I.overlay_vao, I.marker_vao};
@@ -290,13 +294,20 @@ bool Renderer::Impl::InitGl(int width, int height, std::string& error) {
   context = OffscreenContext::Create(width, height, error);
   if (!context) return false;
   lit = Link(kLitVs, kLitFs, error);
+  // Without shadows, the shadow map's lookups compiled out: llvmpipe runs both sides of a branch
+  // on the uniform uShadows, so the nine lookups would cost every fragment even when not taken.
+  // Taking the shadow factor as 1.0 is what the uShadows == 0 branch does.
+  const std::string unshadowed =
+      std::string(kLitFs).insert(std::string(kLitFs).find('\n') + 1, "#define NO_SHADOW_MAP\n");
+  lit_unshadowed = Link(kLitVs, unshadowed.c_str(), error);
   depth = Link(kDepthVs, kDepthFs, error);
   mask = Link(kDepthVs, kMaskFs, error);
   sky = Link(kSkyVs, kSkyFs, error);
   overlay = Link(kOverlayVs, kOverlayFs, error);
   marker = Link(kMarkerVs, kMarkerFs, error);
   halo = Link(kSkyVs, kHaloFs, error);
-  if (!lit || !depth || !mask || !sky || !overlay || !marker || !halo) return false;
+  if (!lit || !lit_unshadowed || !depth || !mask || !sky || !overlay || !marker || !halo)
+    return false;
   gpu_meshes.resize(meshes.size());
   for (size_t i = 0; i < meshes.size(); ++i) Upload(meshes[i], gpu_meshes[i]);
   glGenVertexArrays(1, &empty_vao);

@@ -44,6 +44,7 @@ add_executable(liftplan_tests
   planner/gui/gui_window_test.cpp
   planner/gui/gui_play_test.cpp
   render/render_test.cpp
+  render/render_passes_test.cpp
 )
 target_link_libraries(liftplan_tests PRIVATE liftplan_planner liftplan_engine GTest::gtest_main GTest::gmock
                       liftplan_options)

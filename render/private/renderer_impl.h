@@ -126,7 +126,9 @@ struct Renderer::Impl {
   std::unique_ptr<OffscreenContext> context;
   bool gl_ready = false;
   std::vector<GpuMesh> gpu_meshes;
-  GLuint lit = 0, depth = 0, mask = 0, sky = 0, overlay = 0, marker = 0, halo = 0;
+  // lit_unshadowed: the lit program without the shadow map, for frames drawn without shadows.
+  GLuint lit = 0, lit_unshadowed = 0, depth = 0, mask = 0, sky = 0, overlay = 0, marker = 0,
+         halo = 0;
   GLuint empty_vao = 0;
   GLuint overlay_vao = 0, overlay_vbo = 0;
   GLuint marker_vao = 0, marker_vbo = 0;
