@@ -16,8 +16,10 @@ namespace {
 
 constexpr float kLeftWidth = 400.0f;     // px, the controllers and the plan
 constexpr float kBottomHeight = 250.0f;  // px, the checks and results under the view
-constexpr ImGuiWindowFlags kPanel =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+// The panels tile the window; the window is cleared to their background's colour (window.cpp,
+// Frame), so they draw none of their own.
+constexpr ImGuiWindowFlags kPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBackground;
 const ImVec4 kRed(1.0f, 0.35f, 0.30f, 1.0f);
 const ImVec4 kGreen(0.45f, 0.85f, 0.45f, 1.0f);
 constexpr ImU32 kFailingRow =
@@ -27,6 +29,21 @@ constexpr ImU32 kFailingRow =
 void Place(float x, float y, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+}
+
+// A panel: ImGui::Begin without the background (kPanel), with the outer border that ImGui leaves
+// out along with it, drawn where ImGui draws it: over the title bar, before the contents.
+void BeginPanel(const char* name, ImGuiWindowFlags flags = 0) {
+  ImGui::Begin(name, nullptr, kPanel | flags);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  if (style.WindowBorderSize <= 0.0f) return;
+  const ImVec2 a = ImGui::GetWindowPos();
+  const ImVec2 b(a.x + ImGui::GetWindowWidth(), a.y + ImGui::GetWindowHeight());
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->PushClipRect(a, b);
+  draw->AddRect(a, b, ImGui::GetColorU32(ImGuiCol_Border), style.WindowRounding, 0,
+                style.WindowBorderSize);
+  draw->PopClipRect();
 }
 
 // Utilisation as a bar: green to 80 %, amber to 100 %, red above.
@@ -51,7 +68,7 @@ void GuiWindow::StatusLine(const std::string& text, bool error) {
 void GuiWindow::ControlsPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   Place(0, 0, kLeftWidth, display.y * 0.48f);
-  ImGui::Begin("Controllers", nullptr, kPanel);
+  BeginPanel("Controllers");
   const SceneModel& m = session_.model();
   const bool in_time = session_.time_play();
   if (in_time) {
@@ -138,7 +155,7 @@ void GuiWindow::TuggerSliders() {
 void GuiWindow::PlanPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   Place(0, display.y * 0.48f, kLeftWidth, display.y * 0.52f);
-  ImGui::Begin("Plan", nullptr, kPanel);
+  BeginPanel("Plan");
   const std::vector<GuiStep>& steps = session_.steps();
   const std::vector<StepResult>& results = session_.plan_results();
   std::string error;
@@ -299,7 +316,7 @@ void GuiWindow::ViewPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   Place(kLeftWidth, 0, display.x - kLeftWidth, display.y - kBottomHeight);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("View", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar);
+  BeginPanel("View", ImGuiWindowFlags_NoScrollbar);
   ImGui::PopStyleVar();
   static constexpr const char* kNames[] = {"Isometric", "Side", "Plan", "Follow hook"};
   for (int p = 0; p < 4; ++p) {
@@ -327,7 +344,7 @@ void GuiWindow::ViewPanel() {
   view_y_ = origin.y;
   if (view_.width > 0 && texture_ != 0) {
     const ImVec2 size(static_cast<float>(shown_w_), static_cast<float>(shown_h_));
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), size);
+    DrawViewImage(size);
     HandleViewInput(origin, size);
     DrawLabels(origin);
   } else {
@@ -340,7 +357,7 @@ void GuiWindow::ChecksPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float w = (display.x - kLeftWidth) * 0.68f;
   Place(kLeftWidth, display.y - kBottomHeight, w, kBottomHeight);
-  ImGui::Begin("Checks", nullptr, kPanel);
+  BeginPanel("Checks");
   rows_.clear();
   const ImGuiTableFlags flags =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY;
@@ -382,7 +399,7 @@ void GuiWindow::ResultsPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float x = kLeftWidth + (display.x - kLeftWidth) * 0.68f;
   Place(x, display.y - kBottomHeight, display.x - x, kBottomHeight);
-  ImGui::Begin("Results", nullptr, kPanel);
+  BeginPanel("Results");
   const SceneModel& m = session_.model();
   const StaticsResult& s = session_.result().statics;
   // The series of the last solves (history_), oldest first.

@@ -24,12 +24,14 @@ struct GuiWindow::Gl {
   decltype(&glDeleteTextures) DeleteTextures = nullptr;
   decltype(&glBindTexture) BindTexture = nullptr;
   decltype(&glTexImage2D) TexImage2D = nullptr;
+  decltype(&glTexSubImage2D) TexSubImage2D = nullptr;
   decltype(&glTexParameteri) TexParameteri = nullptr;
   decltype(&glPixelStorei) PixelStorei = nullptr;
   decltype(&glReadPixels) ReadPixels = nullptr;
   decltype(&glViewport) Viewport = nullptr;
   decltype(&glClearColor) ClearColor = nullptr;
   decltype(&glClear) Clear = nullptr;
+  decltype(&glDisable) Disable = nullptr;
 
   template <typename F>
   static bool Load(F& f, const char* name) {
@@ -39,9 +41,10 @@ struct GuiWindow::Gl {
   bool LoadAll() {
     return Load(GenTextures, "glGenTextures") && Load(DeleteTextures, "glDeleteTextures") &&
            Load(BindTexture, "glBindTexture") && Load(TexImage2D, "glTexImage2D") &&
-           Load(TexParameteri, "glTexParameteri") && Load(PixelStorei, "glPixelStorei") &&
-           Load(ReadPixels, "glReadPixels") && Load(Viewport, "glViewport") &&
-           Load(ClearColor, "glClearColor") && Load(Clear, "glClear");
+           Load(TexSubImage2D, "glTexSubImage2D") && Load(TexParameteri, "glTexParameteri") &&
+           Load(PixelStorei, "glPixelStorei") && Load(ReadPixels, "glReadPixels") &&
+           Load(Viewport, "glViewport") && Load(ClearColor, "glClearColor") &&
+           Load(Clear, "glClear") && Load(Disable, "glDisable");
   }
 };
 
@@ -231,11 +234,32 @@ void GuiWindow::UploadView() {
   if (view_.width == 0) return;
   if (texture_ == 0) gl_->GenTextures(1, &texture_);
   gl_->BindTexture(GL_TEXTURE_2D, texture_);
+  gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (texture_w_ == view_.width && texture_h_ == view_.height) {
+    // The same size as the last image (every frame of a drag): its pixels replaced in place.
+    gl_->TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, view_.width, view_.height, GL_RGB, GL_UNSIGNED_BYTE,
+                       view_.rgb.data());
+    return;
+  }
   gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGB, view_.width, view_.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
                   view_.rgb.data());
+  texture_w_ = view_.width;
+  texture_h_ = view_.height;
+}
+
+void GuiWindow::DrawViewImage(const ImVec2& size) {
+  // The image is opaque: drawn without blending it gives the same pixels, and llvmpipe (the
+  // window's GL under Xvfb) then need not read what lies under it.
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddCallback(
+      [](const ImDrawList*, const ImDrawCmd* cmd) {
+        static_cast<const Gl*>(cmd->UserCallbackData)->Disable(GL_BLEND);
+      },
+      gl_.get());
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), size);
+  draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);  // blending on again
 }
 
 void GuiWindow::HandleViewInput(const ImVec2& origin, const ImVec2& size) {
@@ -384,7 +408,12 @@ bool GuiWindow::Frame() {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   gl_->Viewport(0, 0, w, h);
-  gl_->ClearColor(0.10f, 0.11f, 0.13f, 1.0f);
+  // The panels tile the window and draw no background of their own (panels.cpp): the window is
+  // cleared to the colour their background blended over the clear colour gives. llvmpipe
+  // clears a pixel far faster than it blends one, and the panels cover the whole window.
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const auto over = [&](float panel, float clear) { return panel * bg.w + clear * (1.0f - bg.w); };
+  gl_->ClearColor(over(bg.x, 0.10f), over(bg.y, 0.11f), over(bg.z, 0.13f), 1.0f);
   gl_->Clear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (capture_into_ != nullptr) ReadBack(w, h, *capture_into_);

@@ -81,6 +81,7 @@ class GuiWindow {
   void SetPreset(Preset preset);
   void RenderView(int width, int height, bool live);
   void UploadView();
+  void DrawViewImage(const ImVec2& size);  // the view's texture, opaque
   void ReadBack(int width, int height, Image& image);
   void HandleViewInput(const ImVec2& origin, const ImVec2& size);
   void DrawLabels(const ImVec2& origin);
@@ -122,6 +123,7 @@ class GuiWindow {
   bool camera_changed_ = false;    // the camera moved in the last frame
   double live_view_scale_ = 0.5;
   unsigned int texture_ = 0;
+  int texture_w_ = 0, texture_h_ = 0;  // px, the texture's size as last allocated
   bool view_dirty_ = true;
   float view_x_ = 0, view_y_ = 0;  // where the view image was drawn in the window, px
   std::string render_error_;

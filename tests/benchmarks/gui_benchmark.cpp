@@ -6,6 +6,9 @@
 // The argument is the view's live size in percent of the panel's (GuiWindowOptions::
 // live_view_scale): 100 draws every frame at full size.
 //
+// Reported: the median and 90th percentile wall time of a frame, and the median CPU time of a
+// frame summed over the process's threads (median_frame_cpu_ms; llvmpipe draws on threads of its
+// own, and on a machine shared with others the wall time follows the load).
 // Needs a display: run it under Xvfb, e.g.
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/tests/benchmarks/gui_benchmark
 // Without one it says so and runs nothing. For instruction counts, fewer frames (the difference
@@ -19,12 +22,25 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "engine/base/numbers.h"
 #include "planner/gui/window.h"
 
 namespace liftplan {
 namespace {
+
+// CPU time of the whole process (every thread: llvmpipe's rasterisers too), ms.
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 
 void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
   std::string error;
@@ -49,24 +65,29 @@ void BM_SheerLegFrameWhileDraggingLuff(benchmark::State& state) {
   }
   for (int i = 0; i < 5; ++i) window->Frame();
   const int luff = session->model().FindController("sheer_leg.aframe_luff");
-  std::vector<double> frame_ms;
+  std::vector<double> frame_ms, cpu_ms;
   int i = 0;
   for (auto _ : state) {
     const double deg = 76.0 + 0.5 * std::sin(0.05 * i++);
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = ProcessCpuMs();
     session->SetReference(luff, deg * kPi / 180.0, error);
     window->Frame();
     frame_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu_ms.push_back(ProcessCpuMs() - cpu0);
     if (!session->diagnosis().empty()) {
       state.SkipWithError(session->diagnosis().c_str());
       break;
     }
   }
   if (!frame_ms.empty()) {
+    state.counters["median_frame_ms"] = Median(frame_ms);
     std::sort(frame_ms.begin(), frame_ms.end());
-    state.counters["median_frame_ms"] = frame_ms[frame_ms.size() / 2];
     state.counters["p90_frame_ms"] = frame_ms[frame_ms.size() * 9 / 10];
+    // The CPU the frame costs, all threads summed: on a loaded machine the wall time grows with
+    // the load, this much less.
+    state.counters["median_frame_cpu_ms"] = Median(cpu_ms);
   }
 }
 // Registered in main: GUI_BENCHMARK_FRAMES frames (200 when unset), fewer under callgrind.
