@@ -89,6 +89,21 @@ bool HighlightBounds(const Renderer::Impl& I, const std::vector<Item>& items, co
   return true;
 }
 
+// Whether two cameras give the same view, to the last bit.
+bool SameView(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y == b.fov_y &&
+         a.near_plane == b.near_plane && a.far_plane == b.far_plane && a.shift_y == b.shift_y;
+}
+
+// Colour, depth and stencil of one framebuffer of the frame's size into another of the same
+// formats: an exact copy.
+void CopyFramebuffer(GLuint from, GLuint to, const Frame& frame) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+}
+
 }  // namespace
 
 void ShadowPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame) {
@@ -110,24 +125,31 @@ void ShadowPass(const Renderer::Impl& I, const std::vector<Item>& items, const F
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
+void MainPass(Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
               const RenderOptions& options) {
-  glBindFramebuffer(GL_FRAMEBUFFER, I.fb.msaa_fbo);
+  Framebuffers& fb = I.fb;
+  // The backdrop is kept from frames without shadows (the water then receives none).
+  const bool keep = !options.shadows && fb.backdrop_fbo != 0;
+  const bool kept = keep && fb.backdrop_valid && SameView(fb.backdrop_camera, frame.camera) &&
+                    fb.backdrop_water_z == frame.water_z;
+  if (kept) CopyFramebuffer(fb.backdrop_fbo, fb.msaa_fbo, frame);
+  glBindFramebuffer(GL_FRAMEBUFFER, fb.msaa_fbo);
   glViewport(0, 0, frame.width, frame.height);
-  glClearColor(kSkyHorizon.x(), kSkyHorizon.y(), kSkyHorizon.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-
-  // Sky: one triangle over the screen, the view ray's elevation blending horizon to zenith.
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(I.sky);
-  const Eigen::Matrix4f inv_vp = ToFloat(frame.view_proj.inverse());
-  glUniformMatrix4fv(glGetUniformLocation(I.sky, "uInvViewProj"), 1, GL_FALSE, inv_vp.data());
-  glUniform3fv(glGetUniformLocation(I.sky, "uZenith"), 1, kSkyZenith.data());
-  glUniform3fv(glGetUniformLocation(I.sky, "uHorizon"), 1, kSkyHorizon.data());
-  glBindVertexArray(I.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (!kept) {
+    glClearColor(kSkyHorizon.x(), kSkyHorizon.y(), kSkyHorizon.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    // Sky: one triangle over the screen, the view ray's elevation blending horizon to zenith.
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(I.sky);
+    const Eigen::Matrix4f inv_vp = ToFloat(frame.view_proj.inverse());
+    glUniformMatrix4fv(glGetUniformLocation(I.sky, "uInvViewProj"), 1, GL_FALSE, inv_vp.data());
+    glUniform3fv(glGetUniformLocation(I.sky, "uZenith"), 1, kSkyZenith.data());
+    glUniform3fv(glGetUniformLocation(I.sky, "uHorizon"), 1, kSkyHorizon.data());
+    glBindVertexArray(I.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -150,7 +172,7 @@ void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Fra
     }
   };
   // Water: a square of 60 km under the camera target.
-  {
+  if (!kept) {
     const Eigen::Vector3d& target = frame.camera.target;
     Item water{Eigen::Translation3d(target.x(), target.y(), frame.water_z - 0.025) *
                    Eigen::Scaling(Eigen::Vector3d(60000.0, 60000.0, 0.05)),
@@ -163,6 +185,13 @@ void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Fra
     glUniform1f(glGetUniformLocation(lit, "uShininess"), 120.0f);
     draw_item(water);
     glUniform1f(glGetUniformLocation(lit, "uShininess"), 40.0f);
+    if (keep) {
+      CopyFramebuffer(fb.msaa_fbo, fb.backdrop_fbo, frame);
+      glBindFramebuffer(GL_FRAMEBUFFER, fb.msaa_fbo);
+      fb.backdrop_valid = true;
+      fb.backdrop_camera = frame.camera;
+      fb.backdrop_water_z = frame.water_z;
+    }
   }
   for (const Item& it : items) draw_item(it);
 }

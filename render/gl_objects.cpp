@@ -247,13 +247,15 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(3, vaos);
   const GLuint buffers[] = {I.overlay_vbo, I.marker_vbo};
   glDeleteBuffers(2, buffers);
-  const GLuint textures[] = {I.shadow_texture, I.font_texture,      I.bold_texture,
-                             I.fb.msaa_colour, I.fb.resolve_colour, I.fb.mask_texture};
-  glDeleteTextures(6, textures);
-  const GLuint rbs[] = {I.fb.msaa_depth, I.fb.mask_depth};
-  glDeleteRenderbuffers(2, rbs);
-  const GLuint fbos[] = {I.shadow_fbo, I.fb.msaa_fbo, I.fb.resolve_fbo, I.fb.mask_fbo};
-  glDeleteFramebuffers(4, fbos);
+  const GLuint textures[] = {I.shadow_texture,    I.font_texture,      I.bold_texture,
+                             I.fb.msaa_colour,    I.fb.resolve_colour, I.fb.mask_texture,
+                             I.fb.backdrop_colour};
+  glDeleteTextures(7, textures);
+  const GLuint rbs[] = {I.fb.msaa_depth, I.fb.mask_depth, I.fb.backdrop_depth};
+  glDeleteRenderbuffers(3, rbs);
+  const GLuint fbos[] = {I.shadow_fbo, I.fb.msaa_fbo, I.fb.resolve_fbo, I.fb.mask_fbo,
+                         I.fb.backdrop_fbo};
+  glDeleteFramebuffers(5, fbos);
 }
 
 void Renderer::Impl::Upload(const TriangleMesh& m, GpuMesh& g) {
@@ -357,18 +359,43 @@ bool Renderer::Impl::InitGl(int width, int height, std::string& error) {
   return true;
 }
 
+namespace {
+
+// A framebuffer of a colour texture (nearest filtering) and a depth and stencil renderbuffer,
+// bound. False when it is incomplete.
+bool TextureFramebuffer(int width, int height, GLint internal_format, GLenum format, GLuint& fbo,
+                        GLuint& colour, GLuint& depth) {
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenTextures(1, &colour);
+  glBindTexture(GL_TEXTURE_2D, colour);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, GL_UNSIGNED_BYTE,
+               nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+  return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+}  // namespace
+
 bool Renderer::Impl::EnsureFramebuffers(int width, int height, int samples, std::string& error) {
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
   if (fb.width == width && fb.height == height && fb.samples == samples) return true;
   if (fb.msaa_fbo != 0) {
-    const GLuint textures[] = {fb.msaa_colour, fb.resolve_colour, fb.mask_texture};
-    glDeleteTextures(3, textures);
-    const GLuint rbs[] = {fb.msaa_depth, fb.mask_depth};
-    glDeleteRenderbuffers(2, rbs);
-    const GLuint fbos[] = {fb.msaa_fbo, fb.resolve_fbo, fb.mask_fbo};
-    glDeleteFramebuffers(3, fbos);
+    const GLuint textures[] = {fb.msaa_colour, fb.resolve_colour, fb.mask_texture,
+                               fb.backdrop_colour};
+    glDeleteTextures(4, textures);
+    const GLuint rbs[] = {fb.msaa_depth, fb.mask_depth, fb.backdrop_depth};
+    glDeleteRenderbuffers(3, rbs);
+    const GLuint fbos[] = {fb.msaa_fbo, fb.resolve_fbo, fb.mask_fbo, fb.backdrop_fbo};
+    glDeleteFramebuffers(4, fbos);
   }
   fb = Framebuffers();
   fb.width = width;
@@ -411,21 +438,15 @@ bool Renderer::Impl::EnsureFramebuffers(int width, int height, int samples, std:
     return false;
   }
   // Highlight mask (single sample).
-  glGenFramebuffers(1, &fb.mask_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fb.mask_fbo);
-  glGenTextures(1, &fb.mask_texture);
-  glBindTexture(GL_TEXTURE_2D, fb.mask_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, fb.mask_texture, 0);
-  glGenRenderbuffers(1, &fb.mask_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, fb.mask_depth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            fb.mask_depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (!TextureFramebuffer(width, height, GL_R8, GL_RED, fb.mask_fbo, fb.mask_texture,
+                          fb.mask_depth)) {
     error = "the highlight mask framebuffer is incomplete";
+    return false;
+  }
+  // The backdrop, in the main framebuffer's formats so that copies are exact.
+  if (samples == 1 && !TextureFramebuffer(width, height, GL_RGBA8, GL_RGBA, fb.backdrop_fbo,
+                                          fb.backdrop_colour, fb.backdrop_depth)) {
+    error = "the backdrop framebuffer is incomplete";
     return false;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -73,6 +73,12 @@ struct Framebuffers {
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0;
   GLuint mask_fbo = 0, mask_texture = 0, mask_depth = 0;
+  // The backdrop (single sample only): colour and depth after the sky and the water of a frame
+  // without shadows, kept for the next frame with the same view (MainPass).
+  GLuint backdrop_fbo = 0, backdrop_colour = 0, backdrop_depth = 0;
+  bool backdrop_valid = false;
+  Camera backdrop_camera;
+  double backdrop_water_z = 0.0;
 };
 
 // Hull and deck of a box hull, in the vessel frame.
@@ -159,7 +165,9 @@ Eigen::Matrix4d SunViewProjection(const Eigen::Vector3d& sun, Eigen::Vector3d lo
 
 // draw_pass.cpp, in this order.
 void ShadowPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame);
-void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
+// Without shadows the sky and the water depend on the view alone: the main pass keeps them
+// (Framebuffers' backdrop) and copies them back for the next frame with the same view.
+void MainPass(Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
               const RenderOptions& options);
 void HighlightPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame);
 void MarkerPass(const Renderer::Impl& I, const std::vector<Eigen::Vector3d>& markers_V,

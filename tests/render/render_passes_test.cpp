@@ -1,6 +1,6 @@
 // The passes that the window's live view leans on: the halo of highlighted bodies, drawn only
-// over the highlight's bounds on the screen, and the lit program without the shadow map, for
-// frames drawn without shadows.
+// over the highlight's bounds on the screen; for frames drawn without shadows, the lit program
+// without the shadow map and the backdrop (sky and water) kept from the last frame.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -150,6 +150,44 @@ TEST(RenderShadows, AnImageWithoutThemIsTheShadowedOneWithTheShadowsLit) {
   EXPECT_GT(same, n / 2);             // sky, water and the sunlit faces
   EXPECT_GT(much_brighter, n / 200);  // the crane's shadow on the deck
   EXPECT_EQ(same + brighter + darker, n);
+}
+
+// Without shadows a renderer keeps the sky and the water of its last frame and copies them back
+// for a frame with the same view: the image is the one a new renderer draws, byte for byte, when
+// the bodies moved in between, and when the view changed (the kept backdrop is then not used).
+TEST(RenderBackdrop, AFrameOnAKeptBackdropIsTheImageDrawnAfresh) {
+  E4Lift e4;
+  const RenderState state = MakeRenderState(e4.model, e4.step.statics, "E4");
+  RenderState moved = state;
+  const int payload = e4.model.FindBody("payload");
+  ASSERT_GE(payload, 0);
+  moved.poses[payload].p += Eigen::Vector3d(1.5, -2.0, 3.0);
+  RenderOptions other_view = Options(false);
+  other_view.camera.eye += Eigen::Vector3d(4.0, 3.0, -2.0);
+  struct Frame {
+    const RenderState* state;
+    RenderOptions options;
+  };
+  const std::vector<Frame> frames = {{&state, Options(false)}, {&moved, Options(false)},
+                                     {&state, Options(false)}, {&moved, other_view},
+                                     {&moved, Options(true)},  {&moved, other_view},
+                                     {&state, Options(false)}};
+  Renderer kept(e4.model);
+  std::string error;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    Image image, fresh_image;
+    ASSERT_TRUE(kept.Render(*frames[i].state, frames[i].options, image, error)) << error;
+    Renderer fresh(e4.model);
+    ASSERT_TRUE(fresh.Render(*frames[i].state, frames[i].options, fresh_image, error)) << error;
+    EXPECT_TRUE(image.rgb == fresh_image.rgb) << "frame " << i;
+  }
+  // The frames differ among themselves, so that the comparisons above can fail.
+  Image a, b, c;
+  ASSERT_TRUE(kept.Render(state, Options(false), a, error)) << error;
+  ASSERT_TRUE(kept.Render(moved, Options(false), b, error)) << error;
+  ASSERT_TRUE(kept.Render(moved, other_view, c, error)) << error;
+  EXPECT_FALSE(a.rgb == b.rgb);
+  EXPECT_FALSE(b.rgb == c.rgb);
 }
 
 }  // namespace
