@@ -73,6 +73,12 @@ struct Framebuffers {
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0;
   GLuint mask_fbo = 0, mask_texture = 0, mask_depth = 0;
+  // The backdrop (single sample only): colour and depth after the sky and the water of a frame
+  // without shadows, kept for the next frame with the same view (MainPass).
+  GLuint backdrop_fbo = 0, backdrop_colour = 0, backdrop_depth = 0;
+  bool backdrop_valid = false;
+  Camera backdrop_camera;
+  double backdrop_water_z = 0.0;
 };
 
 // Hull and deck of a box hull, in the vessel frame.
@@ -126,7 +132,9 @@ struct Renderer::Impl {
   std::unique_ptr<OffscreenContext> context;
   bool gl_ready = false;
   std::vector<GpuMesh> gpu_meshes;
-  GLuint lit = 0, depth = 0, mask = 0, sky = 0, overlay = 0, marker = 0, halo = 0;
+  // lit_unshadowed: the lit program without the shadow map, for frames drawn without shadows.
+  GLuint lit = 0, lit_unshadowed = 0, depth = 0, mask = 0, sky = 0, overlay = 0, marker = 0,
+         halo = 0;
   GLuint empty_vao = 0;
   GLuint overlay_vao = 0, overlay_vbo = 0;
   GLuint marker_vao = 0, marker_vbo = 0;
@@ -157,7 +165,9 @@ Eigen::Matrix4d SunViewProjection(const Eigen::Vector3d& sun, Eigen::Vector3d lo
 
 // draw_pass.cpp, in this order.
 void ShadowPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame);
-void MainPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
+// Without shadows the sky and the water depend on the view alone: the main pass keeps them
+// (Framebuffers' backdrop) and copies them back for the next frame with the same view.
+void MainPass(Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame,
               const RenderOptions& options);
 void HighlightPass(const Renderer::Impl& I, const std::vector<Item>& items, const Frame& frame);
 void MarkerPass(const Renderer::Impl& I, const std::vector<Eigen::Vector3d>& markers_V,
