@@ -14,6 +14,7 @@ void PathRow::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBody
   }
   jac_a_.assign(static_cast<size_t>(6 + m_bodyA->getNumDofs()), 0.0);
   if (m_bodyB) jac_b_.assign(static_cast<size_t>(6 + m_bodyB->getNumDofs()), 0.0);
+  bool filled[2] = {false, false};
   // One Jacobian per link: sum_i d_i . v(p_i) = (sum_i d_i) . v(p_0) + w . sum_i (p_i - p_0) x
   // d_i over the points p_i on one link.
   done_.assign(points.size(), 0);
@@ -30,10 +31,19 @@ void PathRow::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBody
     }
     btMultiBody* mb = p.which == 0 ? m_bodyA : m_bodyB;
     std::vector<btScalar>& jac = p.which == 0 ? jac_a_ : jac_b_;
-    scratch_.assign(jac.size(), 0.0);
-    mb->fillConstraintJacobianMultiDof(p.link, p.p_W, ang, lin, scratch_.data(), data.scratch_r,
+    // Bullet writes every entry. The first link's straight into the sum (0 + x: as adding it to
+    // zeros, -0 becomes +0), the others through the scratch row.
+    const bool first = !filled[p.which];
+    filled[p.which] = true;
+    if (!first) scratch_.resize(jac.size());
+    mb->fillConstraintJacobianMultiDof(p.link, p.p_W, ang, lin,
+                                       first ? jac.data() : scratch_.data(), data.scratch_r,
                                        data.scratch_v, data.scratch_m);
-    for (size_t k = 0; k < jac.size(); ++k) jac[k] += scratch_[k];
+    if (first) {
+      for (double& x : jac) x = 0.0 + x;
+    } else {
+      for (size_t k = 0; k < jac.size(); ++k) jac[k] += scratch_[k];
+    }
   }
 
   btMultiBodySolverConstraint& row = AddRow(rows, this, data);

@@ -59,6 +59,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
       w.motion[i].Fit(s.time, values);
     }
   }
+  w.gravity_M = GravityInVessel(m);
   w.UpdateVessel(0.0);
   w.world.setGravity(ToBt(w.gravity_V));
   // PGS: up to 30 sweeps, stopping once no row's velocity changes by more than 1e-4 m/s in a
@@ -98,6 +99,10 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
            std::make_pair(w.bodies[b].multi, w.bodies[b].link);
   });
   w.joint_order.insert(w.joint_order.end(), w.kinematic_parts.begin(), w.kinematic_parts.end());
+  w.multi_bodies.assign(w.multis.size(), {});
+  for (size_t b = 0; b < n; ++b) {
+    if (w.bodies[b].multi >= 0) w.multi_bodies[w.bodies[b].multi].push_back(static_cast<int>(b));
+  }
 
   w.load_force.assign(n, Eigen::Vector3d::Zero());
   w.load_moment.assign(n, Eigen::Vector3d::Zero());

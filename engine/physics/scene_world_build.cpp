@@ -527,7 +527,8 @@ void SceneWorld::Impl::BuildSupports() {
                                            static_cast<int>(sup.vertices.size()), sup.stiffness);
     s.rows->SetPlane(true, sup.height);
     s.rows->finalizeMultiDof();
-    s.rows->Start(SupportVertices(bi));
+    SupportVertices(bi, scratch_vertices);
+    s.rows->Start(scratch_vertices);
     world.addMultiBodyConstraint(s.rows.get());
     support_of_body[b] = static_cast<int>(support_states.size());
     support_states.push_back(std::move(s));

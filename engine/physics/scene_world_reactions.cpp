@@ -34,19 +34,21 @@ void SceneWorld::Impl::BodyStates(std::vector<BodyState>& out) const {
   out.resize(model.bodies.size());
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     BodyState& s = out[b];
-    s.r = CogOf(static_cast<int>(b));
+    Eigen::Matrix3d R_VL;
+    LinkFrame(static_cast<int>(b), R_VL, s.r);  // s.r: the COG (CogOf)
     s.v = v[b];
     s.w = w[b];
-    s.I = InertiaV(static_cast<int>(b));
+    const Eigen::Matrix3d I = R_VL * bodies[b].inertia_L.asDiagonal() * R_VL.transpose();
+    s.I = I;  // InertiaV's
   }
 }
 
 void SceneWorld::Impl::UpdateJointWrenches() {
   const double h = time_step;
-  std::vector<Eigen::Vector3d>& f = scratch_f;
-  std::vector<Eigen::Vector3d>& m = scratch_m;
-  f = load_force;  // copies into kept buffers: no allocation per step
-  m = load_moment;
+  // Every load on each body: the step's added loads (load_force, load_moment, not read again
+  // before the next step clears them), then the rows' and constraints' forces.
+  std::vector<Eigen::Vector3d>& f = load_force;
+  std::vector<Eigen::Vector3d>& m = load_moment;
   const auto add_row = [&](PathRow& row) {
     const double force = row.Force(h);
     if (force == 0.0) return;
@@ -75,7 +77,8 @@ void SceneWorld::Impl::UpdateJointWrenches() {
     }
   }
   for (const SupportState& sup : support_states) {
-    const std::vector<btVector3> p = SupportVertices(sup.body);
+    std::vector<btVector3>& p = scratch_vertices;
+    SupportVertices(sup.body, p);
     const std::vector<btVector3>& force = sup.rows->forces();
     for (size_t i = 0; i < p.size() && i < force.size(); ++i) {
       f[static_cast<size_t>(sup.body)] += ToEigen(force[i]);

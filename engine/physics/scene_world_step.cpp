@@ -53,6 +53,12 @@ void SceneWorld::Impl::MoveDrivenCranes() {
     kin.Poses(kin_config, kin_poses);
     kin_poses_from = kin_config.actuator;
   }
+  // The rates are a function of the poses at the start and at the end of the step. A step that
+  // moves nothing after one that moved nothing starts and ends where the last one did (UpdatePoses
+  // put the parts on kin_poses): its rates are the last step's.
+  const bool steady = !moved && kin_rates_steady;
+  kin_rates_steady = !moved;
+  if (steady) return;
   for (int b : kinematic_parts) {
     const Eigen::Vector3d& cog = bodies[b].cog_B;
     kin_v[b] = (kin_poses[b].Apply(cog) - poses[b].Apply(cog)) / h;
@@ -116,17 +122,20 @@ void SceneWorld::Impl::Velocities(std::vector<Eigen::Vector3d>& v,
   std::vector<btVector3>& vel = scratch_vel;
   for (size_t i = 0; i < multis.size(); ++i) {
     const btMultiBody& mb = *multis[i].mb;
-    omega.assign(static_cast<size_t>(mb.getNumLinks() + 1), btVector3(0, 0, 0));
-    vel.assign(omega.size(), btVector3(0, 0, 0));
-    if (mb.getNumLinks() > 0) mb.compTreeLinkVelocities(omega.data(), vel.data());
-    for (size_t b = 0; b < model.bodies.size(); ++b) {
-      if (bodies[b].multi != static_cast<int>(i)) continue;
+    const std::vector<int>& on = multi_bodies[i];
+    if (on.empty()) continue;
+    if (mb.getNumLinks() > 0) {
+      omega.assign(static_cast<size_t>(mb.getNumLinks() + 1), btVector3(0, 0, 0));
+      vel.assign(omega.size(), btVector3(0, 0, 0));
+      mb.compTreeLinkVelocities(omega.data(), vel.data());
+    }
+    for (int b : on) {
       const int link = bodies[b].link;
       if (link < 0) {
         v[b] = ToEigen(mb.getBaseVel());
         w[b] = ToEigen(mb.getBaseOmega());
       } else {
-        const btMatrix3x3& R = LinkTransform(static_cast<int>(b)).getBasis();
+        const btMatrix3x3& R = LinkTransform(b).getBasis();
         v[b] = ToEigen(R * vel[static_cast<size_t>(link + 1)]);
         w[b] = ToEigen(R * omega[static_cast<size_t>(link + 1)]);
       }
@@ -176,7 +185,7 @@ Eigen::Matrix3d SceneWorld::Impl::InertiaV(int b) const {
 }
 
 void SceneWorld::Impl::UpdateVessel(double t) {
-  const Eigen::Vector3d g_M = GravityInVessel(model);
+  const Eigen::Vector3d& g_M = gravity_M;
   if (!model.vessel.has_motion) {
     gravity_V = g_M;
     omega_V.setZero();
@@ -207,15 +216,18 @@ std::string SceneWorld::Impl::NonFiniteState() const {
       return "body '" + model.bodies[b].name + "': pose";
     }
   }
-  // Velocities: each multibody's base twist and joint rates, as Bullet holds them.
-  for (size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies[b].multi < 0) continue;
-    const btMultiBody& mb = *multis[static_cast<size_t>(bodies[b].multi)].mb;
+  // Velocities: each multibody's base twist and joint rates, as Bullet holds them; the first
+  // body on a multibody that is not finite is named.
+  int worst = -1;
+  for (size_t i = 0; i < multis.size(); ++i) {
+    if (multi_bodies[i].empty()) continue;
+    const btMultiBody& mb = *multis[i].mb;
     const btScalar* qd = mb.getVelocityVector();
-    for (int i = 0; i < 6 + mb.getNumDofs(); ++i) {
-      if (!std::isfinite(qd[i])) return "body '" + model.bodies[b].name + "': velocity";
-    }
+    bool finite = true;
+    for (int k = 0; k < 6 + mb.getNumDofs() && finite; ++k) finite = std::isfinite(qd[k]);
+    if (!finite && (worst < 0 || multi_bodies[i].front() < worst)) worst = multi_bodies[i].front();
   }
+  if (worst >= 0) return "body '" + model.bodies[static_cast<size_t>(worst)].name + "': velocity";
   for (size_t r = 0; r < ropes.size(); ++r) {
     if (!std::isfinite(ropes[r].tension)) return "rope '" + model.ropes[r].name + "': tension";
   }
@@ -444,16 +456,18 @@ double SceneWorld::Impl::RopeRestLength(int r) const {
   return UnstretchedLength(rope, payout);
 }
 
-std::vector<btVector3> SceneWorld::Impl::SupportVertices(int b) const {
-  std::vector<btVector3> out;
+void SceneWorld::Impl::SupportVertices(int b, std::vector<btVector3>& out) const {
+  out.clear();
   for (int v : model.bodies[b].supports.vertices) {
     out.push_back(ToBt(poses[b].Apply(model.bodies[b].vertices[v].p_B)));
   }
-  return out;
 }
 
 void SceneWorld::Impl::UpdateSupports() {
-  for (SupportState& s : support_states) s.rows->Prepare(SupportVertices(s.body));
+  for (SupportState& s : support_states) {
+    SupportVertices(s.body, scratch_vertices);
+    s.rows->Prepare(scratch_vertices);
+  }
 }
 
 void SceneWorld::Impl::ReadSupports() {

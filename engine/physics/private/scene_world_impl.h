@@ -169,13 +169,16 @@ struct SceneWorld::Impl {
   // step that moves none of them keeps the poses.
   std::vector<double> kin_poses_from;
   std::vector<int> pose_actuators;
+  bool kin_rates_steady = false;  // the last step moved no driven part (MoveDrivenCranes)
   std::vector<Eigen::Vector3d> kin_v, kin_w;
   std::vector<std::vector<bool>> tree_edge;  // per body and coupling index: a tree joint
   std::vector<ActuatorState> actuators;
   std::vector<RopeState> ropes;
   std::vector<Pose> poses;  // current X_VB of every body
 
-  // Vessel state at the start of the current step.
+  // Gravity in the mean vessel axes (static heel and trim: constant), and the vessel state at
+  // the start of the current step.
+  Eigen::Vector3d gravity_M = Eigen::Vector3d(0, 0, -9.80665);
   Eigen::Vector3d gravity_V = Eigen::Vector3d(0, 0, -9.80665);
   Eigen::Vector3d omega_V = Eigen::Vector3d::Zero();
   Eigen::Vector3d alpha_V = Eigen::Vector3d::Zero();
@@ -199,9 +202,11 @@ struct SceneWorld::Impl {
   std::vector<BodyState> state_before;  // at the start of the current step
   std::vector<BodyState> state_after;   // scratch
   mutable std::vector<btVector3> scratch_omega, scratch_vel;
+  // Per multibody, the bodies on it (body order): Velocities' read-back.
+  std::vector<std::vector<int>> multi_bodies;
   mutable std::vector<Eigen::Vector3d> scratch_v, scratch_w;
-  std::vector<Eigen::Vector3d> scratch_f, scratch_m;  // UpdateJointWrenches' sums
-  RopePathScratch path_scratch;                       // UpdatePaths' working space
+  std::vector<btVector3> scratch_vertices;  // support vertices, V frame
+  RopePathScratch path_scratch;             // UpdatePaths' working space
 
   double Time() const { return static_cast<double>(step_count) * time_step; }
 
@@ -344,8 +349,8 @@ struct SceneWorld::Impl {
   std::vector<SupportState> support_states;
   std::vector<int> support_of_body;  // per body: index into support_states, or -1
 
-  // The support vertices of a body where they are now (poses), V frame.
-  std::vector<btVector3> SupportVertices(int b) const;
+  // The support vertices of a body where they are now (poses), V frame, into `out`.
+  void SupportVertices(int b, std::vector<btVector3>& out) const;
 
   // One SupportRows per body with supports, on its plane at `height`; vertices that stand on it
   // now are anchored where they stand.
