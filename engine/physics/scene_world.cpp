@@ -123,7 +123,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   }
   w.UpdatePaths();
   w.BuildSupports();
-  w.BodyStates(w.state_before);
+  w.BodyStates(w.state_after);  // the start of the first step
 }
 
 SceneWorld::~SceneWorld() = default;
@@ -190,10 +190,12 @@ double SceneWorld::ActuatorTarget(int actuator) const {
 
 Wrench SceneWorld::CouplingReaction(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
+  impl_->EnsureJointWrenches();
   return impl_->CouplingWrench(body, 0);
 }
 
 Wrench SceneWorld::ExtraCouplingReaction(int index) const {
+  impl_->EnsureJointWrenches();
   int i = index;
   for (size_t b = 0; b < impl_->model.bodies.size(); ++b) {
     const int extra = static_cast<int>(impl_->model.bodies[b].extra.size());
@@ -205,6 +207,7 @@ Wrench SceneWorld::ExtraCouplingReaction(int index) const {
 
 Wrench SceneWorld::BaseReaction(int crane) const {
   CheckIndex(crane, impl_->base_reactions.size(), "crane");
+  impl_->EnsureJointWrenches();
   return impl_->base_reactions[crane];
 }
 
@@ -243,13 +246,14 @@ void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen
   if (!v.allFinite() || !w.allFinite()) Refuse("velocities must be finite");
   // The body's whole tree moves with it as one rigid body: the base's COG at v + w x (r_base -
   // r_body), every joint at rest relative to its parent.
+  impl_->EnsureJointWrenches();  // the last step's, from the state this replaces
   btMultiBody& mb = *impl_->multis[m.multi].mb;
   const Eigen::Vector3d r_body = ToEigen(impl_->LinkTransform(body).getOrigin());
   const Eigen::Vector3d r_base = ToEigen(mb.getBasePos());
   mb.setBaseVel(ToBt(Eigen::Vector3d(v + w.cross(r_base - r_body))));
   mb.setBaseOmega(ToBt(w));
   for (int i = 0; i < mb.getNumDofs(); ++i) mb.getJointVelMultiDof(0)[i] = 0;
-  impl_->BodyStates(impl_->state_before);
+  impl_->BodyStates(impl_->state_after);  // the start of the next step
 }
 
 double SceneWorld::RopeLineTension(int rope) const {
@@ -276,6 +280,7 @@ std::vector<bool> SceneWorld::RopeTouched(int rope) const {
 
 void SceneWorld::SetRopeActive(int rope, bool active) {
   CheckIndex(rope, impl_->ropes.size(), "rope");
+  impl_->EnsureJointWrenches();  // the last step's, with the rope as it was
   impl_->ropes[rope].active = active;
 }
 
@@ -319,10 +324,15 @@ double SceneWorld::MechanicalEnergy() const {
 void SceneWorld::SetSupportHeight(int body, double height_m) {
   SupportRows& rows = impl_->SupportsOrRefuse(body);
   if (!std::isfinite(height_m)) Refuse("support height must be finite");
+  impl_->EnsureJointWrenches();
   rows.SetPlane(true, height_m);
 }
 
-void SceneWorld::RemoveSupportPlane(int body) { impl_->SupportsOrRefuse(body).SetPlane(false, 0); }
+void SceneWorld::RemoveSupportPlane(int body) {
+  SupportRows& rows = impl_->SupportsOrRefuse(body);
+  impl_->EnsureJointWrenches();
+  rows.SetPlane(false, 0);
+}
 
 double SceneWorld::SupportHeight(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");

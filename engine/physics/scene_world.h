@@ -92,7 +92,9 @@
 // The rates are the step's velocity changes over h (m (v+ - v) / h; I (w+ - w) / h + w+ x I w+,
 // at the start-of-step COG and inertia), so the read-outs are exact at rest and O(h) in
 // motion. A pin or fixed coupling that is a row or a constraint is read from its impulses. A
-// crane's base reaction is the sum over its parts whose parent is the vessel. Winches and
+// crane's base reaction is the sum over its parts whose parent is the vessel. The sums are
+// made when a reaction of the step is first read (every step for a driven crane's drive loads):
+// the same numbers, and a run that never reads them does not pay for them. Winches and
 // cylinders standing on the vessel act through their rope or cylinder, not the base, as in
 // statics; so do pins and fixed couplings from a hook, load or rigging body to a crane part.
 //

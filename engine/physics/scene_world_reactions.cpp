@@ -44,6 +44,17 @@ void SceneWorld::Impl::BodyStates(std::vector<BodyState>& out) const {
 }
 
 void SceneWorld::Impl::UpdateJointWrenches() {
+  BodyStates(state_after);
+  wrenches_pending = true;
+}
+
+void SceneWorld::Impl::EnsureJointWrenches() {
+  if (!wrenches_pending) return;
+  wrenches_pending = false;
+  SumJointWrenches();
+}
+
+void SceneWorld::Impl::SumJointWrenches() {
   const double h = time_step;
   // Every load on each body: the step's added loads (load_force, load_moment, not read again
   // before the next step clears them), then the rows' and constraints' forces.
@@ -85,8 +96,7 @@ void SceneWorld::Impl::UpdateJointWrenches() {
       m[static_cast<size_t>(sup.body)] += ToEigen(p[i]).cross(ToEigen(force[i]));
     }
   }
-  std::vector<BodyState>& after = state_after;
-  BodyStates(after);
+  const std::vector<BodyState>& after = state_after;
   const size_t n = model.bodies.size();
   joint_wrench.assign(n, Wrench{});
   for (size_t b = 0; b < n; ++b) {
@@ -118,7 +128,6 @@ void SceneWorld::Impl::UpdateJointWrenches() {
     w.force += joint_wrench[b].force;
     w.moment += joint_wrench[b].moment - w.point.cross(joint_wrench[b].force);
   }
-  state_before.swap(state_after);  // the start of the next step
 }
 
 Wrench SceneWorld::Impl::FixedLoopWrench(const FixedLoop& loop) const {

@@ -240,6 +240,8 @@ std::string SceneWorld::Impl::NonFiniteState() const {
 }
 
 void SceneWorld::Impl::Step() {
+  wrenches_pending = false;  // the last step's reactions, if nobody asked, are not needed
+  state_before.swap(state_after);
   UpdateVessel(Time());
   world.setGravity(ToBt(gravity_V));
   for (Multi& m : multis) m.mb->clearForcesAndTorques();
@@ -259,7 +261,9 @@ void SceneWorld::Impl::Step() {
   UpdatePaths();
   UpdateJointWrenches();
   for (ActuatorState& s : actuators) {
-    if (s.drive_body >= 0) s.load = DriveLoad(s);
+    if (s.drive_body < 0) continue;
+    EnsureJointWrenches();
+    s.load = DriveLoad(s);
   }
 }
 

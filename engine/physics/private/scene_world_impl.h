@@ -199,8 +199,10 @@ struct SceneWorld::Impl {
   std::vector<Wrench> joint_wrench;
   std::vector<Wrench> base_reactions;
   struct BodyState;
-  std::vector<BodyState> state_before;  // at the start of the current step
-  std::vector<BodyState> state_after;   // scratch
+  // At the start and at the end of the last step (state_after: the start of the next one; Step
+  // swaps them first).
+  std::vector<BodyState> state_before;
+  std::vector<BodyState> state_after;
   mutable std::vector<btVector3> scratch_omega, scratch_vel;
   // Per multibody, the bodies on it (body order): Velocities' read-back.
   std::vector<std::vector<int>> multi_bodies;
@@ -323,7 +325,15 @@ struct SceneWorld::Impl {
   // of the momentum of the body and everything below it, less every other load on them. Loads:
   // the forces added to the body this step (rope weights, tuggers, inertial loads, damping),
   // the rows' forces at their points, the fixed loop constraints, and gravity.
+  // The reactions are summed when first asked for (EnsureJointWrenches), from what the step
+  // left: its loads, the rows' points and impulses, the states before and after it. Nothing
+  // changes those until the next step or a call that changes them (which sums first), so the
+  // sums are those of an eager computation, and a run that never asks does not pay for them.
+  // UpdateJointWrenches, at the end of every step: the state after it, and the sums pending.
   void UpdateJointWrenches();
+  void EnsureJointWrenches();
+  void SumJointWrenches();
+  bool wrenches_pending = false;
 
   // What a fixed loop constraint exerted on its child over the last step, moment about the V
   // origin. Bullet's rows (btMultiBodyFixedConstraint): three along the vessel axes at the
