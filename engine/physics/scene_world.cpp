@@ -143,9 +143,11 @@ double SceneWorld::time_step_sec() const { return impl_->time_step; }
 std::array<double, 6> SceneWorld::VesselMotion() const {
   std::array<double, 6> q{};
   if (!impl_->model.vessel.has_motion) return q;
+  // From the last step's intervals: the same interval, found without a search.
+  std::array<size_t, 6> hint = impl_->motion_hint;
   for (size_t i = 0; i < 6; ++i) {
     double rate = 0.0, accel = 0.0;
-    impl_->motion[i].Eval(impl_->Time(), q[i], rate, accel);
+    impl_->motion[i].Eval(impl_->Time(), hint[i], q[i], rate, accel);
   }
   return q;
 }
@@ -223,18 +225,16 @@ Pose SceneWorld::BodyPose(int body) const {
   return impl_->poses[body];
 }
 
+// state_after holds Velocities() of the current state: taken at construction, at the end of
+// every step and by SetBodyVelocity, the only times the state changes.
 Eigen::Vector3d SceneWorld::BodyVelocity(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
-  std::vector<Eigen::Vector3d> v, w;
-  impl_->Velocities(v, w);
-  return v[body];
+  return impl_->state_after[static_cast<size_t>(body)].v;
 }
 
 Eigen::Vector3d SceneWorld::BodyAngularVelocity(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
-  std::vector<Eigen::Vector3d> v, w;
-  impl_->Velocities(v, w);
-  return w[body];
+  return impl_->state_after[static_cast<size_t>(body)].w;
 }
 
 void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
