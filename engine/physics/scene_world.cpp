@@ -59,6 +59,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
       w.motion[i].Fit(s.time, values);
     }
   }
+  w.gravity_M = GravityInVessel(m);
   w.UpdateVessel(0.0);
   w.world.setGravity(ToBt(w.gravity_V));
   // PGS: up to 30 sweeps, stopping once no row's velocity changes by more than 1e-4 m/s in a
@@ -98,6 +99,10 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
            std::make_pair(w.bodies[b].multi, w.bodies[b].link);
   });
   w.joint_order.insert(w.joint_order.end(), w.kinematic_parts.begin(), w.kinematic_parts.end());
+  w.multi_bodies.assign(w.multis.size(), {});
+  for (size_t b = 0; b < n; ++b) {
+    if (w.bodies[b].multi >= 0) w.multi_bodies[w.bodies[b].multi].push_back(static_cast<int>(b));
+  }
 
   w.load_force.assign(n, Eigen::Vector3d::Zero());
   w.load_moment.assign(n, Eigen::Vector3d::Zero());
@@ -118,7 +123,7 @@ SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
   }
   w.UpdatePaths();
   w.BuildSupports();
-  w.BodyStates(w.state_before);
+  w.BodyStates(w.state_after);  // the start of the first step
 }
 
 SceneWorld::~SceneWorld() = default;
@@ -138,9 +143,11 @@ double SceneWorld::time_step_sec() const { return impl_->time_step; }
 std::array<double, 6> SceneWorld::VesselMotion() const {
   std::array<double, 6> q{};
   if (!impl_->model.vessel.has_motion) return q;
+  // From the last step's intervals: the same interval, found without a search.
+  std::array<size_t, 6> hint = impl_->motion_hint;
   for (size_t i = 0; i < 6; ++i) {
     double rate = 0.0, accel = 0.0;
-    impl_->motion[i].Eval(impl_->Time(), q[i], rate, accel);
+    impl_->motion[i].Eval(impl_->Time(), hint[i], q[i], rate, accel);
   }
   return q;
 }
@@ -185,10 +192,12 @@ double SceneWorld::ActuatorTarget(int actuator) const {
 
 Wrench SceneWorld::CouplingReaction(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
+  impl_->EnsureJointWrenches();
   return impl_->CouplingWrench(body, 0);
 }
 
 Wrench SceneWorld::ExtraCouplingReaction(int index) const {
+  impl_->EnsureJointWrenches();
   int i = index;
   for (size_t b = 0; b < impl_->model.bodies.size(); ++b) {
     const int extra = static_cast<int>(impl_->model.bodies[b].extra.size());
@@ -200,6 +209,7 @@ Wrench SceneWorld::ExtraCouplingReaction(int index) const {
 
 Wrench SceneWorld::BaseReaction(int crane) const {
   CheckIndex(crane, impl_->base_reactions.size(), "crane");
+  impl_->EnsureJointWrenches();
   return impl_->base_reactions[crane];
 }
 
@@ -215,18 +225,16 @@ Pose SceneWorld::BodyPose(int body) const {
   return impl_->poses[body];
 }
 
+// state_after holds Velocities() of the current state: taken at construction, at the end of
+// every step and by SetBodyVelocity, the only times the state changes.
 Eigen::Vector3d SceneWorld::BodyVelocity(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
-  std::vector<Eigen::Vector3d> v, w;
-  impl_->Velocities(v, w);
-  return v[body];
+  return impl_->state_after[static_cast<size_t>(body)].v;
 }
 
 Eigen::Vector3d SceneWorld::BodyAngularVelocity(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");
-  std::vector<Eigen::Vector3d> v, w;
-  impl_->Velocities(v, w);
-  return w[body];
+  return impl_->state_after[static_cast<size_t>(body)].w;
 }
 
 void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
@@ -238,13 +246,14 @@ void SceneWorld::SetBodyVelocity(int body, const Eigen::Vector3d& v, const Eigen
   if (!v.allFinite() || !w.allFinite()) Refuse("velocities must be finite");
   // The body's whole tree moves with it as one rigid body: the base's COG at v + w x (r_base -
   // r_body), every joint at rest relative to its parent.
+  impl_->EnsureJointWrenches();  // the last step's, from the state this replaces
   btMultiBody& mb = *impl_->multis[m.multi].mb;
   const Eigen::Vector3d r_body = ToEigen(impl_->LinkTransform(body).getOrigin());
   const Eigen::Vector3d r_base = ToEigen(mb.getBasePos());
   mb.setBaseVel(ToBt(Eigen::Vector3d(v + w.cross(r_base - r_body))));
   mb.setBaseOmega(ToBt(w));
   for (int i = 0; i < mb.getNumDofs(); ++i) mb.getJointVelMultiDof(0)[i] = 0;
-  impl_->BodyStates(impl_->state_before);
+  impl_->BodyStates(impl_->state_after);  // the start of the next step
 }
 
 double SceneWorld::RopeLineTension(int rope) const {
@@ -271,6 +280,7 @@ std::vector<bool> SceneWorld::RopeTouched(int rope) const {
 
 void SceneWorld::SetRopeActive(int rope, bool active) {
   CheckIndex(rope, impl_->ropes.size(), "rope");
+  impl_->EnsureJointWrenches();  // the last step's, with the rope as it was
   impl_->ropes[rope].active = active;
 }
 
@@ -314,10 +324,15 @@ double SceneWorld::MechanicalEnergy() const {
 void SceneWorld::SetSupportHeight(int body, double height_m) {
   SupportRows& rows = impl_->SupportsOrRefuse(body);
   if (!std::isfinite(height_m)) Refuse("support height must be finite");
+  impl_->EnsureJointWrenches();
   rows.SetPlane(true, height_m);
 }
 
-void SceneWorld::RemoveSupportPlane(int body) { impl_->SupportsOrRefuse(body).SetPlane(false, 0); }
+void SceneWorld::RemoveSupportPlane(int body) {
+  SupportRows& rows = impl_->SupportsOrRefuse(body);
+  impl_->EnsureJointWrenches();
+  rows.SetPlane(false, 0);
+}
 
 double SceneWorld::SupportHeight(int body) const {
   CheckIndex(body, impl_->poses.size(), "body");

@@ -34,19 +34,32 @@ void SceneWorld::Impl::BodyStates(std::vector<BodyState>& out) const {
   out.resize(model.bodies.size());
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     BodyState& s = out[b];
-    s.r = CogOf(static_cast<int>(b));
+    Eigen::Matrix3d R_VL;
+    LinkFrame(static_cast<int>(b), R_VL, s.r);  // s.r: the COG (CogOf)
     s.v = v[b];
     s.w = w[b];
-    s.I = InertiaV(static_cast<int>(b));
+    const Eigen::Matrix3d I = R_VL * bodies[b].inertia_L.asDiagonal() * R_VL.transpose();
+    s.I = I;  // InertiaV's
   }
 }
 
 void SceneWorld::Impl::UpdateJointWrenches() {
+  BodyStates(state_after);
+  wrenches_pending = true;
+}
+
+void SceneWorld::Impl::EnsureJointWrenches() {
+  if (!wrenches_pending) return;
+  wrenches_pending = false;
+  SumJointWrenches();
+}
+
+void SceneWorld::Impl::SumJointWrenches() {
   const double h = time_step;
-  std::vector<Eigen::Vector3d>& f = scratch_f;
-  std::vector<Eigen::Vector3d>& m = scratch_m;
-  f = load_force;  // copies into kept buffers: no allocation per step
-  m = load_moment;
+  // Every load on each body: the step's added loads (load_force, load_moment, not read again
+  // before the next step clears them), then the rows' and constraints' forces.
+  std::vector<Eigen::Vector3d>& f = load_force;
+  std::vector<Eigen::Vector3d>& m = load_moment;
   const auto add_row = [&](PathRow& row) {
     const double force = row.Force(h);
     if (force == 0.0) return;
@@ -75,15 +88,15 @@ void SceneWorld::Impl::UpdateJointWrenches() {
     }
   }
   for (const SupportState& sup : support_states) {
-    const std::vector<btVector3> p = SupportVertices(sup.body);
+    std::vector<btVector3>& p = scratch_vertices;
+    SupportVertices(sup.body, p);
     const std::vector<btVector3>& force = sup.rows->forces();
     for (size_t i = 0; i < p.size() && i < force.size(); ++i) {
       f[static_cast<size_t>(sup.body)] += ToEigen(force[i]);
       m[static_cast<size_t>(sup.body)] += ToEigen(p[i]).cross(ToEigen(force[i]));
     }
   }
-  std::vector<BodyState>& after = state_after;
-  BodyStates(after);
+  const std::vector<BodyState>& after = state_after;
   const size_t n = model.bodies.size();
   joint_wrench.assign(n, Wrench{});
   for (size_t b = 0; b < n; ++b) {
@@ -115,7 +128,6 @@ void SceneWorld::Impl::UpdateJointWrenches() {
     w.force += joint_wrench[b].force;
     w.moment += joint_wrench[b].moment - w.point.cross(joint_wrench[b].force);
   }
-  state_before.swap(state_after);  // the start of the next step
 }
 
 Wrench SceneWorld::Impl::FixedLoopWrench(const FixedLoop& loop) const {
