@@ -50,6 +50,7 @@ target_link_libraries(liftplan_model PUBLIC liftplan_compile PRIVATE liftplan_op
 
 add_library(liftplan_statics STATIC
   statics/diagnosis.cpp
+  statics/friction.cpp
   statics/problem.cpp
   statics/solver.cpp
   statics/statics.cpp

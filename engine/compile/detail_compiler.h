@@ -185,6 +185,10 @@ class Compiler {
 
   void ReadRaoSource(const DocNode* n, const DocNode* reference);
 
+  // An `rao` mapping gives exactly one of `file` and `method` (an error at `n` otherwise).
+  bool OneRaoSource(const DocNode* n, const std::string& what, const DocNode* file,
+                    const DocNode* method);
+
   // `rao: {file: NAME.4 | NAME.csv, ulen: L}`: the file's kind and resolved path; false when
   // it was refused.
   bool ReadRaoFile(MapReader& r, const DocNode* file, RaoSource& kind, std::string& path,

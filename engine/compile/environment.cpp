@@ -173,10 +173,7 @@ void Compiler::ReadRaoSource(const DocNode* n, const DocNode* reference) {
   e.rao_loc = n->loc;
   const DocNode* file = r.Get("file");
   const DocNode* method = r.Get("method");
-  if ((file == nullptr) == (method == nullptr)) {
-    Error(n->loc, std::string("environment: rao: expected either 'file' (a WAMIT .4 or CSV RAO "
-                              "table) or 'method: box_barge', found ") +
-                      (file ? "both" : "neither"));
+  if (!OneRaoSource(n, "environment: rao", file, method)) {
     r.Finish();
     return;
   }
@@ -189,6 +186,16 @@ void Compiler::ReadRaoSource(const DocNode* n, const DocNode* reference) {
     return;
   }
   ReadBoxBarge(r, method, reference);
+}
+
+bool Compiler::OneRaoSource(const DocNode* n, const std::string& what, const DocNode* file,
+                            const DocNode* method) {
+  if ((file == nullptr) != (method == nullptr)) return true;
+  Error(n->loc, what +
+                    ": expected either 'file' (a WAMIT .4 or CSV RAO table) or 'method: "
+                    "box_barge', found " +
+                    (file ? "both" : "neither"));
+  return false;
 }
 
 bool Compiler::ReadRaoFile(MapReader& r, const DocNode* file, RaoSource& kind, std::string& path,
@@ -328,11 +335,7 @@ void Compiler::ReadTarget(const DocNode::Entry& entry) {
       t.rao_loc = rao->loc;
       file = q.Get("file");
       method = q.Get("method");
-      if ((file == nullptr) == (method == nullptr)) {
-        Error(rao->loc, r.What("rao") +
-                            ": expected either 'file' (a WAMIT .4 or CSV RAO table) or 'method: "
-                            "box_barge', found " +
-                            (file ? "both" : "neither"));
+      if (!OneRaoSource(rao, r.What("rao"), file, method)) {
         file = method = nullptr;  // and its other keys are not called unknown
       } else if (file != nullptr) {
         ReadRaoFile(q, file, t.rao, t.rao_file, t.ulen, t.rao_loc);

@@ -88,6 +88,15 @@ double BuildUp(const Environment& e, double t) {
   return t < e.build_up ? 0.5 * (1.0 - std::cos(kPi * t / e.build_up)) : 1.0;
 }
 
+// An RAO table from its file (`kind` kWamit4 or kCsv), about `reference`.
+bool ReadRaoTableFile(RaoSource kind, const std::string& file, double ulen,
+                      const Eigen::Vector3d& reference, RaoTable& table, Diagnostics& diag) {
+  const bool read = kind == RaoSource::kWamit4 ? ReadWamit4(file, ulen, table, diag)
+                                               : ReadRaoCsv(file, table, diag);
+  table.reference = reference;
+  return read;
+}
+
 // Refuses a table whose periods do not bracket the environment's governing period, or that does
 // not cover `heading` (the waves' heading relative to the vessel's bow; every heading a
 // short-crested sea spreads over).
@@ -120,22 +129,13 @@ void CheckCoverage(const RaoTable& table, const Environment& e, double heading, 
 bool TargetRaos(const SceneModel& model, const TargetVessel& v, RaoTable& table,
                 Diagnostics& diag) {
   const size_t errors = diag.errors().size();
-  switch (v.rao) {
-    case RaoSource::kWamit4:
-      if (!ReadWamit4(v.rao_file, v.ulen, table, diag)) return false;
-      table.reference = v.reference;
-      break;
-    case RaoSource::kCsv:
-      if (!ReadRaoCsv(v.rao_file, table, diag)) return false;
-      table.reference = v.reference;
-      break;
-    case RaoSource::kBoxBarge: {
-      const BoxBarge b = TargetBarge(v);
-      if (!Stable(b, v.rao_loc, "environment: target '" + v.name + "': rao", diag)) return false;
-      table = BargeTable(b);
-      return true;  // its periods and headings cover every sea
-    }
+  if (v.rao == RaoSource::kBoxBarge) {
+    const BoxBarge b = TargetBarge(v);
+    if (!Stable(b, v.rao_loc, "environment: target '" + v.name + "': rao", diag)) return false;
+    table = BargeTable(b);
+    return true;  // its periods and headings cover every sea
   }
+  if (!ReadRaoTableFile(v.rao, v.rao_file, v.ulen, v.reference, table, diag)) return false;
   CheckCoverage(table, model.environment, model.environment.heading - v.heading, diag);
   return diag.errors().size() == errors;
 }
@@ -170,19 +170,12 @@ bool TargetPointHeave(const SceneModel& model, int target, const Eigen::Vector3d
 bool EnvironmentRaos(const SceneModel& model, RaoTable& table, Diagnostics& diag) {
   const Environment& e = model.environment;
   const size_t errors = diag.errors().size();
-  switch (e.rao) {
-    case Environment::RaoSource::kWamit4:
-      if (!ReadWamit4(e.rao_file, e.ulen, table, diag)) return false;
-      break;
-    case Environment::RaoSource::kCsv:
-      if (!ReadRaoCsv(e.rao_file, table, diag)) return false;
-      break;
-    case Environment::RaoSource::kBoxBarge:
-      if (!BoxBargeStable(model, diag)) return false;
-      table = BoxBargeTable(model);
-      break;
+  if (e.rao == RaoSource::kBoxBarge) {
+    if (!BoxBargeStable(model, diag)) return false;
+    table = BoxBargeTable(model);
+  } else if (!ReadRaoTableFile(e.rao, e.rao_file, e.ulen, e.reference, table, diag)) {
+    return false;
   }
-  if (e.rao != Environment::RaoSource::kBoxBarge) table.reference = e.reference;
   CheckCoverage(table, e, e.heading, diag);
   return diag.errors().size() == errors;
 }
