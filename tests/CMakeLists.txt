@@ -18,6 +18,7 @@ add_executable(liftplan_tests
   engine/statics/statics_support_friction_test.cpp
   engine/physics/physics_test.cpp
   engine/physics/scene_world_test.cpp
+  engine/physics/scene_world_direct_test.cpp
   engine/physics/scene_world_failure_test.cpp
   engine/physics/scene_world_motion_test.cpp
   engine/physics/scene_world_reactions_test.cpp

@@ -217,6 +217,7 @@ double SceneWorld::ActuatorLoad(int actuator) const {
   CheckIndex(actuator, impl_->actuators.size(), "actuator");
   const Actuator& a = impl_->model.actuators[actuator];
   if (a.kind == Actuator::Kind::kTuggerWinch) return RopeLineTension(a.rope);
+  impl_->EnsureJointWrenches();  // a driven crane's drive loads
   return impl_->actuators[actuator].load;
 }
 
@@ -292,6 +293,10 @@ void SceneWorld::SetTuggerTension(int rope, double tension_newton) {
 }
 
 int SceneWorld::SolverSweeps() const { return impl_->solver.m_analyticsData.m_numIterationsUsed; }
+
+int64_t SceneWorld::DirectSteps() const { return impl_->world.direct_steps(); }
+
+void SceneWorld::SetDirectSolve(bool on) { impl_->solver.direct_enabled = on; }
 
 void SceneWorld::SetSettlingDamping(double rate_per_sec) {
   if (!(std::isfinite(rate_per_sec) && rate_per_sec >= 0)) Refuse("damping must be >= 0 1/s");

@@ -93,17 +93,24 @@
 // at the start-of-step COG and inertia), so the read-outs are exact at rest and O(h) in
 // motion. A pin or fixed coupling that is a row or a constraint is read from its impulses. A
 // crane's base reaction is the sum over its parts whose parent is the vessel. The sums are
-// made when a reaction of the step is first read (every step for a driven crane's drive loads):
-// the same numbers, and a run that never reads them does not pay for them. Winches and
+// made when a reaction of the step is first read (so are a driven crane's drive loads, but
+// every step where a drive's speed falls with its load): the same numbers, and a run that never
+// reads them does not pay for them. Winches and
 // cylinders standing on the vessel act through their rope or cylinder, not the base, as in
 // statics; so do pins and fixed couplings from a hook, load or rigging body to a crane part.
 //
 // Integration: one Bullet step of time_step_sec per Step() (semi-implicit Euler, implicit rope
-// springs), no damping unless SetSettlingDamping asks for it. The constraint rows are solved by
-// Bullet's projected Gauss-Seidel, every row started from its impulse of the last step
-// (articulated warm starting), until no row's velocity changes by more than 1e-4 m/s in a sweep
-// (at most 30 sweeps; SolverSweeps()). Determinism: the same model,
-// configuration and calls give bit-identical results on one build.
+// springs), no damping unless SetSettlingDamping asks for it. Where every constraint of the
+// world is a rope or length row on floating trees of ball and fixed joints (hooks, rigging and
+// loads under driven cranes), one direct solve takes the step: the bodies' Newton-Euler
+// equations with the joints as constraints in place of Bullet's articulated-body pass, and the
+// rows' exact mixed LCP in place of its sweeps (engine/physics/private/row_solver.h,
+// docs/methods.md "Time domain"). Otherwise (a crane of motors and joints, supports, fixed
+// loops) Bullet's pass and its projected Gauss-Seidel run, every row started from its impulse of
+// the last step (articulated warm starting), until no row's velocity changes by more than
+// 1e-4 m/s in a sweep (at most 30 sweeps; SolverSweeps()); an island that holds only rope and
+// length rows is still solved directly. Determinism: the same model, configuration and calls
+// give bit-identical results on one build.
 #pragma once
 
 #include <Eigen/Core>
@@ -207,8 +214,15 @@ class SceneWorld {
   Wrench BaseReaction(int crane) const;
 
   // Gauss-Seidel sweeps the constraint solver took in the last step (at most 30; it stops when
-  // no row's velocity changes by more than 1e-4 m/s in a sweep).
+  // no row's velocity changes by more than 1e-4 m/s in a sweep); 0 where the step was solved
+  // directly.
   int SolverSweeps() const;
+  // Steps taken so far by the direct solve of the whole world (see "Integration" above).
+  int64_t DirectSteps() const;
+  // false: Bullet's articulated-body pass and Gauss-Seidel sweeps for every step and island,
+  // for comparison with the direct solve (true, the default); they agree to the sweeps'
+  // tolerance.
+  void SetDirectSolve(bool on);
 
   // What a body's primary coupling exerted on it over the last step, from its parent, at the
   // coupling point, V axes (N, N*m); zero for a coupling with every DOF free and before the

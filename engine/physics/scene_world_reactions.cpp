@@ -49,9 +49,16 @@ void SceneWorld::Impl::UpdateJointWrenches() {
 }
 
 void SceneWorld::Impl::EnsureJointWrenches() {
-  if (!wrenches_pending) return;
-  wrenches_pending = false;
-  SumJointWrenches();
+  if (wrenches_pending) {
+    wrenches_pending = false;
+    SumJointWrenches();
+  }
+  if (drive_loads_pending) {
+    drive_loads_pending = false;
+    for (ActuatorState& s : actuators) {
+      if (s.drive_body >= 0) s.load = DriveLoad(s);
+    }
+  }
 }
 
 void SceneWorld::Impl::SumJointWrenches() {

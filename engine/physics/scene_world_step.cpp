@@ -232,7 +232,9 @@ std::string SceneWorld::Impl::NonFiniteState() const {
     if (!std::isfinite(ropes[r].tension)) return "rope '" + model.ropes[r].name + "': tension";
   }
   for (size_t a = 0; a < actuators.size(); ++a) {
-    if (!std::isfinite(actuators[a].value) || !std::isfinite(actuators[a].load)) {
+    // A pending drive load is summed from the poses, velocities and tensions checked above.
+    const bool load_known = !(drive_loads_pending && actuators[a].drive_body >= 0);
+    if (!std::isfinite(actuators[a].value) || (load_known && !std::isfinite(actuators[a].load))) {
       return "actuator '" + model.actuators[a].name + "': value or load";
     }
   }
@@ -240,6 +242,18 @@ std::string SceneWorld::Impl::NonFiniteState() const {
 }
 
 void SceneWorld::Impl::Step() {
+  // A driven crane's drive loads of the last step: needed now only by a speed that falls with
+  // the load; otherwise, if nobody asked, they are dropped with the last step's reactions.
+  if (drive_loads_pending) {
+    for (size_t a = 0; a < actuators.size(); ++a) {
+      const ActuatorState& s = actuators[a];
+      if (s.drive_body >= 0 && s.fixed_speed < 0 && model.actuators[a].speed.load.size() > 1) {
+        EnsureJointWrenches();
+        break;
+      }
+    }
+  }
+  drive_loads_pending = false;
   wrenches_pending = false;  // the last step's reactions, if nobody asked, are not needed
   state_before.swap(state_after);
   UpdateVessel(Time());
@@ -260,11 +274,8 @@ void SceneWorld::Impl::Step() {
   ReadRowForces();
   UpdatePaths();
   UpdateJointWrenches();
-  for (ActuatorState& s : actuators) {
-    if (s.drive_body < 0) continue;
-    EnsureJointWrenches();
-    s.load = DriveLoad(s);
-  }
+  for (const ActuatorState& s : actuators)
+    drive_loads_pending = drive_loads_pending || s.drive_body >= 0;
 }
 
 // Actuators: ramp towards the target within the speed limit, to the value at t_n+1.

@@ -12,6 +12,9 @@
 
 namespace liftplan {
 
+// Bullet's constraint type of a PathRow (RowSolver recognises the rows it can solve by it).
+constexpr int kPathRowType = MAX_MULTIBODY_CONSTRAINT_TYPE + 1;
+
 class PathRow : public btMultiBodyConstraint {
  public:
   enum class Kind { kRope, kLength };
@@ -26,7 +29,7 @@ class PathRow : public btMultiBodyConstraint {
 
   PathRow(btMultiBody* a, btMultiBody* b, const btCollisionObject* island_a,
           const btCollisionObject* island_b, Kind kind)
-      : btMultiBodyConstraint(a, b, -1, -1, 1, kind == Kind::kRope, MAX_MULTIBODY_CONSTRAINT_TYPE),
+      : btMultiBodyConstraint(a, b, -1, -1, 1, kind == Kind::kRope, kPathRowType),
         kind_(kind),
         island_a_(island_a),
         island_b_(island_b) {
@@ -44,6 +47,7 @@ class PathRow : public btMultiBodyConstraint {
   double kinematic_rate = 0;  // J v of the points on driven crane parts, whose motion is given
 
   double Force(double h) { return getAppliedImpulse(0) / h; }
+  Kind kind() const { return kind_; }
 
   void finalizeMultiDof() override {
     allocateJacobiansMultiDof();

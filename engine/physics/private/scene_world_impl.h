@@ -25,6 +25,7 @@
 #include "engine/model/rope_path.h"
 #include "engine/physics/private/motion_spline.h"
 #include "engine/physics/private/path_row.h"
+#include "engine/physics/private/row_solver.h"
 #include "engine/physics/private/support_rows.h"
 #include "engine/physics/scene_world.h"
 
@@ -58,14 +59,27 @@ inline btMatrix3x3 ToBt(const Eigen::Matrix3d& R) {
 // Nothing in the world touches anything (every collider has mask 0; clearances are measured
 // apart, physics/clearance.h): Bullet's broadphase and narrowphase would find no pair, so they
 // are not run. The colliders stay for the island tags and the link frames.
+//
+// Where RowSolver can take every constraint of the world at once (rows_->Eligible), the
+// islands are not built either: it solves them all in one direct solve.
 class NoContactWorld : public btMultiBodyDynamicsWorld {
  public:
-  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  NoContactWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, RowSolver* solver,
+                 btCollisionConfiguration* config)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config), rows_(solver) {}
   void performDiscreteCollisionDetection() override {}
+  int64_t direct_steps() const { return direct_steps_; }
 
  protected:
   // The predicted transforms serve continuous collision detection only.
   void predictUnconstraintMotion(btScalar) override {}
+  void calculateSimulationIslands() override;
+  void solveConstraints(btContactSolverInfo& info) override;
+
+ private:
+  RowSolver* rows_;
+  bool all_direct_ = false;  // this step: every constraint goes to one direct solve
+  int64_t direct_steps_ = 0;
 };
 
 struct SceneWorld::Impl {
@@ -135,7 +149,7 @@ struct SceneWorld::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  RowSolver solver;
   NoContactWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btSphereShape collider_shape{0.1};  // never collides (mask 0); carries the island tag
 
@@ -334,6 +348,9 @@ struct SceneWorld::Impl {
   void EnsureJointWrenches();
   void SumJointWrenches();
   bool wrenches_pending = false;
+  // The drive loads of a driven crane's joint drives and slewing gears (DriveLoad, from the
+  // joint wrenches) are also taken when first asked for, by EnsureJointWrenches.
+  bool drive_loads_pending = false;
 
   // What a fixed loop constraint exerted on its child over the last step, moment about the V
   // origin. Bullet's rows (btMultiBodyFixedConstraint): three along the vessel axes at the

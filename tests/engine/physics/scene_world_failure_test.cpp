@@ -21,7 +21,7 @@ TEST(SceneWorldFailure, FiniteStepsReportNothing) {
   EXPECT_EQ(world.step_count(), 100);
 }
 
-// A hook thrown at 1e300 m/s stretches its rope by about 1e297 m in one step: the rope force
+// A hook spun at 1e300 rad/s about a skew axis: its gyroscopic moment w x I w (1e600 N m)
 // overflows. The step is reported, and nothing steps on from there.
 TEST(SceneWorldFailure, ANonFiniteStateIsReportedAndFreezesTheWorld) {
   const SceneModel m = Compile(kScene);
@@ -30,7 +30,7 @@ TEST(SceneWorldFailure, ANonFiniteStateIsReportedAndFreezesTheWorld) {
   SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
   world.Step();
   ASSERT_EQ(world.Failure(), "");
-  world.SetBodyVelocity(hook, Eigen::Vector3d(1e300, 0, 0), Eigen::Vector3d::Zero());
+  world.SetBodyVelocity(hook, Eigen::Vector3d::Zero(), Eigen::Vector3d(1e300, 1e300, 0));
   world.Step();
   world.Step();
   const std::string failure = world.Failure();
