@@ -64,6 +64,7 @@ add_library(liftplan_physics STATIC
   physics/motion_spline.cpp
   physics/path_row.cpp
   physics/row_solver.cpp
+  physics/mixed_lcp.cpp
   physics/scene_world.cpp
   physics/scene_world_build.cpp
   physics/scene_world_reactions.cpp

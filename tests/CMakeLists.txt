@@ -90,6 +90,15 @@ gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISC
 gtest_discover_tests(liftplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER "${liftplan_long_filter}" PROPERTIES LABELS long)
 
+# The physics layer's private parts that are plain mathematics (engine/physics/private headers
+# that name no Bullet type), tested on their own.
+add_executable(liftplan_physics_private_tests engine/physics/mixed_lcp_test.cpp)
+target_link_libraries(liftplan_physics_private_tests PRIVATE liftplan_physics GTest::gtest_main
+                      liftplan_options)
+target_include_directories(liftplan_physics_private_tests PRIVATE
+                           ${PROJECT_BINARY_DIR}/include_views/liftplan_physics.private)
+gtest_discover_tests(liftplan_physics_private_tests DISCOVERY_TIMEOUT 60)
+
 # The MuJoCo model of the benchmark (tests/benchmarks/mujoco_lift.cpp) against liftplan's
 # statics. Built only where MuJoCo 2.2 is installed (Debian: libmujoco-dev).
 find_path(LIFTPLAN_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)

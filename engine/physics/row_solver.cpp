@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "engine/physics/private/mixed_lcp.h"
 #include "engine/physics/private/path_row.h"
 #include "engine/physics/private/scene_world_impl.h"
 
@@ -23,56 +24,6 @@ Eigen::Matrix3d E(const btMatrix3x3& m) {
 Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
   Eigen::Matrix3d s;
   s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return s;
-}
-
-// a (n x n, row-major, lower triangle read) = L L^T in place (lower triangle written); false
-// unless positive definite.
-bool Cholesky(double* a, int n) {
-  for (int j = 0; j < n; ++j) {
-    double d = a[j * n + j];
-    for (int k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
-    if (!(d > 0) || !std::isfinite(d)) return false;
-    const double l = std::sqrt(d);
-    a[j * n + j] = l;
-    for (int i = j + 1; i < n; ++i) {
-      double s = a[i * n + j];
-      for (int k = 0; k < j; ++k) s -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = s / l;
-    }
-  }
-  return true;
-}
-
-// x = L^-1 x.
-void ForwardSub(const double* __restrict l, int n, double* __restrict x) {
-  for (int i = 0; i < n; ++i) {
-    double s = x[i];
-    const double* li = l + i * n;
-    for (int k = 0; k < i; ++k) s -= li[k] * x[k];
-    x[i] = s / li[i];
-  }
-}
-
-// x = L^-T x.
-void BackSub(const double* __restrict l, int n, double* __restrict x) {
-  for (int i = n - 1; i >= 0; --i) {
-    const double xi = x[i] / l[i * n + i];
-    x[i] = xi;
-    const double* li = l + i * n;
-    for (int k = 0; k < i; ++k) x[k] -= li[k] * xi;
-  }
-}
-
-// x = (L L^T)^-1 x.
-void CholeskySolve(const double* l, int n, double* x) {
-  ForwardSub(l, n, x);
-  BackSub(l, n, x);
-}
-
-double Dot(const double* a, const double* b, int n) {
-  double s = 0;
-  for (int k = 0; k < n; ++k) s += a[k] * b[k];
   return s;
 }
 
@@ -587,73 +538,22 @@ void RowSolver::Apply() {
   }
 }
 
-// (A + C) lambda = b with lambda >= 0 on the ropes, complementary to the residual, by block
-// principal pivoting from the last step's taut set.
+// (A + K) lambda = b, lambda >= 0 on the ropes complementary to the residual, from the last
+// step's taut set.
 bool RowSolver::SolveLcp() {
-  const int nr = static_cast<int>(rows_.size());
-  free_.assign(static_cast<size_t>(nr), 0);
-  for (int i = 0; i < nr; ++i) {
-    const Row& row = rows_[static_cast<size_t>(i)];
-    free_[static_cast<size_t>(i)] = !row.unilateral || row.taut_before ? 1 : 0;
+  const size_t nr = rows_.size();
+  free_.assign(nr, 0);
+  unilateral_.assign(nr, 0);
+  b_.resize(nr);
+  lambda_.resize(nr);
+  for (size_t i = 0; i < nr; ++i) {
+    const Row& row = rows_[i];
+    unilateral_[i] = row.unilateral ? 1 : 0;
+    free_[i] = !row.unilateral || row.taut_before ? 1 : 0;
+    b_[i] = row.b;
   }
-  // Infeasible: a taut rope pulling negative, a slack one whose residual says it would pull.
-  const auto infeasible = [&](int i) {
-    const Row& row = rows_[static_cast<size_t>(i)];
-    if (!row.unilateral) return false;
-    if (free_[static_cast<size_t>(i)]) return lambda_[static_cast<size_t>(i)] < 0;
-    return Dot(A_.data() + static_cast<size_t>(i * nr), lambda_.data(), nr) - row.b < 0;
-  };
-  int best = nr + 1;
-  int failures = 0;
-  const int max_passes = 10 * nr + 20;
-  for (int pass = 0; pass < max_passes; ++pass) {
-    index_f_.clear();
-    for (int i = 0; i < nr; ++i) {
-      if (free_[static_cast<size_t>(i)]) index_f_.push_back(i);
-    }
-    const int nf = static_cast<int>(index_f_.size());
-    K_ff_.resize(static_cast<size_t>(nf * nf));
-    x_f_.resize(static_cast<size_t>(nf));
-    for (int a = 0; a < nf; ++a) {
-      const int ia = index_f_[static_cast<size_t>(a)];
-      x_f_[static_cast<size_t>(a)] = rows_[static_cast<size_t>(ia)].b;
-      for (int b = 0; b <= a; ++b) {
-        K_ff_[static_cast<size_t>(a * nf + b)] =
-            A_[static_cast<size_t>(ia * nr + index_f_[static_cast<size_t>(b)])];
-      }
-    }
-    if (!Cholesky(K_ff_.data(), nf)) return false;
-    CholeskySolve(K_ff_.data(), nf, x_f_.data());
-    lambda_.assign(static_cast<size_t>(nr), 0.0);
-    for (int a = 0; a < nf; ++a) {
-      const double x = x_f_[static_cast<size_t>(a)];
-      if (!std::isfinite(x)) return false;
-      lambda_[static_cast<size_t>(index_f_[static_cast<size_t>(a)])] = x;
-    }
-    int count = 0, last = -1;
-    for (int i = 0; i < nr; ++i) {
-      if (infeasible(i)) {
-        ++count;
-        last = i;
-      }
-    }
-    if (count == 0) return true;
-    if (count < best) {
-      best = count;
-      failures = 0;
-    } else {
-      ++failures;
-    }
-    if (failures < 3) {  // every infeasible row changes side
-      for (int i = 0; i < nr; ++i) {
-        if (infeasible(i)) free_[static_cast<size_t>(i)] ^= 2;  // marked, flipped below
-      }
-      for (char& f : free_) f = (f & 2) ? static_cast<char>((f & 1) ^ 1) : f;
-    } else {  // Murty: the last infeasible row alone
-      free_[static_cast<size_t>(last)] ^= 1;
-    }
-  }
-  return false;
+  return lcp_.Solve(A_.data(), b_.data(), unilateral_.data(), static_cast<int>(nr), free_,
+                    lambda_.data());
 }
 
 void NoContactWorld::calculateSimulationIslands() {

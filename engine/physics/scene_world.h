@@ -105,7 +105,7 @@
 // loads under driven cranes), one direct solve takes the step: the bodies' Newton-Euler
 // equations with the joints as constraints in place of Bullet's articulated-body pass, and the
 // rows' exact mixed LCP in place of its sweeps (engine/physics/private/row_solver.h,
-// docs/methods.md "Time domain"). Otherwise (a crane of motors and joints, supports, fixed
+// docs/methods.md, "The direct solve"). Otherwise (a crane of motors and joints, supports, fixed
 // loops) Bullet's pass and its projected Gauss-Seidel run, every row started from its impulse of
 // the last step (articulated warm starting), until no row's velocity changes by more than
 // 1e-4 m/s in a sweep (at most 30 sweeps; SolverSweeps()); an island that holds only rope and

@@ -35,6 +35,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "engine/physics/private/mixed_lcp.h"
+
 namespace liftplan {
 
 class PathRow;
@@ -150,8 +152,9 @@ class RowSolver : public btMultiBodyConstraintSolver {
   std::vector<double> A_;       // rows x rows: A + C
   std::vector<double> lambda_;  // rows
   std::vector<char> free_;      // in the pivoting's free set
-  std::vector<double> K_ff_, x_f_, delta_;
-  std::vector<int> index_f_;
+  std::vector<double> b_, delta_;
+  std::vector<char> unilateral_;
+  MixedLcp lcp_;
 };
 
 }  // namespace liftplan
