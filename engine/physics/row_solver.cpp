@@ -6,20 +6,12 @@
 #include <cfloat>
 #include <cmath>
 
+#include "engine/physics/private/bt_convert.h"
 #include "engine/physics/private/mixed_lcp.h"
 #include "engine/physics/private/path_row.h"
-#include "engine/physics/private/scene_world_impl.h"
 
 namespace liftplan {
 namespace {
-
-Eigen::Vector3d E(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-Eigen::Matrix3d E(const btMatrix3x3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i) r.row(i) = E(m[i]).transpose();
-  return r;
-}
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
   Eigen::Matrix3d s;
@@ -131,23 +123,23 @@ bool RowSolver::BuildMulti(Multi& m) {
     Body b;
     b.x = x;
     b.R = R;
-    b.Iinv = R * E(inertia).cwiseInverse().asDiagonal() * R.transpose();
-    b.I = R * E(inertia).asDiagonal() * R.transpose();
+    b.Iinv = R * ToEigen(inertia).cwiseInverse().asDiagonal() * R.transpose();
+    b.I = R * ToEigen(inertia).asDiagonal() * R.transpose();
     b.m = mass;
     b.inv_m = 1.0 / mass;
     bodies_.push_back(b);
   };
-  add_body(E(mb.getBasePos()), E(btMatrix3x3(mb.getWorldToBaseRot().inverse())),
+  add_body(ToEigen(mb.getBasePos()), ToEigen(btMatrix3x3(mb.getWorldToBaseRot().inverse())),
            mb.getBaseInertia(), mb.getBaseMass());
   int rows = 0;
   for (int l = 0; l < links; ++l) {
     const btMultibodyLink& link = mb.getLink(l);
     const btTransform& X = link.m_cachedWorldTransform;
-    add_body(E(X.getOrigin()), E(X.getBasis()), link.m_inertiaLocal, link.m_mass);
+    add_body(ToEigen(X.getOrigin()), ToEigen(X.getBasis()), link.m_inertiaLocal, link.m_mass);
     const Body& c = bodies_.back();
     const Body& p = bodies_[static_cast<size_t>(m.body0 + link.m_parent + 1)];
     const bool ball = link.m_jointType == btMultibodyLink::eSpherical;
-    const Eigen::Vector3d x_j = c.x - c.R * E(link.m_dVector);  // the pivot
+    const Eigen::Vector3d x_j = c.x - c.R * ToEigen(link.m_dVector);  // the pivot
     Joint j;
     j.side[0].body = m.body0 + link.m_parent + 1;
     j.side[0].r = x_j - p.x;
@@ -275,8 +267,10 @@ bool RowSolver::ExternalStep(btMultiBody** mbs, int count, double h) {
     btMultiBody& mb = *m.mb;
     for (int k = 0; k < m.nb; ++k) {
       Body& b = bodies_[static_cast<size_t>(m.body0 + k)];
-      const Eigen::Vector3d f = k == 0 ? E(mb.getBaseForce()) : E(mb.getLinkForce(k - 1));
-      const Eigen::Vector3d tau = k == 0 ? E(mb.getBaseTorque()) : E(mb.getLinkTorque(k - 1));
+      const Eigen::Vector3d f =
+          k == 0 ? ToEigen(mb.getBaseForce()) : ToEigen(mb.getLinkForce(k - 1));
+      const Eigen::Vector3d tau =
+          k == 0 ? ToEigen(mb.getBaseTorque()) : ToEigen(mb.getLinkTorque(k - 1));
       b.dw = b.Iinv * (tau - b.w.cross(b.I * b.w));
       b.dv = b.inv_m * f;
     }
@@ -348,7 +342,8 @@ bool RowSolver::Solve(btMultiBodyConstraint** c, int n, const btContactSolverInf
   }
   Touches();
   Delassus();
-  if (!RowTerms(info.m_timeStep) || !SolveLcp()) return false;
+  RowTerms(info.m_timeStep);
+  if (!SolveLcp()) return false;
   Apply();
   // Each row's impulse: this step's, and none for a row that did not act (Bullet's solver keeps
   // it until it writes the step's back, and starts from it).
@@ -359,9 +354,9 @@ bool RowSolver::Solve(btMultiBodyConstraint** c, int n, const btContactSolverInf
   return true;
 }
 
+// Each row on each body it touches: g = sum over its points there of (arm x dir, dir), the
+// body's share of J; z = D^-1 g; and the row's rate before the impulse.
 void RowSolver::Touches() {
-  // Each row on each body it touches: g = sum over its points there of (arm x dir, dir), the
-  // body's share of J; z = D^-1 g; and the row's rate before the impulse.
   for (size_t r = 0; r < rows_.size(); ++r) {
     Row& row = rows_[r];
     row.touch0 = static_cast<int>(touches_.size());
@@ -381,8 +376,8 @@ void RowSolver::Touches() {
         touches_.push_back(fresh);
       }
       const Body& b = bodies_[static_cast<size_t>(body)];
-      const Eigen::Vector3d dir = E(p.dir_W);
-      touches_[t].g.head<3>() += (E(p.p_W) - b.x).cross(dir);
+      const Eigen::Vector3d dir = ToEigen(p.dir_W);
+      touches_[t].g.head<3>() += (ToEigen(p.p_W) - b.x).cross(dir);
       touches_[t].g.tail<3>() += dir;
     }
     row.touches = static_cast<int>(touches_.size()) - row.touch0;
@@ -396,15 +391,14 @@ void RowSolver::Touches() {
   }
 }
 
+// Per multibody with joints: y = L^-1 C z over the row's touches there (G M^-1 G^T is
+// G D^-1 G^T - Y^T Y in the tree's reduced coordinates); then A.
 void RowSolver::Delassus() {
-  // Per multibody with joints: y = L^-1 C z over the row's touches there (G M^-1 G^T is
-  // G D^-1 G^T - Y^T Y in the tree's reduced coordinates).
   for (size_t r = 0; r < rows_.size(); ++r) {
     Row& row = rows_[r];
     for (int s = 0; s < 2; ++s) {
       if (row.multi[s] < 0 || (s == 1 && row.multi[1] == row.multi[0])) continue;
       Multi& m = multis_[static_cast<size_t>(row.multi[s])];
-      row.slot[s] = static_cast<int>(m.rows.size());
       m.rows.push_back(static_cast<int>(r));
     }
   }
@@ -473,7 +467,7 @@ void RowSolver::Delassus() {
 }
 
 // The rows' own terms.
-bool RowSolver::RowTerms(double h) {
+void RowSolver::RowTerms(double h) {
   const int nr = static_cast<int>(rows_.size());
   for (int i = 0; i < nr; ++i) {
     Row& row = rows_[static_cast<size_t>(i)];
@@ -500,7 +494,6 @@ bool RowSolver::RowTerms(double h) {
       row.b = row.owner->desired_rate - row.rel_vel;
     }
   }
-  return true;
 }
 
 void RowSolver::Apply() {
@@ -554,41 +547,6 @@ bool RowSolver::SolveLcp() {
   }
   return lcp_.Solve(A_.data(), b_.data(), unilateral_.data(), static_cast<int>(nr), free_,
                     lambda_.data());
-}
-
-void NoContactWorld::calculateSimulationIslands() {
-  all_direct_ =
-      rows_->direct_enabled && getNumConstraints() == 0 &&
-      rows_->Eligible(m_multiBodyConstraints.size() ? &m_multiBodyConstraints[0] : nullptr,
-                      m_multiBodyConstraints.size());
-  for (int i = 0; i < m_multiBodies.size() && all_direct_; ++i) {
-    all_direct_ = !m_multiBodies[i]->internalNeedsJointFeedback() &&
-                  RowSolver::DynamicsEligible(m_multiBodies[i]);
-  }
-  if (!all_direct_) btMultiBodyDynamicsWorld::calculateSimulationIslands();
-}
-
-// As btMultiBodyDynamicsWorld's (its joint-feedback pass is not needed: no multibody asks for
-// it), with RowSolver's dynamics in place of the articulated-body pass and one direct solve of
-// every constraint in place of the islands'. If either finds a system it cannot factor, nothing
-// has changed yet, and Bullet's path runs.
-void NoContactWorld::solveConstraints(btContactSolverInfo& info) {
-  if (all_direct_) {
-    forwardKinematics();
-    btMultiBody** mbs = m_multiBodies.size() ? &m_multiBodies[0] : nullptr;
-    btMultiBodyConstraint** c =
-        m_multiBodyConstraints.size() ? &m_multiBodyConstraints[0] : nullptr;
-    if (rows_->ExternalStep(mbs, m_multiBodies.size(), info.m_timeStep) &&
-        rows_->SolveAll(c, m_multiBodyConstraints.size(), info)) {
-      clearMultiBodyConstraintForces();
-      m_constraintSolver->allSolved(info, m_debugDrawer);
-      for (int i = 0; i < m_multiBodies.size(); ++i) m_multiBodies[i]->processDeltaVeeMultiDof2();
-      ++direct_steps_;
-      return;
-    }
-    btMultiBodyDynamicsWorld::calculateSimulationIslands();
-  }
-  btMultiBodyDynamicsWorld::solveConstraints(info);
 }
 
 }  // namespace liftplan

@@ -1,4 +1,5 @@
-// One step of the world: actuators, rows, loads, Bullet's step, then the state read back.
+// One step of the world: actuators, rows, loads, Bullet's step (with NoContactWorld's own stages),
+// then the state read back.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -499,6 +500,41 @@ SupportRows& SceneWorld::Impl::SupportsOrRefuse(int body) const {
   SupportRows* rows = SupportsOf(body);
   if (!rows) Refuse("body '" + model.bodies[body].name + "' has no supports");
   return *rows;
+}
+
+void NoContactWorld::calculateSimulationIslands() {
+  all_direct_ =
+      rows_->direct_enabled && getNumConstraints() == 0 &&
+      rows_->Eligible(m_multiBodyConstraints.size() ? &m_multiBodyConstraints[0] : nullptr,
+                      m_multiBodyConstraints.size());
+  for (int i = 0; i < m_multiBodies.size() && all_direct_; ++i) {
+    all_direct_ = !m_multiBodies[i]->internalNeedsJointFeedback() &&
+                  RowSolver::DynamicsEligible(m_multiBodies[i]);
+  }
+  if (!all_direct_) btMultiBodyDynamicsWorld::calculateSimulationIslands();
+}
+
+// As btMultiBodyDynamicsWorld's (its joint-feedback pass is not needed: no multibody asks for
+// it), with RowSolver's dynamics in place of the articulated-body pass and one direct solve of
+// every constraint in place of the islands'. If either finds a system it cannot factor, nothing
+// has changed yet, and Bullet's path runs.
+void NoContactWorld::solveConstraints(btContactSolverInfo& info) {
+  if (all_direct_) {
+    forwardKinematics();
+    btMultiBody** mbs = m_multiBodies.size() ? &m_multiBodies[0] : nullptr;
+    btMultiBodyConstraint** c =
+        m_multiBodyConstraints.size() ? &m_multiBodyConstraints[0] : nullptr;
+    if (rows_->ExternalStep(mbs, m_multiBodies.size(), info.m_timeStep) &&
+        rows_->SolveAll(c, m_multiBodyConstraints.size(), info)) {
+      clearMultiBodyConstraintForces();
+      m_constraintSolver->allSolved(info, m_debugDrawer);
+      for (int i = 0; i < m_multiBodies.size(); ++i) m_multiBodies[i]->processDeltaVeeMultiDof2();
+      ++direct_steps_;
+      return;
+    }
+    btMultiBodyDynamicsWorld::calculateSimulationIslands();
+  }
+  btMultiBodyDynamicsWorld::solveConstraints(info);
 }
 
 }  // namespace liftplan

@@ -115,7 +115,6 @@ class RowSolver : public btMultiBodyConstraintSolver {
   struct Row {
     PathRow* owner = nullptr;
     int multi[2] = {-1, -1};  // into multis_
-    int slot[2] = {-1, -1};   // its index in each multibody's rows
     int touch0 = 0, touches = 0;
     double rel_vel = 0;  // J u before the impulse, plus the kinematic rate
     double b = 0;
@@ -136,7 +135,7 @@ class RowSolver : public btMultiBodyConstraintSolver {
   bool Solve(btMultiBodyConstraint** c, int n, const btContactSolverInfo& info);
   void Touches();
   void Delassus();
-  bool RowTerms(double h);
+  void RowTerms(double h);
   void Apply();
   bool SolveLcp();
 
