@@ -51,6 +51,7 @@ target_link_libraries(liftplan_model PUBLIC liftplan_compile PRIVATE liftplan_op
 add_library(liftplan_statics STATIC
   statics/diagnosis.cpp
   statics/friction.cpp
+  statics/hook_load.cpp
   statics/problem.cpp
   statics/solver.cpp
   statics/statics.cpp

@@ -5,6 +5,7 @@
 
 #include "engine/io/format.h"
 #include "engine/model/rope_path.h"
+#include "engine/statics/hook_load.h"
 
 namespace liftplan {
 namespace {
@@ -109,9 +110,9 @@ double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int h
   return std::hypot(d.x(), d.y());
 }
 
-// Load charts: the static hook load is what hangs below the hook (the rope's pull on it along
-// gravity, less the hook's own weight), with the lift's weight contingency. An in-air chart
-// takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
+// Load charts: the static hook load is what hangs below the hook (the crane's pull on it along
+// gravity, less the hook's own weight: HookLoadOf), with the lift's weight contingency. An in-air
+// chart takes it times the lift's DAF; a sea-state chart already allows for the dynamics (0027/ND
 // 10.3.3). A chart whose SWL includes the hook block compares it with the hook's mass added.
 void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBasis>& lifts,
                                   const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
@@ -122,23 +123,11 @@ void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBas
   };
   for (const LoadChart& chart : model_.load_charts) {
     const Body& hook = model_.bodies[chart.hook];
-    Eigen::Vector3d pull = Eigen::Vector3d::Zero();
-    for (size_t r = 0; r < model_.ropes.size(); ++r) {
-      if (!s.ropes[r].active) continue;
-      for (const RopeSpan& span : paths[r].spans) {
-        const double len = span.Length();
-        if (len < 1e-12) continue;
-        const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
-        const double f = span.multiplicity * s.ropes[r].line_tension;
-        if (span.body_a == chart.hook) pull += f * u;
-        if (span.body_b == chart.hook) pull -= f * u;
-      }
-    }
     const LiftBasis* lift = lift_of(LiftOfBody(lifts, chart.hook));
     const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
     const bool in_air = chart.basis == LoadChart::Basis::kInAir;
     const double daf = in_air ? (lift != nullptr ? lift->daf : 1.0) : 1.0;
-    const double shl = std::max(0.0, pull.dot(up) / model_.gravity - hook.mass);
+    const double shl = HookLoadOf(model_, s, paths, chart.hook, up).load_kg;
     const double block = chart.includes_hook_block ? hook.mass : 0.0;
     const double radius = HookRadius(model_, s.poses, chart.hook);
     bool inside = false;
@@ -289,7 +278,11 @@ void StepChecker::CheckRiggingItems(const SceneState& s, const std::vector<LiftB
     const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
     const double daf = lift != nullptr ? lift->daf : 1.0;
     const double skew = lift != nullptr && body.role == BodyRole::kShackle ? lift->skew : 1.0;
-    const double load = std::max(0.0, below[b]) / model_.gravity;
+    // A hook carries what the crane carries through it (the same quantity as its load chart's);
+    // a spreader bar or shackle what hangs from it.
+    const double load = body.role == BodyRole::kHook
+                            ? HookLoadOf(model_, s, paths, static_cast<int>(b), up).load_kg
+                            : std::max(0.0, below[b]) / model_.gravity;
     CheckResult c;
     c.kind = "rigging_swl";
     c.subject = body.name;
@@ -414,12 +407,7 @@ std::vector<CheckResult> StepChecker::Check(const SceneState& s,
   const Eigen::Vector3d up = -g.normalized();
 
   // Rope paths of the equilibrium: which ropes touch which bodies, and their pull on each hook.
-  std::vector<RopePath> paths(model_.ropes.size());
-  for (size_t r = 0; r < model_.ropes.size(); ++r) {
-    if (s.ropes[r].active) {
-      paths[r] = ComputeRopePath(model_, kin_, model_.ropes[r], s.poses, s.ropes[r].touched);
-    }
-  }
+  const std::vector<RopePath> paths = ActiveRopePaths(model_, kin_, s);
 
   CheckLoadCharts(s, lifts, paths, up, out);
   CheckRopes(s, lifts, paths, up, out);

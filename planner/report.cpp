@@ -49,22 +49,6 @@ std::string ImageName(size_t index, const std::string& step) {
   return name + ".png";
 }
 
-// The resultant pull of the active ropes on a body, N.
-double RopePull(const SceneModel& m, const RenderState& state, const StaticsResult& s, int body) {
-  Eigen::Vector3d pull = Eigen::Vector3d::Zero();
-  for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
-    if (!state.ropes[r].active) continue;
-    for (const RopeSpan& span : state.ropes[r].spans) {
-      const Eigen::Vector3d d = span.p_b - span.p_a;
-      if (d.norm() < 1e-9) continue;
-      const double f = s.ropes[r].line_tension * span.multiplicity;
-      if (span.body_a == body) pull += f * d.normalized();
-      if (span.body_b == body) pull -= f * d.normalized();
-    }
-  }
-  return pull.norm();
-}
-
 bool WriteText(const fs::path& path, const std::string& text, std::string& error) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -124,12 +108,11 @@ struct View {
 
 // The summary table: per step its equilibrium, hook loads, highest rope utilisation, warnings
 // and limit checks.
-std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& steps,
-                        const std::vector<RenderState>& states) {
+std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& steps) {
   std::ostringstream o;
   o << "<h2>Summary</h2>\n<table>\n<tr>" << Th("Step") << Th("Name") << Th("Equilibrium")
-    << Th("Rope pull on each hook") << Th("Highest rope utilisation (tension / MBL)")
-    << Th("Warnings") << Th("Limit checks") << "</tr>\n";
+    << Th("Load on each hook") << Th("Highest rope utilisation (tension / MBL)") << Th("Warnings")
+    << Th("Limit checks") << "</tr>\n";
   for (size_t i = 0; i < steps.size(); ++i) {
     const StaticsResult& s = steps[i].statics;
     o << "<tr>" << Td(std::to_string(i + 1)) << "<td><a href=\"#step-" << i + 1 << "\">"
@@ -146,7 +129,7 @@ std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& step
     for (size_t b = 0; b < m.bodies.size(); ++b) {
       if (m.bodies[b].role != BodyRole::kHook) continue;
       hooks += (hooks.empty() ? "" : "<br>") + EscapeXml(m.bodies[b].name) + " " +
-               FormatMass(RopePull(m, states[i], s, static_cast<int>(b)) / m.gravity);
+               (s.converged ? FormatMass(StaticHookLoad(m, s, static_cast<int>(b))) : "-");
     }
     o << Td(hooks.empty() ? "-" : hooks);
     double worst = -1.0;
@@ -189,7 +172,6 @@ std::string SummaryHtml(const SceneModel& m, const std::vector<StepResult>& step
 }
 
 std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps,
-                       const std::vector<RenderState>& states,
                        const std::vector<std::vector<View>>& views, const ReportOptions& options,
                        const std::vector<FileHash>& inputs, const WavesRun& waves) {
   std::ostringstream o;
@@ -203,10 +185,10 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
     << "are what the vessel exerts on the crane, about the crane base point, in vessel "
     << "axes.</p>\n";
 
-  o << SummaryHtml(m, steps, states);
-  o << "<p class=\"meta\">Rope pull on each hook: the resultant pull of the hoist ropes on the "
-    << "hook, which carries the hook block itself, the rigging and the load; the hook loads of "
-    << "the weights section are that pull less the hook block, as the load charts take them. "
+  o << SummaryHtml(m, steps);
+  o << "<p class=\"meta\">Load on each hook: the crane's pull on the hook along the vertical "
+    << "less the hook block, whichever way the rigging hangs from it (from its eye, over it, or "
+    << "through a shackle, master link or spreader bar), as the load charts take it. "
     << "Rope utilisation: line tension in one part over its minimum breaking "
     << "load, without a safety factor; it is a figure, not a check. Limit checks: load charts "
     << "(dynamic hook load = DAF x static hook load against the SWL at the radius), rope "
@@ -431,7 +413,7 @@ void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostre
   if (!WriteText(folder.path() / "results.json", w.str() + "\n", error) ||
       !WriteText(folder.path() / "results.csv", StepsCsv(model, steps), error) ||
       !WriteText(folder.path() / "index.html",
-                 ReportHtml(model, steps, states, views, report_options, inputs, waves), error)) {
+                 ReportHtml(model, steps, views, report_options, inputs, waves), error)) {
     return fail(error, Fault::kIo);
   }
   if (!folder.Commit(error)) return fail(error, Fault::kIo);

@@ -7,6 +7,7 @@
 #include "engine/io/format.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/rope_path.h"
+#include "engine/statics/hook_load.h"
 
 namespace liftplan {
 namespace {
@@ -368,22 +369,8 @@ std::vector<LiftWeights> WeightTable(const SceneModel& m, const std::vector<Lift
 }
 
 double StaticHookLoad(const SceneModel& m, const StaticsResult& s, int hook) {
-  const Kinematics kin(m);
-  const Eigen::Vector3d up = Up(m);
-  Eigen::Vector3d pull = Eigen::Vector3d::Zero();
-  for (size_t r = 0; r < m.ropes.size(); ++r) {
-    if (!s.ropes[r].active) continue;
-    const RopePath path = ComputeRopePath(m, kin, m.ropes[r], s.poses, s.ropes[r].touched);
-    for (const RopeSpan& span : path.spans) {
-      const double len = span.Length();
-      if (len < 1e-12) continue;
-      const Eigen::Vector3d u = (span.p_b - span.p_a) / len;
-      const double f = span.multiplicity * s.ropes[r].line_tension;
-      if (span.body_a == hook) pull += f * u;
-      if (span.body_b == hook) pull -= f * u;
-    }
-  }
-  return pull.dot(up) / m.gravity - m.bodies[hook].mass;
+  const SceneState state = StateOf(s);
+  return HookLoadOf(m, state, ActiveRopePaths(m, Kinematics(m), state), hook, Up(m)).load_kg;
 }
 
 double TuggerDownPull(const SceneModel& m, const StaticsResult& s, const std::vector<int>& bodies) {

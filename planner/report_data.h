@@ -85,8 +85,8 @@ struct LiftWeights {
 };
 std::vector<LiftWeights> WeightTable(const SceneModel& model, const std::vector<LiftBasis>& lifts);
 
-// What hangs below a hook in statics (net weights): the pull of its ropes along the vertical
-// over g, less the hook's own mass, kg; as the load chart check takes it.
+// What hangs below a hook in statics (net weights), kg: its HookLoadOf, as the load chart check
+// takes it.
 double StaticHookLoad(const SceneModel& model, const StaticsResult& statics, int hook);
 
 // What the active tugger lines pull down on `bodies` (their vertical component over g), kg;

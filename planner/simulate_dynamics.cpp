@@ -76,12 +76,13 @@ double ReferenceHeave(const HeaveCompensation& c, double t) {
          (f3 - f2) * m1;
 }
 
-double HookLoad(const SceneModel& m, int hook, const std::vector<double>& tension,
-                const std::vector<bool>& active) {
+double TackleForce(const SceneModel& m, int hook, const std::vector<double>& tension,
+                   const std::vector<bool>& active) {
   double load = 0.0;
   for (size_t r = 0; r < m.ropes.size(); ++r) {
     const Rope& rope = m.ropes[r];
-    if (rope.kind == Rope::Kind::kTugger || rope.path.empty() || !active[r]) continue;
+    // Crane ropes only: a sling or grommet from the hook's eye hangs below it.
+    if (rope.kind != Rope::Kind::kRope || rope.path.empty() || !active[r]) continue;
     if (EndsAt(rope.path.back(), hook) || EndsAt(rope.path.front(), hook)) {
       load += tension[r] * rope.parts;
     }
@@ -142,7 +143,7 @@ void DynamicsRecorder::Begin(const StepResult& statics, const std::vector<Pose>&
   std::vector<double> tension;
   for (const RopeState& r : statics.statics.ropes) tension.push_back(r.line_tension);
   static_.clear();
-  for (int h : hooks_) static_.push_back(HookLoad(m_, h, tension, active_));
+  for (int h : hooks_) static_.push_back(TackleForce(m_, h, tension, active_));
   max_.assign(hooks_.size(), 0.0);
   min_.assign(hooks_.size(), 0.0);
   load_samples_.assign(hooks_.size(), {});
@@ -206,7 +207,7 @@ void DynamicsRecorder::Record(const SceneWorld& world, double ramp) {
   ++steps_;
   if (sample) times_.push_back(t);
   for (size_t i = 0; i < hooks_.size(); ++i) {
-    const double f = HookLoad(m_, hooks_[i], tension, active_);
+    const double f = TackleForce(m_, hooks_[i], tension, active_);
     max_[i] = first ? f : std::max(max_[i], f);
     min_[i] = first ? f : std::min(min_[i], f);
     if (sample) load_samples_[i].push_back(f);

@@ -185,9 +185,12 @@ class DynamicsRecorder {
 // load so held (its relative heave).
 void DynamicsCsvHeader(const SceneModel& model, std::ostream& csv);
 
-// Hook load of `hook` from line tensions (per rope) and which ropes are active.
-double HookLoad(const SceneModel& model, int hook, const std::vector<double>& tension,
-                const std::vector<bool>& active);
+// The force of the crane's tackle on `hook`, N: line tension times parts of every crane rope
+// (not a sling, grommet or tugger) that ends on it, from line tensions (per rope) and which ropes
+// are active; cheap enough for every time step. It carries the hook block too; the checks' hook
+// load (engine/statics/hook_load.h) is its vertical part less the block.
+double TackleForce(const SceneModel& model, int hook, const std::vector<double>& tension,
+                   const std::vector<bool>& active);
 
 // The "dynamics" object of a step in `simulate --json`: {"hooks": {NAME: {"static", "max",
 // "min", "mean", "sigma", "daf", and in a sea state "upcrossings", "mpm", "daf_mpm"}}, "motion":

@@ -7,6 +7,7 @@
 #include "engine/io/format.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/rope_path.h"
+#include "engine/statics/hook_load.h"
 #include "render/renderer.h"
 
 namespace liftplan {
@@ -40,27 +41,22 @@ RenderState MakeRenderState(const SceneModel& model, const SceneState& statics,
     const std::string prefix = model.cranes[0].name + ".";
     return name.rfind(prefix, 0) == 0 ? name.substr(prefix.size()) : name;
   };
-  // Rope pull on each hook: the resultant pull of its ropes (the hook block included).
+  // The load on each hook (HookLoadOf: the crane's pull less the hook block), as the load
+  // charts take it.
   std::string hooks;
-  for (size_t b = 0; b < model.bodies.size(); ++b) {
-    if (model.bodies[b].role != BodyRole::kHook || statics.ropes.size() != model.ropes.size())
-      continue;
-    Eigen::Vector3d pull = Eigen::Vector3d::Zero();
-    for (size_t r = 0; r < model.ropes.size(); ++r) {
-      if (!s.ropes[r].active) continue;
-      for (const RopeSpan& span : s.ropes[r].spans) {
-        const Eigen::Vector3d d = span.p_b - span.p_a;
-        if (d.norm() < 1e-9) continue;
-        const double f = statics.ropes[r].line_tension * span.multiplicity;
-        if (span.body_a == static_cast<int>(b)) pull += f * d.normalized();
-        if (span.body_b == static_cast<int>(b)) pull -= f * d.normalized();
-      }
+  if (s.poses.size() == model.bodies.size() && statics.ropes.size() == model.ropes.size()) {
+    std::vector<RopePath> paths(model.ropes.size());
+    for (size_t r = 0; r < model.ropes.size(); ++r) paths[r].spans = s.ropes[r].spans;
+    const Eigen::Vector3d up = -GravityInVessel(model).normalized();
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      if (model.bodies[b].role != BodyRole::kHook) continue;
+      const int hook = static_cast<int>(b);
+      const std::string text = FormatMass(HookLoadOf(model, statics, paths, hook, up).load_kg);
+      hooks += (hooks.empty() ? "" : ", ") + short_name(model.bodies[b].name) + " " + text;
+      s.tags.push_back({hook, short_name(model.bodies[b].name) + "  " + text});
     }
-    const std::string text = FormatMass(pull.norm() / model.gravity);
-    hooks += (hooks.empty() ? "" : ", ") + short_name(model.bodies[b].name) + " " + text;
-    s.tags.push_back({static_cast<int>(b), short_name(model.bodies[b].name) + "  " + text});
   }
-  if (!hooks.empty()) s.lines.push_back("Rope pull on hooks: " + hooks);
+  if (!hooks.empty()) s.lines.push_back("Hook loads: " + hooks);
   // Rope utilisation and slack lines.
   std::string use, slack;
   for (size_t r = 0; r < model.ropes.size() && r < statics.ropes.size(); ++r) {

@@ -32,6 +32,7 @@ add_executable(liftplan_tests
   planner/cli_test.cpp
   planner/operability_test.cpp
   planner/output_files_test.cpp
+  planner/hook_load_test.cpp
   planner/planner_test.cpp
   planner/path_checks_test.cpp
   planner/scenes_test.cpp

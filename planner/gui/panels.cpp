@@ -432,12 +432,14 @@ void GuiWindow::ResultsPanel() {
     }
     Remember("tab:Loads");
     if (ImGui::BeginTabItem("Ropes")) {
+      int hooks = 0;
+      for (const Body& body : m.bodies) hooks += body.role == BodyRole::kHook ? 1 : 0;
       for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
         const RopeState& rs = s.ropes[r];
         if (!rs.active) continue;
         ImGui::Text("%-28s %9.1f kN%s", m.ropes[r].name.c_str(), rs.line_tension / 1000.0,
                     rs.slack ? "  slack" : "");
-        Plot(static_cast<int>(HookLoads().size() + r));
+        Plot(hooks + static_cast<int>(r));
       }
       ImGui::EndTabItem();
     }

@@ -2,8 +2,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "engine/model/kinematics.h"
+#include "engine/statics/hook_load.h"
 #include "planner/gui/session.h"
-#include "planner/simulate_dynamics.h"
 
 namespace liftplan {
 
@@ -71,22 +72,20 @@ int64_t GuiSession::AdvanceTime(int64_t n) {
     ran += k;
     if (k == 0) break;
     if (player_->time_steps() % every != 0) continue;
-    // A sample: each hook's load (t), then each rope's line tension (kN).
+    // A sample: each hook's load (t, HookLoadOf as the checks read it), then each rope's line
+    // tension (kN).
     const SceneModel& m = player_->model();
     const SceneState s = player_->State();
-    std::vector<double> tension;
-    std::vector<bool> active;
-    for (const RopeState& r : s.ropes) {
-      tension.push_back(r.line_tension);
-      active.push_back(r.active);
-    }
+    const std::vector<RopePath> paths = ActiveRopePaths(m, Kinematics(m), s);
+    const Eigen::Vector3d up = -GravityInVessel(m).normalized();
     std::vector<float> values;
     for (size_t b = 0; b < m.bodies.size(); ++b) {
       if (m.bodies[b].role != BodyRole::kHook) continue;
-      const double load = HookLoad(m, static_cast<int>(b), tension, active);
-      values.push_back(static_cast<float>(load / m.gravity / 1000.0));
+      const double load = HookLoadOf(m, s, paths, static_cast<int>(b), up).load_kg;
+      values.push_back(static_cast<float>(load / 1000.0));
     }
-    for (double t : tension) values.push_back(static_cast<float>(t / 1000.0));
+    for (const RopeState& r : s.ropes)
+      values.push_back(static_cast<float>(r.line_tension / 1000.0));
     time_plot_.Push(player_->time_sec(), std::move(values));
   }
   if (player_->finished()) {

@@ -13,6 +13,8 @@
 #include "engine/io/format.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
+#include "engine/model/kinematics.h"
+#include "engine/statics/hook_load.h"
 #include "planner/output_files.h"
 
 namespace liftplan {
@@ -334,19 +336,17 @@ void GuiWindow::DrawLabels(const ImVec2& origin) {
 }
 
 std::vector<double> GuiWindow::HookLoads() const {
-  // A hook's load: the pull of the ropes that end on it (line tension times parts), as mass.
+  // A hook's load: HookLoadOf, the quantity the load-chart check reads, kg.
   const SceneModel& m = session_.model();
-  const StaticsResult& s = session_.result().statics;
+  const SceneState state = StateOf(session_.result().statics);
+  const bool whole = state.poses.size() == m.bodies.size() && state.ropes.size() == m.ropes.size();
+  const std::vector<RopePath> paths =
+      whole ? ActiveRopePaths(m, Kinematics(m), state) : std::vector<RopePath>();
+  const Eigen::Vector3d up = -GravityInVessel(m).normalized();
   std::vector<double> loads;
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     if (m.bodies[b].role != BodyRole::kHook) continue;
-    double pull = 0.0;
-    for (size_t r = 0; r < m.ropes.size() && r < s.ropes.size(); ++r) {
-      if (!s.ropes[r].active || m.ropes[r].path.empty()) continue;
-      if (m.ropes[r].path.back().body == static_cast<int>(b))
-        pull += s.ropes[r].line_tension * m.ropes[r].parts;
-    }
-    loads.push_back(pull / m.gravity);
+    loads.push_back(whole ? HookLoadOf(m, state, paths, static_cast<int>(b), up).load_kg : 0.0);
   }
   return loads;
 }

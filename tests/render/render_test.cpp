@@ -288,7 +288,7 @@ TEST(RenderState, CarriesRopeSpansAndLabels) {
   EXPECT_NEAR((s.ropes[0].spans[1].p_b - e4.Hook_V()).norm(), 0.0, 1e-9);
   EXPECT_EQ(s.title, "title");
   ASSERT_FALSE(s.lines.empty());
-  EXPECT_EQ(s.lines[0], "Rope pull on hooks: main_hook 165 t");
+  EXPECT_EQ(s.lines[0], "Hook loads: main_hook 160 t");  // the 160 t load, not the 5 t hook
   ASSERT_EQ(s.tags.size(), 1u);
   EXPECT_EQ(s.tags[0].body, e4.Body("crane.main_hook"));
 }

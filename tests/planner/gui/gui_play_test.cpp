@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "engine/io/format.h"
+#include "engine/model/kinematics.h"
+#include "engine/statics/hook_load.h"
 #include "planner/cli.h"
 #include "planner/gui/window.h"
 #include "planner/simulate.h"
@@ -312,19 +314,17 @@ TEST(GuiPlay, ThePlotSamplesHookLoadsAndTensions) {
   ASSERT_EQ(plot.size(), 25u);
   EXPECT_NEAR(plot.time(0), 0.1, 1e-12);
   EXPECT_NEAR(plot.time(24), 2.5, 1e-12);
-  int hooks = 0;
-  double pull = 0.0;
+  // The hook's load is the checks' (engine/statics/hook_load.h): the rope's pull along the
+  // vertical less the 5 t hook, at that instant of the swinging lift.
   const StaticsResult& s = session->result().statics;
-  for (size_t b = 0; b < m.bodies.size(); ++b) {
-    if (m.bodies[b].role != BodyRole::kHook) continue;
-    for (size_t r = 0; r < m.ropes.size(); ++r) {
-      if (s.ropes[r].active && m.ropes[r].path.back().body == static_cast<int>(b))
-        pull += s.ropes[r].line_tension * m.ropes[r].parts;
-    }
-    ++hooks;
-  }
-  ASSERT_EQ(hooks, 1);
-  EXPECT_FLOAT_EQ(plot.value(24, 0), static_cast<float>(pull / m.gravity / 1000.0));
+  const int hook = m.FindBody("crane.main_hook");
+  ASSERT_GE(hook, 0);
+  const SceneState state = StateOf(s);
+  const double load_kg = HookLoadOf(m, state, ActiveRopePaths(m, Kinematics(m), state), hook,
+                                    -GravityInVessel(m).normalized())
+                             .load_kg;
+  EXPECT_GT(load_kg, 150e3);
+  EXPECT_FLOAT_EQ(plot.value(24, 0), static_cast<float>(load_kg / 1000.0));
   for (size_t r = 0; r < m.ropes.size(); ++r) {
     EXPECT_FLOAT_EQ(plot.value(24, 1 + r), static_cast<float>(s.ropes[r].line_tension / 1000.0));
   }
