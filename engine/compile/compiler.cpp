@@ -273,6 +273,18 @@ bool Compiler::CheckIncreasing(const DocNode* n, const std::string& what,
   return true;
 }
 
+bool Compiler::CheckNotNegative(const DocNode* n, const std::string& what, const char* noun,
+                                const std::vector<double>& v) {
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (v[i] < 0.0) {
+      Error(n->items[i].loc,
+            what + ": expected " + noun + " of zero or more, got " + Quote(n->items[i].scalar));
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<std::string> Compiler::BodyCandidates(int crane) const {
   std::vector<std::string> out{"vessel"};
   for (const Body& b : model_.bodies) {

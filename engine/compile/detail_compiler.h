@@ -110,6 +110,10 @@ class Compiler {
                         std::vector<double>& out);
 
   bool CheckIncreasing(const DocNode* n, const std::string& what, const std::vector<double>& v);
+  // False, with an error at the first negative item of the list n, when one is negative; noun
+  // is what an item is ("a radius").
+  bool CheckNotNegative(const DocNode* n, const std::string& what, const char* noun,
+                        const std::vector<double>& v);
 
  private:
   // --- Name lookup

@@ -60,7 +60,8 @@ void Compiler::ReadLoadCharts(int crane) {
     r.Finish();
     if (radius == nullptr || swl == nullptr) continue;
     if (!ReadQuantityList(radius, Dimension::kLength, r.What("radius"), chart.radius) ||
-        !CheckIncreasing(radius, r.What("radius"), chart.radius)) {
+        !CheckIncreasing(radius, r.What("radius"), chart.radius) ||
+        !CheckNotNegative(radius, r.What("radius"), "a radius", chart.radius)) {
       continue;
     }
     bool ok = true;
@@ -70,7 +71,8 @@ void Compiler::ReadLoadCharts(int crane) {
       chart.swl.push_back(row);
     } else {
       ok = ReadQuantityList(hs, Dimension::kLength, r.What("hs"), chart.hs) &&
-           CheckIncreasing(hs, r.What("hs"), chart.hs);
+           CheckIncreasing(hs, r.What("hs"), chart.hs) &&
+           CheckNotNegative(hs, r.What("hs"), "a wave height", chart.hs);
       if (ok && (!swl->IsSequence() || swl->items.size() != chart.hs.size())) {
         Error(swl->loc, r.What("swl") + ": expected " + std::to_string(chart.hs.size()) +
                             " rows, one list of loads per wave height");

@@ -80,6 +80,36 @@ std::string JoinUnits(Dimension dimension) {
   return out;
 }
 
+// The unit a lift engineer most likely meant for a bare number of a dimension.
+std::string_view UsualUnit(Dimension dimension) {
+  switch (dimension) {
+    case Dimension::kMass:
+      return "t";
+    case Dimension::kForce:
+      return "kN";
+    case Dimension::kMoment:
+      return "kN*m";
+    case Dimension::kAngle:
+      return "deg";
+    case Dimension::kAngularSpeed:
+      return "deg/s";
+    case Dimension::kAngularAcceleration:
+      return "deg/s^2";
+    case Dimension::kInertia:
+      return "t*m^2";
+    case Dimension::kStiffness:
+      return "kN/m";
+    case Dimension::kPower:
+      return "kW";
+    default:
+      break;
+  }
+  for (const UnitDef& unit : kUnits) {
+    if (unit.dimension == dimension) return unit.symbol;
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string_view DimensionNoun(Dimension dimension) {
@@ -269,7 +299,18 @@ QuantityResult ParseQuantity(std::string_view text, Dimension dimension) {
                    std::string(MagnitudeLimitText(dimension)) + ", got '" + shown + "'";
     return result;
   };
-  if (unit.empty()) return within_limit(number);
+  // A dimensional value needs its unit: '90' for a slew would be 90 rad, '50' for a mass 50 kg.
+  // Zero is zero in every unit, so a bare 0 stays (offsets such as [0, 0, 3 m]).
+  if (unit.empty()) {
+    if (dimension == Dimension::kDimensionless || number == 0.0) return within_limit(number);
+    const std::string_view usual = UsualUnit(dimension);
+    const std::string_view si = KnownUnits(dimension).front();
+    std::string meant = "'" + shown + " " + std::string(usual) + "'";
+    if (si != usual) meant += " or '" + shown + " " + std::string(si) + "'";
+    result.error = "expected " + std::string(DimensionNoun(dimension)) + " with its unit, got '" +
+                   shown + "' with none; did you mean " + meant + "?";
+    return result;
+  }
   const UnitDef* def = FindUnit(unit);
   if (def == nullptr) {
     std::string known = JoinUnits(dimension);

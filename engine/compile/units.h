@@ -1,4 +1,5 @@
-// Quantities at the scene-file boundary: "150 t", "45 deg", "0.5 m/s", or a plain number in SI.
+// Quantities at the scene-file boundary: "150 t", "45 deg", "0.5 m/s". A dimensional value needs
+// its unit (a plain number only for a dimensionless value, or zero).
 // Everything inside liftplan is SI (m, kg, s, N, rad); units exist only here and in reports.
 #pragma once
 
@@ -47,9 +48,10 @@ struct QuantityResult {
 double MagnitudeLimit(Dimension dimension);
 std::string_view MagnitudeLimitText(Dimension dimension);
 
-// Parses "150 t", "150t", "-3.5e2 kN*m" or "12" (SI). Rejects NaN, infinities, unknown units,
-// units of another dimension and values beyond MagnitudeLimit. The message does not include a
-// location: the caller adds it.
+// Parses "150 t", "150t", "-3.5e2 kN*m", and a plain number only for kDimensionless or zero
+// ("0"). Rejects a dimensional number without its unit ("did you mean '90 deg'?"), NaN,
+// infinities, unknown units, units of another dimension and values beyond MagnitudeLimit. The
+// message does not include a location: the caller adds it.
 QuantityResult ParseQuantity(std::string_view text, Dimension dimension);
 
 }  // namespace liftplan

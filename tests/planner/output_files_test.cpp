@@ -180,7 +180,7 @@ int RunCapturing(const std::vector<std::string>& args, std::string& output) {
 }
 
 std::vector<std::string> SimulateArgs(const std::string& csv) {
-  return {"simulate", kLowerScene, "--dt", "0.01", "--csv", csv};
+  return {"simulate", kLowerScene, "--dt", "0.01 s", "--csv", csv};
 }
 
 // The CSV of one undisturbed run, to compare the others with.

@@ -345,7 +345,7 @@ TEST(SimulateJson, PrintsEveryStepsTimesAndFinalState) {
   const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
   const std::vector<SimulatedStep> steps = Simulate(m);
   const CliRun run =
-      Cli({"simulate", kData + "simulate/simulate_e4_lower.yaml", "--dt", "0.01", "--json"});
+      Cli({"simulate", kData + "simulate/simulate_e4_lower.yaml", "--dt", "0.01 s", "--json"});
   ASSERT_EQ(run.code, kExitOk) << run.err;
   EXPECT_EQ(run.err, "");
   ASSERT_EQ(run.out.front(), '{');

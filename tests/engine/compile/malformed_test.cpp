@@ -316,8 +316,11 @@ const std::vector<MalformedCase> kCases = {
                "t,surge,sway,heave,roll,pitch,yaw\n"
                "0,0,0,0,0,0,0\n",
                2, 1, "expected a header and at least two rows of motion, found 1 row"),
-    Inline("negative_mass", Edit(kBase, {Replace(19, "        mass: -3")}), 19, 15,
-           "crane 'crane', body 'jib': mass: expected a positive mass such as '75 t', got '-3'"),
+    Inline("negative_mass", Edit(kBase, {Replace(19, "        mass: -3 t")}), 19, 15,
+           "crane 'crane', body 'jib': mass: expected a positive mass such as '75 t', got '-3 t'"),
+    Inline("mass_without_unit", Edit(kBase, {Replace(19, "        mass: 50")}), 19, 15,
+           "crane 'crane', body 'jib': mass: expected a mass with its unit, got '50' with none; "
+           "did you mean '50 t' or '50 kg'?"),
     Inline("non_identifier_name",
            Edit(kBase,
                 {Replace(11, "      main column:"), Replace(16, "        parent: main column")}),

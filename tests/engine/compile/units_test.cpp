@@ -41,10 +41,42 @@ TEST(Units, EveryUnitTheFormatPromisesConvertsToSi) {
   EXPECT_DOUBLE_EQ(Si("2 %", Dimension::kDimensionless), 0.02);
 }
 
-TEST(Units, PlainNumbersAreSi) {
-  EXPECT_DOUBLE_EQ(Si("160000", Dimension::kMass), 160000.0);
-  EXPECT_DOUBLE_EQ(Si("0.7853981633974483", Dimension::kAngle), kPi / 4.0);
-  EXPECT_DOUBLE_EQ(Si("-3.5e2", Dimension::kLength), -350.0);
+// A dimensional value needs its unit: '50' for a mass would be 50 kg, '90' for a slew 90 rad.
+TEST(Units, ADimensionalNumberWithoutItsUnitIsRefusedWithTheUnitMeant) {
+  const auto error = [](const char* text, Dimension d) {
+    const QuantityResult q = ParseQuantity(text, d);
+    EXPECT_FALSE(q.ok) << text;
+    return q.error;
+  };
+  EXPECT_EQ(error("90", Dimension::kAngle),
+            "expected an angle with its unit, got '90' with none; did you mean '90 deg' or "
+            "'90 rad'?");
+  EXPECT_EQ(error("50", Dimension::kMass),
+            "expected a mass with its unit, got '50' with none; did you mean '50 t' or '50 kg'?");
+  EXPECT_EQ(error("-3.5e2", Dimension::kLength),
+            "expected a length with its unit, got '-3.5e2' with none; did you mean '-3.5e2 m'?");
+  EXPECT_EQ(error("0.01", Dimension::kTime),
+            "expected a time with its unit, got '0.01' with none; did you mean '0.01 s'?");
+  EXPECT_EQ(error("5e8", Dimension::kForce),
+            "expected a force with its unit, got '5e8' with none; did you mean '5e8 kN' or "
+            "'5e8 N'?");
+  // Every dimension but a plain number's.
+  for (Dimension d :
+       {Dimension::kLength, Dimension::kMass, Dimension::kForce, Dimension::kMoment,
+        Dimension::kAngle, Dimension::kTime, Dimension::kSpeed, Dimension::kAngularSpeed,
+        Dimension::kAcceleration, Dimension::kAngularAcceleration, Dimension::kLinearDensity,
+        Dimension::kInertia, Dimension::kStiffness, Dimension::kPower}) {
+    EXPECT_NE(error("1.5", d).find("with its unit"), std::string::npos);
+  }
+}
+
+// Zero is zero in every unit ([0, 0, 3 m]); a plain number is a plain number.
+TEST(Units, ZeroAndDimensionlessNumbersNeedNoUnit) {
+  EXPECT_DOUBLE_EQ(Si("0", Dimension::kLength), 0.0);
+  EXPECT_DOUBLE_EQ(Si("0.0", Dimension::kAngle), 0.0);
+  EXPECT_DOUBLE_EQ(Si("-0", Dimension::kMass), 0.0);
+  EXPECT_DOUBLE_EQ(Si("1.25", Dimension::kDimensionless), 1.25);
+  EXPECT_DOUBLE_EQ(Si("-3.5e2", Dimension::kDimensionless), -350.0);
 }
 
 TEST(Units, SpacingIsFree) {

@@ -379,8 +379,8 @@ TEST(StaticsSeveralActuators, ALevelBlockSharesItsWeightOneToThree) {
   // moves about 6 N from one rope to the other; the tolerance is 1e-4 W (20 N).
   const SceneModel model =
       Load(kData + "/statics/statics_twin_winch_hook.yaml",
-           {"cranes.gantry.ropes.rope_a.length=24", "cranes.gantry.ropes.rope_a.ea=1e10",
-            "cranes.gantry.ropes.rope_b.ea=1e10"});
+           {"cranes.gantry.ropes.rope_a.length=24m", "cranes.gantry.ropes.rope_a.ea=1e10N",
+            "cranes.gantry.ropes.rope_b.ea=1e10N"});
   StaticPlan plan(model);
   const std::vector<StepResult> steps = plan.Run(1);
   ASSERT_EQ(steps.size(), 2u);
