@@ -138,6 +138,7 @@ std::optional<SceneModel> Compiler::Run(const DocNode& root) {
 
   CheckActuatorUse();
   CheckTargetUse();
+  CheckChartHooks();
   CheckDeterminacy();
   if (!diag_.HasErrors()) CheckEngineLimits();
   if (diag_.HasErrors()) return std::nullopt;

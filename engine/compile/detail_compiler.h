@@ -357,6 +357,7 @@ class Compiler {
 
   void CheckActuatorUse();
   void CheckTargetUse();
+  void CheckChartHooks();
 
   // Over-determination: at most six suppressed DOF per body over all its couplings.
   // Under-determination: every body must be held, through couplings that fix its translations,

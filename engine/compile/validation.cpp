@@ -1,4 +1,5 @@
-// Whole-model checks: actuator and target use, and the determinacy of every body.
+// Whole-model checks: actuator and target use, hooks that carry their load charts, and the
+// determinacy of every body.
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -67,6 +68,35 @@ void Compiler::CheckTargetUse() {
                               ": no heave_compensation controller holds to it; a target is the "
                               "reference of one, 'reference: {target: " +
                               targets[i].name + ", point: [x, y, z]}'");
+  }
+}
+
+// A load chart reads the load that the crane carries through its hook (the hoist tackle between
+// the hook and a crane part, or a coupling to one: engine/statics/hook_load.h). A hook that hangs
+// from something else, such as a block that is rigging, would read no load and pass its chart.
+void Compiler::CheckChartHooks() {
+  const auto crane_part = [&](int body) {
+    return body != kVessel && model_.bodies[body].role == BodyRole::kCranePart;
+  };
+  for (const LoadChart& chart : model_.load_charts) {
+    const Body& hook = model_.bodies[chart.hook];
+    bool carried = crane_part(hook.primary.parent);
+    for (const Coupling& x : hook.extra) carried = carried || crane_part(x.parent);
+    for (const Rope& r : model_.ropes) {
+      if (r.kind != Rope::Kind::kRope) continue;
+      bool on_hook = false, on_crane = false;
+      for (const RopePoint& p : r.path) {
+        on_hook = on_hook || p.body == chart.hook;
+        on_crane = on_crane || crane_part(p.body);
+      }
+      carried = carried || (on_hook && on_crane);
+    }
+    if (!carried) {
+      Error(chart.loc, "load chart " + Quote(hook.name) +
+                           ": expected a hook that hangs from its crane (a crane rope over a "
+                           "crane part, or a coupling to one), found none: the chart would read "
+                           "no load");
+    }
   }
 }
 

@@ -277,6 +277,37 @@ TEST_P(HookLoadWays, EveryCheckAndLabelReadsTheWeightBelowTheHook) {
             "Hook loads: hook " + FormatMass(load_a) + ", hook_b " + FormatMass(load_b));
 }
 
+// A charted hook hung below a block that is rigging, not from its crane's tackle, would read no
+// load and pass its chart: the scene is refused where the chart is written.
+TEST(HookLoad, AChartedHookThatTheCraneDoesNotCarryIsRefused) {
+  std::string text = Scene(
+      "rigging:\n  swivel: {type: shackle, parent: vessel, offset: [20 m, 3 m, 13.5 m], joint: "
+      "free, mass: 1 t, shape: {box: [0.5 m, 0.5 m, 1 m]}, vertices: {top: [0 m, 0 m, 0.5 m], "
+      "bottom: [0 m, 0 m, -0.5 m]}}\n" +
+          FourSlings("crane.hook", std::vector<std::string>(4, "eye"), 6),
+      false);
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  edit("{thimble: block, on: hook}", "{thimble: top, on: swivel}");
+  edit(
+      "        parent: vessel\n        offset: [20 m, 3 m, 12 m]\n",
+      "        parent: swivel\n        at: bottom\n        vertex: block\n        joint: pinned\n");
+  TempFolder dir;
+  const std::string path = (dir.path() / "scene.yaml").string();
+  std::ofstream(path) << text;
+  Diagnostics diag;
+  EXPECT_FALSE(CompileScene(path, {}, diag));
+  const std::string message = diag.Format();
+  EXPECT_NE(message.find("load chart 'crane.hook': expected a hook that hangs from its crane (a "
+                         "crane rope over a crane part, or a coupling to one), found none: the "
+                         "chart would read no load"),
+            std::string::npos)
+      << message;
+}
+
 std::string WayName(const ::testing::TestParamInfo<int>& info) {
   const char* names[] = {"Eye",         "Grommet",    "Shackle", "MasterLink",
                          "SpreaderBar", "PinnedLoad", "TwoHooks"};
