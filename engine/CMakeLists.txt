@@ -50,6 +50,7 @@ target_link_libraries(liftplan_model PUBLIC liftplan_compile PRIVATE liftplan_op
 
 add_library(liftplan_statics STATIC
   statics/diagnosis.cpp
+  statics/assembly.cpp
   statics/friction.cpp
   statics/hook_load.cpp
   statics/problem.cpp

@@ -16,6 +16,7 @@ add_executable(liftplan_tests
   engine/statics/statics_envelope_test.cpp
   engine/statics/statics_slack_test.cpp
   engine/statics/statics_support_friction_test.cpp
+  engine/statics/statics_assembly_test.cpp
   engine/physics/physics_test.cpp
   engine/physics/scene_world_test.cpp
   engine/physics/scene_world_direct_test.cpp

@@ -131,6 +131,14 @@ class Problem {
   const Eigen::Vector3d& gravity() const { return g_; }
 
   void ApplyDirect(Configuration& config) const;
+  // Assembly of the warm start: an extra coupling whose point the configuration misses by more
+  // than 1 mm (a scene's initial geometry, such as a spreader bar's second lug away from the
+  // hook it is pinned to) is closed by moving the nearest freely translating body on its
+  // parent's side onto the child's point, or else the child's side onto the parent's. Newton
+  // then starts on the constraint instead of metres off it, where its stiff rows throw the
+  // bodies apart. A configuration within 1 mm is left as it is.
+  // Returns whether it moved anything.
+  bool AssembleCouplings(Configuration& config) const;
   // Puts the warm start on the rule: the actuators of one controller keep their offsets from
   // `initial`, and a tugger winch that no controller drives holds its tugger's set tension.
   void Synchronise(Configuration& config, const std::vector<double>& initial) const;

@@ -217,11 +217,34 @@ StaticsSolver::StaticsSolver(const SceneModel& model, const StaticsSettings& set
 
 StaticsSolver::~StaticsSolver() = default;
 
+// A warm start that had to be assembled and then failed is solved once more as it was given:
+// assembly only adds equilibria (a spreader bar's second lug metres from its hook), and a start
+// that the bare solve already met keeps its answer to the bit.
 StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<StaticsTarget>& targets,
                                    const std::vector<bool>& rope_active,
                                    const std::vector<double>& tugger_tension,
                                    const std::vector<double>& constraint_forces,
                                    const std::vector<double>& support_height) const {
+  const Configuration given = config;
+  bool assembled = false;
+  StaticsResult r = SolveFrom(config, targets, rope_active, tugger_tension, constraint_forces,
+                              support_height, true, assembled);
+  if (r.converged || !assembled) return r;
+  config = given;
+  const int tried = r.iterations;
+  r = SolveFrom(config, targets, rope_active, tugger_tension, constraint_forces, support_height,
+                false, assembled);
+  r.iterations += tried;
+  return r;
+}
+
+StaticsResult StaticsSolver::SolveFrom(Configuration& config,
+                                       const std::vector<StaticsTarget>& targets,
+                                       const std::vector<bool>& rope_active,
+                                       const std::vector<double>& tugger_tension,
+                                       const std::vector<double>& constraint_forces,
+                                       const std::vector<double>& support_height, bool assemble,
+                                       bool& assembled) const {
   Problem problem(model_, kin_, settings_, targets, rope_active, tugger_tension, support_height);
   StaticsResult result;
   result.force_tolerance = settings_.force_tolerance * problem.weight();
@@ -233,6 +256,7 @@ StaticsResult StaticsSolver::Solve(Configuration& config, const std::vector<Stat
   problem.ApplyDirect(start.config);
   InitializeWinchPayouts(model_, kin_, start.config);
   problem.Synchronise(start.config, initial_actuator_);
+  assembled = assemble && problem.AssembleCouplings(start.config);
   problem.AnchorSupports(start.config);
   start.lambda = VectorXd::Zero(problem.row_count());
   if (static_cast<int>(constraint_forces.size()) == problem.row_count()) {

@@ -162,6 +162,16 @@ class StaticsSolver {
                               const std::vector<double>& support_height = {}) const;
 
  private:
+  // Solve's stages from `config`; with `assemble`, the warm start is first closed onto the extra
+  // couplings it misses (Problem::AssembleCouplings), and `assembled` tells whether that moved
+  // anything.
+  StaticsResult SolveFrom(Configuration& config, const std::vector<StaticsTarget>& targets,
+                          const std::vector<bool>& rope_active,
+                          const std::vector<double>& tugger_tension,
+                          const std::vector<double>& constraint_forces,
+                          const std::vector<double>& support_height, bool assemble,
+                          bool& assembled) const;
+
   const SceneModel& model_;
   Kinematics kin_;
   StaticsSettings settings_;
