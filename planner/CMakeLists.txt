@@ -1,5 +1,6 @@
 # planner: plans, checks and the command line. Sees the engine through its public headers only.
 add_library(liftplan_planner STATIC
+  check_marks.cpp
   checks.cpp
   cli.cpp
   expect.cpp

@@ -14,6 +14,7 @@
 #include "engine/io/json_writer.h"
 #include "engine/io/svg_chart.h"
 #include "engine/model/controllers.h"
+#include "planner/check_marks.h"
 #include "planner/cli.h"
 #include "planner/output_files.h"
 #include "planner/report_data.h"
@@ -352,16 +353,7 @@ void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostre
     const std::string title = scene_title + "  |  step " + std::to_string(i + 1) + "/" +
                               std::to_string(steps.size()) + ": " + steps[i].name;
     states.push_back(MakeRenderState(model, steps[i].statics, title));
-    // What fails a check is drawn highlighted; a failed clearance marks both bodies.
-    for (const CheckResult& c : steps[i].checks) {
-      if (c.ok) continue;
-      const int b = model.FindBody(c.subject);
-      if (b >= 0) states.back().body_highlight[b] = true;
-      const int r = model.FindRope(c.subject);
-      if (r >= 0) states.back().rope_highlight[r] = true;
-      const int other = c.kind == "clearance" ? model.FindBody(c.other) : -1;
-      if (other >= 0) states.back().body_highlight[other] = true;
-    }
+    MarkFailedChecks(model, steps[i].checks, states.back());
     const std::vector<ViewDimension> dims = StepDimensions(model, steps[i]);
     const std::string base = ImageName(i, steps[i].name);
     struct Shot {
@@ -462,13 +454,7 @@ void WriteSweepReport(const SceneModel& model, int controller, const std::string
         (model.name.empty() ? fs::path(model.file).stem().string() : model.name) + "  |  " + name +
         " = " + shown(values[i]);
     RenderState state = MakeRenderState(model, points[i].statics, title);
-    for (const CheckResult& c : points[i].checks) {
-      if (c.ok) continue;
-      const int b = model.FindBody(c.subject);
-      if (b >= 0) state.body_highlight[b] = true;
-      const int r = model.FindRope(c.subject);
-      if (r >= 0) state.rope_highlight[r] = true;
-    }
+    MarkFailedChecks(model, points[i].checks, state);
     RenderOptions options;
     options.width = kImageWidth;
     options.height = kImageHeight;

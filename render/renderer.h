@@ -45,8 +45,8 @@ struct RenderState {
 };
 
 // The state of a statics result: poses, the spans each rope runs along over the sheaves it
-// touches, no highlights, and labels: `title`, then each hook's load (the pull of its ropes, in
-// tonnes) and the rope utilisation (line tension over MBL) of every rope that has an MBL.
+// touches, no highlights, and labels: `title`, then each hook's load (engine/statics/hook_load.h,
+// in tonnes) and the rope utilisation (line tension over MBL) of every rope that has an MBL.
 RenderState MakeRenderState(const SceneModel& model, const StaticsResult& statics,
                             const std::string& title);
 // The same of any scene state: a statics equilibrium's (as above) or an instant of the time

@@ -33,6 +33,7 @@ add_executable(liftplan_tests
   planner/cli_test.cpp
   planner/operability_test.cpp
   planner/output_files_test.cpp
+  planner/check_marks_test.cpp
   planner/hook_load_test.cpp
   planner/planner_test.cpp
   planner/path_checks_test.cpp
@@ -131,6 +132,13 @@ if(LIFTPLAN_XVFB_RUN)
            COMMAND ${LIFTPLAN_XVFB_RUN} -a -s "-screen 0 1280x800x24"
                    $<TARGET_FILE:liftplan_tests> --gtest_filter=GuiWindow*
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Under Xvfb every window test runs: one that skips itself there (no display after all) fails.
+  set_tests_properties(gui.window_under_xvfb PROPERTIES FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+else()
+  # Without xvfb-run the window tests cannot run: a skip that says so, never a silent pass.
+  add_test(NAME gui.window_under_xvfb
+           COMMAND sh -c "echo 'gui.window_under_xvfb: xvfb-run not found (Debian: xvfb, xauth): the window tests did not run' >&2; exit 77")
+  set_tests_properties(gui.window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The installed command itself, as a user runs it.

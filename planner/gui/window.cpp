@@ -15,6 +15,7 @@
 #include "engine/model/controllers.h"
 #include "engine/model/kinematics.h"
 #include "engine/statics/hook_load.h"
+#include "planner/check_marks.h"
 #include "planner/output_files.h"
 
 namespace liftplan {
@@ -166,16 +167,7 @@ RenderState GuiWindow::ViewState() const {
   const SceneModel& m = session_.model();
   const StepResult& r = session_.result();
   RenderState state = MakeRenderState(m, r.statics, Title());
-  // What fails a check is drawn highlighted, as in the report; a failed clearance marks both.
-  for (const CheckResult& c : r.checks) {
-    if (c.ok) continue;
-    const int b = m.FindBody(c.subject);
-    if (b >= 0) state.body_highlight[b] = true;
-    const int rope = m.FindRope(c.subject);
-    if (rope >= 0) state.rope_highlight[rope] = true;
-    const int other = c.kind == "clearance" ? m.FindBody(c.other) : -1;
-    if (other >= 0) state.body_highlight[other] = true;
-  }
+  MarkFailedChecks(m, r.checks, state);  // as in the report
   return state;
 }
 
