@@ -47,13 +47,11 @@ RenderState MakeRenderState(const SceneModel& model, const SceneState& statics,
   if (s.poses.size() == model.bodies.size() && statics.ropes.size() == model.ropes.size()) {
     std::vector<RopePath> paths(model.ropes.size());
     for (size_t r = 0; r < model.ropes.size(); ++r) paths[r].spans = s.ropes[r].spans;
-    const Eigen::Vector3d up = -GravityInVessel(model).normalized();
-    for (size_t b = 0; b < model.bodies.size(); ++b) {
-      if (model.bodies[b].role != BodyRole::kHook) continue;
-      const int hook = static_cast<int>(b);
-      const std::string text = FormatMass(HookLoadOf(model, statics, paths, hook, up).load_kg);
-      hooks += (hooks.empty() ? "" : ", ") + short_name(model.bodies[b].name) + " " + text;
-      s.tags.push_back({hook, short_name(model.bodies[b].name) + "  " + text});
+    for (const HookLoad& h : HookLoadsOf(model, statics, paths)) {
+      const std::string name = short_name(model.bodies[h.hook].name);
+      const std::string text = FormatMass(h.load_kg);
+      hooks += (hooks.empty() ? "" : ", ") + name + " " + text;
+      s.tags.push_back({h.hook, name + "  " + text});
     }
   }
   if (!hooks.empty()) s.lines.push_back("Hook loads: " + hooks);

@@ -49,6 +49,18 @@ HookLoad HookLoadOf(const SceneModel& model, const SceneState& s,
   return out;
 }
 
+std::vector<HookLoad> HookLoadsOf(const SceneModel& model, const SceneState& s,
+                                  const std::vector<RopePath>& paths) {
+  const Eigen::Vector3d up = -GravityInVessel(model).normalized();
+  std::vector<HookLoad> out;
+  for (size_t b = 0; b < model.bodies.size(); ++b) {
+    if (model.bodies[b].role == BodyRole::kHook) {
+      out.push_back(HookLoadOf(model, s, paths, static_cast<int>(b), up));
+    }
+  }
+  return out;
+}
+
 std::vector<RopePath> ActiveRopePaths(const SceneModel& model, const Kinematics& kin,
                                       const SceneState& s) {
   std::vector<RopePath> paths(model.ropes.size());

@@ -36,6 +36,10 @@ struct HookLoad {
 HookLoad HookLoadOf(const SceneModel& model, const SceneState& s,
                     const std::vector<RopePath>& paths, int hook, const Eigen::Vector3d& up);
 
+// The load on every hook of the model, in body order, with `up` from the vessel's heel and trim.
+std::vector<HookLoad> HookLoadsOf(const SceneModel& model, const SceneState& s,
+                                  const std::vector<RopePath>& paths);
+
 // The rope paths of every active rope at state s (an inactive rope's path is empty).
 std::vector<RopePath> ActiveRopePaths(const SceneModel& model, const Kinematics& kin,
                                       const SceneState& s);

@@ -76,13 +76,9 @@ int64_t GuiSession::AdvanceTime(int64_t n) {
     // tension (kN).
     const SceneModel& m = player_->model();
     const SceneState s = player_->State();
-    const std::vector<RopePath> paths = ActiveRopePaths(m, Kinematics(m), s);
-    const Eigen::Vector3d up = -GravityInVessel(m).normalized();
     std::vector<float> values;
-    for (size_t b = 0; b < m.bodies.size(); ++b) {
-      if (m.bodies[b].role != BodyRole::kHook) continue;
-      const double load = HookLoadOf(m, s, paths, static_cast<int>(b), up).load_kg;
-      values.push_back(static_cast<float>(load / 1000.0));
+    for (const HookLoad& h : HookLoadsOf(m, s, ActiveRopePaths(m, Kinematics(m), s))) {
+      values.push_back(static_cast<float>(h.load_kg / 1000.0));
     }
     for (const RopeState& r : s.ropes)
       values.push_back(static_cast<float>(r.line_tension / 1000.0));

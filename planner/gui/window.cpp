@@ -334,11 +334,13 @@ std::vector<double> GuiWindow::HookLoads() const {
   const bool whole = state.poses.size() == m.bodies.size() && state.ropes.size() == m.ropes.size();
   const std::vector<RopePath> paths =
       whole ? ActiveRopePaths(m, Kinematics(m), state) : std::vector<RopePath>();
-  const Eigen::Vector3d up = -GravityInVessel(m).normalized();
   std::vector<double> loads;
-  for (size_t b = 0; b < m.bodies.size(); ++b) {
-    if (m.bodies[b].role != BodyRole::kHook) continue;
-    loads.push_back(whole ? HookLoadOf(m, state, paths, static_cast<int>(b), up).load_kg : 0.0);
+  if (whole) {
+    for (const HookLoad& h : HookLoadsOf(m, state, paths)) loads.push_back(h.load_kg);
+  } else {
+    for (const Body& b : m.bodies) {
+      if (b.role == BodyRole::kHook) loads.push_back(0.0);
+    }
   }
   return loads;
 }
