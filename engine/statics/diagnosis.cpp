@@ -85,7 +85,6 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
               const std::string& reason, StaticsResult& result) {
   const SceneModel& model = problem.model();
   const size_t nb = model.bodies.size();
-  (void)start;
   (void)state;
   const std::vector<double> score = Scores(problem, eval.residual, result);
   int worst = -1;
@@ -135,6 +134,17 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
   result.runaway_direction = net.norm() > 0.0 ? Vector3d(net.normalized()) : Vector3d::Zero();
   std::string what;
   const double weight = body.mass * problem.gravity().norm();
+  // The sideways load of a body that slides, where the plan put it (the warm start): its last
+  // iterate has slid by however far the solver let it, and its tuggers and slings pull at other
+  // angles there.
+  if (slides) {
+    Evaluation at_start;
+    problem.Evaluate(start, at_start);
+    applied = Vector3d::Zero();
+    for (const AppliedForce& f : at_start.forces) {
+      if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied += f.force;
+    }
+  }
   const double side = std::hypot(applied.x(), applied.y()) / std::max(weight, 1e-300);
   if (slides && side > settings.support_friction) {
     Vector3d side_dir(applied.x(), applied.y(), 0.0);

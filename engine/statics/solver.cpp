@@ -15,7 +15,9 @@
 // - The minimum-norm solution of the Newton system (truncated SVD), so directions nothing
 //   resists nor drives (a hook's yaw on one rope) do not move, and a backtracking (Armijo) line
 //   search on the scaled residual norm, on which the exact Newton direction is a descent
-//   direction wherever F is smooth.
+//   direction wherever F is smooth. Where most of the residual lies in what the truncation cut
+//   off (a real soft mode), the step keeps it, and the line search's second-order correction
+//   (ch. 15.4) takes out what the soft step's curvature puts into the stiff directions.
 // - Where that fails, the residual-norm merit has a stationary point that is no equilibrium:
 //   typically a body hanging on a slack rope (no stiffness, a force left). There the energy
 //   still sees the way: an SQP step (ch. 18) for min E s.t. c = 0 at fixed s, with the Hessian
@@ -48,6 +50,23 @@ namespace liftplan::statics_detail {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+
+namespace {
+
+// The truncation of the Newton step's SVD, relative to the largest singular value. kStiffCut
+// leaves out what the balances barely feel (a hook's yaw on one rope is exactly 0; far from the
+// answer a near-mechanism gets no wild step). A soft mode that is real (a hook swaying on a
+// nearly slack tackle, 1e-9 of the largest on the sheer leg's landed rig) is cut off too; where
+// more than kUnseenShare of the residual lies in what was cut off, the step keeps everything
+// down to kSoftCut, where only exact zeros and the differences' noise (1e-14) remain.
+constexpr double kStiffCut = 1e-8;
+constexpr double kSoftCut = 1e-12;
+constexpr double kUnseenShare = 0.25;
+// The second-order correction solves in the directions above this multiple of the weakest one
+// the step moves (its curvature is what the correction removes from the stiff ones).
+constexpr double kCorrectionMargin = 100.0;
+
+}  // namespace
 
 Newton::Newton(const Problem& problem, const StaticsSettings& settings,
                const StaticsResult& tolerances, JacobianCache& cache)
@@ -132,7 +151,13 @@ std::vector<bool> Branch(const Evaluation& e) {
 // (one more small step per iteration). The first crossing along the step is found by
 // bisection and the iterate put just past it, so the next Jacobian is that of the new branch
 // (the active-set method's ratio test, Nocedal & Wright ch. 16.5).
-bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy) const {
+// A trial on the same branch that the merit rejects gets up to three second-order corrections
+// first (N&W ch. 15.4, the Maratos effect): a step along a soft mode (a hook swinging 0.3 m)
+// stretches the stiff members it drags along by its square, a residual that grows as alpha^2
+// and that backtracking can only shrink to alpha = 1e-4 per iteration. The correction removes
+// it with the step's own factorization cut at `correction_cut` (the stiff directions only).
+bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy,
+                        double correction_cut) const {
   const double phi = Merit(eval);
   const std::vector<bool> here = Branch(eval);
   const auto trial_at = [&](double alpha, State& next, Evaluation& trial) {
@@ -150,6 +175,32 @@ bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy) cons
   for (double alpha = 1.0; alpha > 1e-4; alpha *= 0.5) {
     if (!trial_at(alpha, next, trial)) continue;
     const bool same = Branch(trial) == here;
+    if (!armijo(trial, alpha) && same && correction_cut > 0.0) {
+      const double keep = cache_.svd.threshold();
+      cache_.svd.setThreshold(correction_cut);
+      State corrected = next;
+      Evaluation corrected_eval = trial;
+      bool ok = false;
+      for (int k = 0; k < 3 && !ok; ++k) {
+        const VectorXd c = cache_.svd.solve(-corrected_eval.residual.cwiseProduct(row_scale_));
+        if (!c.allFinite()) break;
+        State s2 = corrected;
+        Evaluation e2;
+        problem_.Step(s2, LimitStep(c).cwiseProduct(col_scale_));
+        problem_.Evaluate(s2, e2);
+        if (!e2.residual.allFinite() || Branch(e2) != here || !(Merit(e2) < Merit(corrected_eval)))
+          break;
+        corrected = std::move(s2);
+        corrected_eval = std::move(e2);
+        ok = armijo(corrected_eval, alpha);
+      }
+      cache_.svd.setThreshold(keep);
+      if (ok) {
+        state = std::move(corrected);
+        eval = std::move(corrected_eval);
+        return true;
+      }
+    }
     if (!armijo(trial, alpha)) {
       if (!same) crossed = alpha;
       continue;
@@ -417,15 +468,26 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
         return out;
       }
       const MatrixXd Js = row_scale_.asDiagonal() * J * col_scale_.asDiagonal();
-      // Minimum-norm Newton step: directions the balances do not feel get no motion. Central
-      // differences are good to about 1e-10, well below the cut.
+      // Minimum-norm Newton step: directions the balances do not feel get no motion.
       cache_.svd.compute(Js, Eigen::ComputeThinU | Eigen::ComputeThinV);
-      cache_.svd.setThreshold(1e-8);
+      cache_.svd.setThreshold(kStiffCut);
       cache_.signature = signature_;
       cache_.valid = true;
-      VectorXd dy = cache_.svd.solve(-eval.residual.cwiseProduct(row_scale_));
+      const VectorXd Fs = eval.residual.cwiseProduct(row_scale_);
+      // Where most of the residual lies in the directions cut off, it is a soft mode's (a hook
+      // swaying on a tackle that has gone nearly slack, stiffer only with its rigging): keep
+      // them, down to the noise of the differences, or Newton cannot remove it.
+      const long stiff_rank = cache_.svd.rank();
+      const double seen =
+          (cache_.svd.matrixU().leftCols(stiff_rank).transpose() * Fs).squaredNorm();
+      const bool soft = Fs.squaredNorm() - seen > kUnseenShare * Fs.squaredNorm();
+      if (soft) cache_.svd.setThreshold(kSoftCut);
+      VectorXd dy = cache_.svd.solve(-Fs);
       if (!dy.allFinite()) dy.setZero();
-      accepted = LineSearch(state, eval, LimitStep(dy));
+      // A step into the soft modes gets the line search's second-order correction in the stiff
+      // directions.
+      const double correction_cut = soft ? kStiffCut : 0.0;
+      accepted = LineSearch(state, eval, LimitStep(dy), correction_cut);
       if (!accepted) accepted = EnergyStep(state, eval, J);
       if (!accepted) accepted = LevenbergStep(state, eval, Js);
     }

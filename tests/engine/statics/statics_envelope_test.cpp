@@ -158,6 +158,41 @@ TEST(StaticsEnvelopeContinuity, SheerLegMainHookLoadIsSmoothOverHeel) {
   }
 }
 
+// One top hook of the landed sheer-leg rig raised by 5 cm to 0.5 m (within any hook tolerance)
+// has an equilibrium: the raised hook takes the topside off the jacket at its corner, its
+// tackle's pull grows and the jacket's reaction falls with the raise, and the other top hook's
+// tackle stays taut. Before, the top spreader's soft sway on that nearly slack tackle was cut
+// off the Newton step and a raise of 0.25 m exited 3.
+TEST(StaticsHookTolerance, RaisingOneTopHookOfTheLandedRigHasAnEquilibrium) {
+  std::vector<double> raises = {0.0, 0.05, 0.1, 0.25, 0.5};
+  if (kCoarse) raises = {0.0, 0.25};
+  double last_pull = 0.0, last_reaction = 1e300;
+  for (double d : raises) {
+    Diagnostics diag;
+    const std::optional<SceneModel> m = CompileScene(
+        kScenes + "/sheer_leg_platform.yaml",
+        {Override{"plan.0.set.sheer_leg.top_ps_height=" + Number(41.6 + d) + " m"}}, diag);
+    ASSERT_TRUE(m) << diag.Format();
+    StaticPlan plan(*m);
+    const std::vector<StepResult> steps = plan.Run(0);
+    ASSERT_EQ(steps.size(), 1u);
+    const StaticsResult& r = steps[0].statics;
+    ASSERT_TRUE(r.converged) << "raise " << d << " m: " << r.failure;
+    const double pull = r.ropes[m->FindRope("sheer_leg.top_tackle_ps")].line_tension;
+    const double other = r.ropes[m->FindRope("sheer_leg.top_tackle_sb")].line_tension;
+    const double reaction = r.support_reaction[m->FindBody("topside")];
+    std::printf(
+        "[measured] raise %.2f m: top_tackle_ps %.1f kN, top_tackle_sb %.1f kN, jacket "
+        "%.0f kN, %d iterations\n",
+        d, pull / 1e3, other / 1e3, reaction / 1e3, r.iterations);
+    EXPECT_GT(pull, last_pull) << d;
+    EXPECT_LT(reaction, last_reaction) << d;
+    EXPECT_GT(other, 0.0) << d;
+    last_pull = pull;
+    last_reaction = reaction;
+  }
+}
+
 // A true no-equilibrium: the 40 t box standing on its four supports at heel 20 deg, held by
 // nothing but friction 0.3 (its one tugger pulls 1 kN forward): tan 20 deg = 0.36 > 0.3, and
 // sin 20 deg = 0.342 of its weight pulls it to port. `solve` exits 3 naming the box and where
