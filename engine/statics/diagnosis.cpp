@@ -134,24 +134,31 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
   result.runaway_direction = net.norm() > 0.0 ? Vector3d(net.normalized()) : Vector3d::Zero();
   std::string what;
   const double weight = body.mass * problem.gravity().norm();
-  // The sideways load of a body that slides, where the plan put it (the warm start): its last
-  // iterate has slid by however far the solver let it, and its tuggers and slings pull at other
-  // angles there.
+  const auto sideways = [&](const Vector3d& f) {
+    return std::hypot(f.x(), f.y()) / std::max(weight, 1e-300);
+  };
+  const double side = sideways(applied);
+  // A body that slides is judged past its friction only if it is so both at its last iterate and
+  // where the plan put it (the warm start), and the message gives the load at the warm start:
+  // the last iterate has slid by however far the solver let it, and its tuggers and slings pull
+  // at other angles there.
+  Vector3d applied_start = applied;
   if (slides) {
     Evaluation at_start;
     problem.Evaluate(start, at_start);
-    applied = Vector3d::Zero();
+    applied_start = Vector3d::Zero();
     for (const AppliedForce& f : at_start.forces) {
-      if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied += f.force;
+      if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied_start += f.force;
     }
   }
-  const double side = std::hypot(applied.x(), applied.y()) / std::max(weight, 1e-300);
-  if (slides && side > settings.support_friction) {
-    Vector3d side_dir(applied.x(), applied.y(), 0.0);
+  const double side_start = sideways(applied_start);
+  if (slides && side > settings.support_friction && side_start > settings.support_friction) {
+    Vector3d side_dir(applied_start.x(), applied_start.y(), 0.0);
     std::snprintf(text, sizeof text,
                   "%s slides off its supports toward %s: friction %.2f cannot hold the %.3g g "
                   "sideways load",
-                  body.name.c_str(), Direction(side_dir).c_str(), settings.support_friction, side);
+                  body.name.c_str(), Direction(side_dir).c_str(), settings.support_friction,
+                  side_start);
     if (side_dir.norm() > 0.0) result.runaway_direction = side_dir.normalized();
     // More sideways load than friction holds on the body's own weight: no equilibrium to find
     // in smaller parts.

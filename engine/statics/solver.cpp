@@ -17,7 +17,7 @@
 //   search on the scaled residual norm, on which the exact Newton direction is a descent
 //   direction wherever F is smooth. Where most of the residual lies in what the truncation cut
 //   off (a real soft mode), the step keeps it, and the line search's second-order correction
-//   (ch. 15.4) takes out what the soft step's curvature puts into the stiff directions.
+//   (ch. 15.5-15.6) takes out what the soft step's curvature puts into the stiff directions.
 // - Where that fails, the residual-norm merit has a stationary point that is no equilibrium:
 //   typically a body hanging on a slack rope (no stiffness, a force left). There the energy
 //   still sees the way: an SQP step (ch. 18) for min E s.t. c = 0 at fixed s, with the Hessian
@@ -58,13 +58,12 @@ namespace {
 // answer a near-mechanism gets no wild step). A soft mode that is real (a hook swaying on a
 // nearly slack tackle, 1e-9 of the largest on the sheer leg's landed rig) is cut off too; where
 // more than kUnseenShare of the residual lies in what was cut off, the step keeps everything
-// down to kSoftCut, where only exact zeros and the differences' noise (1e-14) remain.
+// down to kSoftCut, where only exact zeros and the differences' noise remain (1e-14 of the
+// largest and below, on the sheer leg's rig). Only that one step: the factorization kept for
+// the chord steps and the next solves stays cut at kStiffCut.
 constexpr double kStiffCut = 1e-8;
 constexpr double kSoftCut = 1e-12;
 constexpr double kUnseenShare = 0.25;
-// The second-order correction solves in the directions above this multiple of the weakest one
-// the step moves (its curvature is what the correction removes from the stiff ones).
-constexpr double kCorrectionMargin = 100.0;
 
 }  // namespace
 
@@ -152,7 +151,7 @@ std::vector<bool> Branch(const Evaluation& e) {
 // bisection and the iterate put just past it, so the next Jacobian is that of the new branch
 // (the active-set method's ratio test, Nocedal & Wright ch. 16.5).
 // A trial on the same branch that the merit rejects gets up to three second-order corrections
-// first (N&W ch. 15.4, the Maratos effect): a step along a soft mode (a hook swinging 0.3 m)
+// first (N&W ch. 15.5-15.6, the Maratos effect): a step along a soft mode (a hook swinging 0.3 m)
 // stretches the stiff members it drags along by its square, a residual that grows as alpha^2
 // and that backtracking can only shrink to alpha = 1e-4 per iteration. The correction removes
 // it with the step's own factorization cut at `correction_cut` (the stiff directions only).
@@ -481,13 +480,19 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
       const double seen =
           (cache_.svd.matrixU().leftCols(stiff_rank).transpose() * Fs).squaredNorm();
       const bool soft = Fs.squaredNorm() - seen > kUnseenShare * Fs.squaredNorm();
-      if (soft) cache_.svd.setThreshold(kSoftCut);
-      VectorXd dy = cache_.svd.solve(-Fs);
-      if (!dy.allFinite()) dy.setZero();
-      // A step into the soft modes gets the line search's second-order correction in the stiff
-      // directions.
-      const double correction_cut = soft ? kStiffCut : 0.0;
-      accepted = LineSearch(state, eval, LimitStep(dy), correction_cut);
+      if (soft) {
+        // The step into the soft modes, with the line search's second-order correction in the
+        // stiff directions; where it fails, the stiff step as before.
+        cache_.svd.setThreshold(kSoftCut);
+        VectorXd dy = cache_.svd.solve(-Fs);
+        cache_.svd.setThreshold(kStiffCut);
+        accepted = dy.allFinite() && LineSearch(state, eval, LimitStep(dy), kStiffCut);
+      }
+      if (!accepted) {
+        VectorXd dy = cache_.svd.solve(-Fs);
+        if (!dy.allFinite()) dy.setZero();
+        accepted = LineSearch(state, eval, LimitStep(dy), 0.0);
+      }
       if (!accepted) accepted = EnergyStep(state, eval, J);
       if (!accepted) accepted = LevenbergStep(state, eval, Js);
     }
