@@ -106,12 +106,19 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
       result.unsettled.push_back(model.bodies[b].name);
   }
   // The force the body (with what hangs from it) is left with, and what it stands or hangs on.
-  Vector3d net = Vector3d::Zero(), applied = Vector3d::Zero();
+  Vector3d net = Vector3d::Zero();
   for (const AppliedForce& f : eval.forces) {
-    if (f.body == kVessel || !kin.IsAncestor(worst, f.body)) continue;
-    net += f.force;
-    if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied += f.force;
+    if (f.body != kVessel && kin.IsAncestor(worst, f.body)) net += f.force;
   }
+  // The loads on the body itself but its supports'.
+  const auto applied_at = [&](const Evaluation& e) {
+    Vector3d sum = Vector3d::Zero();
+    for (const AppliedForce& f : e.forces) {
+      if (f.body == worst && f.source != AppliedForce::Source::kSupport) sum += f.force;
+    }
+    return sum;
+  };
+  const Vector3d applied = applied_at(eval);
   bool slides = false, stands = false;
   int sliding = 0;
   for (Contact c : eval.contact[worst]) {
@@ -146,10 +153,7 @@ void Diagnose(const Problem& problem, const Kinematics& kin, const StaticsSettin
   if (slides) {
     Evaluation at_start;
     problem.Evaluate(start, at_start);
-    applied_start = Vector3d::Zero();
-    for (const AppliedForce& f : at_start.forces) {
-      if (f.body == worst && f.source != AppliedForce::Source::kSupport) applied_start += f.force;
-    }
+    applied_start = applied_at(at_start);
   }
   const double side_start = sideways(applied_start);
   if (slides && side > settings.support_friction && side_start > settings.support_friction) {

@@ -144,6 +144,28 @@ std::vector<bool> Branch(const Evaluation& e) {
 
 }  // namespace
 
+// Up to three second-order corrections of a trial on branch `here` (see LineSearch): each moves
+// it by the factorization's solution for its own residual while that stays on the branch and
+// lowers the merit; true, with the corrected trial, once the merit is at most `target`.
+bool Newton::SecondOrderCorrection(State& trial, Evaluation& eval, const std::vector<bool>& here,
+                                   double target) const {
+  for (int k = 0; k < 3; ++k) {
+    const VectorXd c = cache_.svd.solve(-eval.residual.cwiseProduct(row_scale_));
+    if (!c.allFinite()) return false;
+    State next = trial;
+    Evaluation next_eval;
+    problem_.Step(next, LimitStep(c).cwiseProduct(col_scale_));
+    problem_.Evaluate(next, next_eval);
+    if (!next_eval.residual.allFinite() || Branch(next_eval) != here ||
+        !(Merit(next_eval) < Merit(eval)))
+      return false;
+    trial = std::move(next);
+    eval = std::move(next_eval);
+    if (Merit(eval) <= target) return true;
+  }
+  return false;
+}
+
 // Backtracking on the residual norm, with a ratio test at the kinks: where the full step
 // crosses onto another branch (a vertex lands, a sling goes slack), the Jacobian of this
 // branch does not know the stiffness beyond, so halving the step only creeps up to the kink
@@ -154,9 +176,8 @@ std::vector<bool> Branch(const Evaluation& e) {
 // first (N&W ch. 15.5-15.6, the Maratos effect): a step along a soft mode (a hook swinging 0.3 m)
 // stretches the stiff members it drags along by its square, a residual that grows as alpha^2
 // and that backtracking can only shrink to alpha = 1e-4 per iteration. The correction removes
-// it with the step's own factorization cut at `correction_cut` (the stiff directions only).
-bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy,
-                        double correction_cut) const {
+// it with the step's own factorization, cut at kStiffCut (the stiff directions only).
+bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy, bool correct) const {
   const double phi = Merit(eval);
   const std::vector<bool> here = Branch(eval);
   const auto trial_at = [&](double alpha, State& next, Evaluation& trial) {
@@ -174,27 +195,10 @@ bool Newton::LineSearch(State& state, Evaluation& eval, const VectorXd& dy,
   for (double alpha = 1.0; alpha > 1e-4; alpha *= 0.5) {
     if (!trial_at(alpha, next, trial)) continue;
     const bool same = Branch(trial) == here;
-    if (!armijo(trial, alpha) && same && correction_cut > 0.0) {
-      const double keep = cache_.svd.threshold();
-      cache_.svd.setThreshold(correction_cut);
+    if (!armijo(trial, alpha) && same && correct) {
       State corrected = next;
       Evaluation corrected_eval = trial;
-      bool ok = false;
-      for (int k = 0; k < 3 && !ok; ++k) {
-        const VectorXd c = cache_.svd.solve(-corrected_eval.residual.cwiseProduct(row_scale_));
-        if (!c.allFinite()) break;
-        State s2 = corrected;
-        Evaluation e2;
-        problem_.Step(s2, LimitStep(c).cwiseProduct(col_scale_));
-        problem_.Evaluate(s2, e2);
-        if (!e2.residual.allFinite() || Branch(e2) != here || !(Merit(e2) < Merit(corrected_eval)))
-          break;
-        corrected = std::move(s2);
-        corrected_eval = std::move(e2);
-        ok = armijo(corrected_eval, alpha);
-      }
-      cache_.svd.setThreshold(keep);
-      if (ok) {
+      if (SecondOrderCorrection(corrected, corrected_eval, here, (1.0 - 1e-4 * alpha) * phi)) {
         state = std::move(corrected);
         eval = std::move(corrected_eval);
         return true;
@@ -486,12 +490,12 @@ NewtonOutcome Newton::Run(State& state, Evaluation& eval, int max_iterations) {
         cache_.svd.setThreshold(kSoftCut);
         VectorXd dy = cache_.svd.solve(-Fs);
         cache_.svd.setThreshold(kStiffCut);
-        accepted = dy.allFinite() && LineSearch(state, eval, LimitStep(dy), kStiffCut);
+        accepted = dy.allFinite() && LineSearch(state, eval, LimitStep(dy), true);
       }
       if (!accepted) {
         VectorXd dy = cache_.svd.solve(-Fs);
         if (!dy.allFinite()) dy.setZero();
-        accepted = LineSearch(state, eval, LimitStep(dy), 0.0);
+        accepted = LineSearch(state, eval, LimitStep(dy), false);
       }
       if (!accepted) accepted = EnergyStep(state, eval, J);
       if (!accepted) accepted = LevenbergStep(state, eval, Js);

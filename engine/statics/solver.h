@@ -42,8 +42,9 @@ class Newton {
   bool Finite(const State& state, const Evaluation& eval, std::string& why) const;
   void Jacobian(const State& state, const Evaluation& eval, Eigen::MatrixXd& J) const;
   Eigen::VectorXd LimitStep(Eigen::VectorXd dy) const;
-  bool LineSearch(State& state, Evaluation& eval, const Eigen::VectorXd& dy,
-                  double correction_cut) const;
+  bool LineSearch(State& state, Evaluation& eval, const Eigen::VectorXd& dy, bool correct) const;
+  bool SecondOrderCorrection(State& trial, Evaluation& eval, const std::vector<bool>& here,
+                             double target) const;
   bool ChordStep(State& state, Evaluation& eval) const;
   bool EnergyStep(State& state, Evaluation& eval, const Eigen::MatrixXd& J) const;
   bool LevenbergStep(State& state, Evaluation& eval, const Eigen::MatrixXd& Js) const;
