@@ -67,7 +67,7 @@ add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(planner)
 
-add_executable(liftplan planner/main.cpp)
+add_executable(liftplan planner/cli/main.cpp)
 target_link_libraries(liftplan PRIVATE liftplan_planner liftplan_options)
 
 # The engine and the io library link no GL, OSMesa, assimp or image code: configuring

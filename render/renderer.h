@@ -50,7 +50,7 @@ struct RenderState {
 RenderState MakeRenderState(const SceneModel& model, const StaticsResult& statics,
                             const std::string& title);
 // The same of any scene state: a statics equilibrium's (as above) or an instant of the time
-// domain (planner/simulate.h, SampleWorld).
+// domain (planner/run/simulate.h, SampleWorld).
 RenderState MakeRenderState(const SceneModel& model, const SceneState& state,
                             const std::string& title);
 

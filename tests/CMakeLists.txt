@@ -29,23 +29,23 @@ add_executable(liftplan_tests
   engine/waves/target_rao_file_test.cpp
   engine/control/heave_compensator_test.cpp
   engine/control/target_compensation_test.cpp
-  planner/cli_boundary_test.cpp
-  planner/cli_test.cpp
-  planner/operability_test.cpp
-  planner/output_files_test.cpp
-  planner/check_marks_test.cpp
-  planner/hook_load_test.cpp
-  planner/planner_test.cpp
-  planner/path_checks_test.cpp
-  planner/scenes_test.cpp
-  planner/simulate_test.cpp
-  planner/simulate_checks_test.cpp
-  planner/skew_load_factor_test.cpp
-  planner/mid_simulate_state_test.cpp
-  planner/waves_simulate_test.cpp
-  planner/waves_compensation_test.cpp
-  planner/report_test.cpp
-  planner/report_waves_test.cpp
+  planner/cli/cli_boundary_test.cpp
+  planner/cli/cli_test.cpp
+  planner/operability/operability_test.cpp
+  planner/output/output_files_test.cpp
+  planner/report/check_marks_test.cpp
+  planner/checks/hook_load_test.cpp
+  planner/run/planner_test.cpp
+  planner/checks/path_checks_test.cpp
+  planner/output/scenes_test.cpp
+  planner/run/simulate_test.cpp
+  planner/run/simulate_checks_test.cpp
+  planner/checks/skew_load_factor_test.cpp
+  planner/run/mid_simulate_state_test.cpp
+  planner/run/waves_simulate_test.cpp
+  planner/run/waves_compensation_test.cpp
+  planner/report/report_test.cpp
+  planner/report/report_waves_test.cpp
   planner/gui/gui_session_test.cpp
   planner/gui/gui_window_test.cpp
   planner/gui/gui_play_test.cpp
@@ -61,9 +61,9 @@ target_compile_definitions(liftplan_tests PRIVATE
   LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIFTPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The command itself, for the tests that run it as a process (concurrent runs, kills).
-set_source_files_properties(planner/output_files_test.cpp PROPERTIES
+set_source_files_properties(planner/output/output_files_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
-set_source_files_properties(planner/operability_test.cpp PROPERTIES
+set_source_files_properties(planner/operability/operability_test.cpp PROPERTIES
   COMPILE_DEFINITIONS LIFTPLAN_CLI="$<TARGET_FILE:liftplan>")
 add_dependencies(liftplan_tests liftplan)
 # Tests labelled `long`: whole sheer-leg plans run in the time domain or re-solved over a sweep,
@@ -154,10 +154,10 @@ add_test(NAME cli.bad_scene_exits_2
 # tools/parallel/operability.sh through GNU parallel on this machine; each compares the merged
 # tables with a single-process run. Exit 77: skipped, with the reason.
 add_test(NAME operability.slurm
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability_slurm.sh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability/operability_slurm.sh
                  $<TARGET_FILE:liftplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME operability.parallel
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability_parallel.sh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner/operability/operability_parallel.sh
                  $<TARGET_FILE:liftplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(operability.slurm operability.parallel PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 600)

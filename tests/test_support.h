@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "engine/compile/compiler.h"
-#include "planner/cli.h"
+#include "planner/cli/cli.h"
 
 namespace liftplan {
 

@@ -3,7 +3,7 @@
 
 Before, each library put its own folder on the include path ("compile/compiler.h" under
 engine/, "format.h" under render/, "cli.h" under planner/); now every include names the file
-from the top of the tree ("engine/compile/compiler.h", "engine/io/format.h", "planner/cli.h").
+from the top of the tree ("engine/compile/compiler.h", "engine/io/format.h", "planner/cli/cli.h").
 
   tools/rooted_includes.py [FILE...]          rewrite FILEs (default: every tracked .cpp/.h)
   tools/rooted_includes.py --check [FILE...]  rewrite nothing; list each include that is not

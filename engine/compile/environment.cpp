@@ -21,7 +21,8 @@
 // target's deck (its frame).
 //
 // The RAO file itself is read by the waves layer (engine/waves/environment.h), which every
-// command runs after compiling (planner/cli.cpp), so that `check` refuses what `simulate` would.
+// command runs after compiling (planner/cli/cli.cpp), so that `check` refuses what `simulate`
+// would.
 #include <cmath>
 #include <filesystem>
 #include <string>

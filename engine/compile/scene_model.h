@@ -320,7 +320,7 @@ struct Environment {
 // `simulate` in a sea state, it holds a hook or load at its planned height in earth axes (or
 // relative to a point of a target vessel's deck that heaves in the same sea) by
 // adding to the planned target of a winch or luffing cylinder (engine/control/
-// heave_compensator.h; planner/simulate_compensation.h). Statics do not see it.
+// heave_compensator.h; planner/run/simulate_compensation.h). Statics do not see it.
 struct HeaveCompensation {
   std::string name;  // qualified: "crane.ahc"
   int crane = -1;

@@ -159,7 +159,7 @@ class SceneWorld {
   void SetActuatorTarget(int actuator, double value);
   // The speed limit of the actuator's moves from now on: a fixed speed (>= 0; m/s, or rad/s for
   // slewing gears and joint drives), as a plan holds one speed over a move, chosen from the
-  // static load (planner/simulate.h); or, negative (the default), the scene's speed table at
+  // static load (planner/run/simulate.h); or, negative (the default), the scene's speed table at
   // the actuator's load of the last step, instant by instant.
   void SetActuatorSpeed(int actuator, double speed);
   // The ramped value the actuator holds now (the payout is the rope's unstretched length).

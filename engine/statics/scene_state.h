@@ -1,7 +1,7 @@
 // One instant of a scene, whoever computed it: a statics equilibrium (StateOf below) or a sample
-// of the time-domain world (planner/simulate.h, SampleWorld). The limit checks (planner/checks.h)
-// read this and nothing else, so a plan step's equilibrium and every instant of `simulate` are
-// checked by the same code.
+// of the time-domain world (planner/run/simulate.h, SampleWorld). The limit checks
+// (planner/checks/checks.h) read this and nothing else, so a plan step's equilibrium and every
+// instant of `simulate` are checked by the same code.
 //
 // Where it lives. The state is made of the engine's own value types (Pose of model/kinematics.h,
 // RopeState and Wrench of statics/statics.h), so it sits beside them in engine/statics: the

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "engine/compile/document.h"
-#include "planner/outcome.h"
+#include "planner/base/outcome.h"
 
 namespace liftplan {
 

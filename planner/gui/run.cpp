@@ -7,9 +7,9 @@
 #include "engine/compile/units.h"
 #include "engine/io/json_writer.h"
 #include "engine/model/controllers.h"
-#include "planner/cli.h"
+#include "planner/base/outcome.h"
 #include "planner/gui/window.h"
-#include "planner/output_files.h"
+#include "planner/output/output_files.h"
 
 namespace liftplan {
 namespace {

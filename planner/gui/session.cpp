@@ -13,7 +13,7 @@
 #include "engine/compile/compiler.h"
 #include "engine/compile/units.h"
 #include "engine/model/controllers.h"
-#include "planner/output_files.h"
+#include "planner/output/output_files.h"
 
 namespace liftplan {
 namespace fs = std::filesystem;

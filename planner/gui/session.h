@@ -20,8 +20,8 @@
 
 #include "engine/compile/document.h"
 #include "engine/compile/scene_model.h"
-#include "planner/simulate_player.h"
-#include "planner/static_plan.h"
+#include "planner/run/simulate_player.h"
+#include "planner/run/static_plan.h"
 
 namespace liftplan {
 

@@ -15,8 +15,8 @@
 #include "engine/model/controllers.h"
 #include "engine/model/kinematics.h"
 #include "engine/statics/hook_load.h"
-#include "planner/check_marks.h"
-#include "planner/output_files.h"
+#include "planner/output/output_files.h"
+#include "planner/report/check_marks.h"
 
 namespace liftplan {
 
@@ -145,7 +145,7 @@ std::string GuiWindow::Title() const {
   }
   const int n = static_cast<int>(m.plan.size());
   const int k = session_.shown_step();
-  // As the report titles a step (planner/report.cpp), so that the snapshot is its image.
+  // As the report titles a step (planner/report/report.cpp), so that the snapshot is its image.
   if (session_.time_play()) {
     const SimulatePlayer& p = *session_.player();
     return scene + "  |  t = " + FormatFixed(p.time_sec(), 2) + " s, step " +

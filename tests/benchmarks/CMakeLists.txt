@@ -19,7 +19,7 @@ target_link_libraries(statics_benchmark PRIVATE liftplan_planner benchmark::benc
 liftplan_include_view(statics_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(statics_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Rendering and reports (render/, planner/report.cpp).
+# Rendering and reports (render/, planner/report/report.cpp).
 add_executable(render_benchmark render_benchmark.cpp)
 target_link_libraries(render_benchmark PRIVATE liftplan_planner benchmark::benchmark
                       liftplan_options)
@@ -48,7 +48,7 @@ target_link_libraries(waves_benchmark PRIVATE liftplan_planner benchmark::benchm
 liftplan_include_view(waves_benchmark PRIVATE tests/benchmarks)
 target_compile_definitions(waves_benchmark PRIVATE LIFTPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# An operability study on 1 and 2 worker processes (planner/operability_cli.cpp): the command
+# An operability study on 1 and 2 worker processes (planner/cli/operability_cli.cpp): the command
 # itself, run as a process.
 add_executable(operability_benchmark operability_benchmark.cpp)
 target_link_libraries(operability_benchmark PRIVATE benchmark::benchmark liftplan_options)

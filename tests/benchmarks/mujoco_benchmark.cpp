@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "engine/physics/scene_world.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/benchmarks/bench_support.h"
 #include "tests/benchmarks/mujoco_lift.h"
 

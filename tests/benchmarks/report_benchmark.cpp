@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "engine/compile/compiler.h"
-#include "planner/cli.h"
-#include "planner/report.h"
-#include "planner/static_plan.h"
+#include "planner/cli/cli.h"
+#include "planner/report/report.h"
+#include "planner/run/static_plan.h"
 #include "render/png.h"
 #include "render/renderer.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/compile/compiler.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/benchmarks/bench_support.h"
 
 namespace liftplan {

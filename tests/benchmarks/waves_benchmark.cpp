@@ -16,8 +16,8 @@
 #include "engine/compile/compiler.h"
 #include "engine/physics/scene_world.h"
 #include "engine/waves/environment.h"
-#include "planner/simulate.h"
-#include "planner/static_plan.h"
+#include "planner/run/simulate.h"
+#include "planner/run/static_plan.h"
 #include "tests/benchmarks/bench_support.h"
 
 namespace liftplan {

@@ -37,7 +37,7 @@
 
 #include "engine/compile/compiler.h"
 #include "engine/compile/document.h"
-#include "planner/summary.h"
+#include "planner/output/summary.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/common_interface_defs.h>

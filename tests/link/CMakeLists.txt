@@ -16,11 +16,16 @@ add_test(NAME link.liftplan_loads_gl
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:liftplan> -DEXPECT=present
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_links.cmake)
 
-# The layers' include views refuse an include that runs against them: each probe below is a
-# source that must not compile, built on demand by its test, which passes on the compiler's own
-# "No such file" for the header that the probe's library may not see.
+# The layers' and the planner rooms' include views refuse an include that runs against them:
+# each probe below is a source that must not compile, built on demand by its test, which passes
+# on the compiler's own "No such file" for the header that the probe's library may not see.
 foreach(probe model_includes_physics:liftplan_model:engine/physics/scene_world.h
-              planner_includes_bullet_rows:liftplan_planner:engine/physics/private/rope_constraint.h)
+              planner_includes_bullet_rows:liftplan_planner:engine/physics/private/rope_constraint.h
+              checks_includes_run:liftplan_planner_checks:planner/run/static_plan.h
+              run_includes_output:liftplan_planner_run:planner/output/results.h
+              output_includes_report:liftplan_planner_output:planner/report/report.h
+              operability_includes_report:liftplan_planner_operability:planner/report/report.h
+              gui_includes_cli:liftplan_planner_gui:planner/cli/cli.h)
   string(REPLACE ":" ";" probe ${probe})
   list(GET probe 0 name)
   list(GET probe 1 library)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/compile/compiler.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "render/renderer.h"
 
 // OSMesa's own leak is suppressed for the whole test program in tests/render/render_test.cpp.

@@ -9,7 +9,7 @@
 
 #include "engine/compile/compiler.h"
 #include "engine/io/svg_chart.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "render/camera.h"
 #include "render/png.h"
 #include "render/renderer.h"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/compile/compiler.h"
-#include "planner/cli.h"
+#include "planner/cli/cli.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "planner/cli.h"
+#include "planner/cli/cli.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

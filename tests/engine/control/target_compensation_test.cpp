@@ -18,7 +18,7 @@
 #include "engine/compile/compiler.h"
 #include "engine/waves/box_barge.h"
 #include "engine/waves/environment.h"
-#include "planner/simulate.h"
+#include "planner/run/simulate.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

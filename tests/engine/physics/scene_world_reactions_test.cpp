@@ -8,7 +8,7 @@
 #include "engine/compile/compiler.h"
 #include "engine/model/kinematics.h"
 #include "engine/physics/scene_world.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/benchmarks/mujoco_lift.h"
 #include "tests/test_support.h"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/compile/compiler.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

@@ -10,7 +10,7 @@
 
 #include "engine/compile/compiler.h"
 #include "engine/statics/statics.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

@@ -18,7 +18,7 @@
 
 #include "engine/compile/compiler.h"
 #include "engine/model/kinematics.h"
-#include "planner/static_plan.h"
+#include "planner/run/static_plan.h"
 #include "tests/engine/statics/statics_four_hook_energy.h"
 #include "tests/test_support.h"
 

@@ -1,6 +1,6 @@
 // Waves in a scene: the `environment:` section (compile/environment.cpp), the RAO file read for
-// every command (waves/environment.h, planner/cli.cpp), and `simulate` in a sea state
-// (planner/simulate.cpp, planner/simulate_dynamics.h).
+// every command (waves/environment.h, planner/cli/cli.cpp), and `simulate` in a sea state
+// (planner/run/simulate.cpp, planner/run/simulate_dynamics.h).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@
 #include "engine/compile/document.h"
 #include "engine/waves/environment.h"
 #include "engine/waves/spectrum.h"
-#include "planner/simulate.h"
+#include "planner/run/simulate.h"
 #include "tests/test_support.h"
 
 namespace liftplan {

@@ -1,6 +1,6 @@
 // Playing the plan in time in the window: the session's time play (planner/gui/session.h) runs
-// `simulate`'s stepper (planner/simulate_player.h), so the window's state at t is simulate's at t.
-// The session tests need no display; the GuiWindowPlay tests run the real window (CTest runs
+// `simulate`'s stepper (planner/run/simulate_player.h), so the window's state at t is simulate's at
+// t. The session tests need no display; the GuiWindowPlay tests run the real window (CTest runs
 // them under Xvfb with the other GuiWindow tests) and skip without a display.
 #include <gtest/gtest.h>
 
@@ -14,10 +14,11 @@
 #include "engine/io/format.h"
 #include "engine/model/kinematics.h"
 #include "engine/statics/hook_load.h"
-#include "planner/cli.h"
+#include "planner/cli/cli.h"
 #include "planner/gui/window.h"
-#include "planner/simulate.h"
-#include "planner/simulate_player.h"
+#include "planner/output/simulate_output.h"
+#include "planner/run/simulate.h"
+#include "planner/run/simulate_player.h"
 #include "tests/planner/gui/window_test_support.h"
 #include "tests/test_support.h"
 

@@ -1,0 +1,7 @@
+#include "planner/base/version.h"
+
+namespace liftplan {
+
+const char kVersion[] = LIFTPLAN_VERSION;
+
+}  // namespace liftplan

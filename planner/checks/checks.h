@@ -1,0 +1,117 @@
+// The limit checks of a lift step: load charts with the dynamic amplification factor, rope
+// tension against MBL and a safety factor, rigging SWLs, slack ropes, clearance, load tilt,
+// actuator ranges. The design basis (DAF, weight contingency, skew load factor) is the lift's
+// (lifts.h); defaults follow GL Noble Denton 0027/ND rev. 11.2.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/compile/scene_model.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/rope_path.h"
+#include "engine/physics/clearance.h"
+#include "engine/statics/scene_state.h"
+#include "engine/statics/statics.h"
+#include "planner/checks/lifts.h"
+
+namespace liftplan {
+
+// One instant of a check along a step's move (path_checks.h).
+struct CheckInstant {
+  double time = 0.0;      // s into the step
+  double fraction = 0.0;  // of the move: the references' ramp parameter, 0 to 1
+  double value = 0.0;
+  double limit = 0.0;
+  double utilisation = 0.0;
+  bool ok = true;
+  std::string other;  // clearance: the body it is nearest to
+  std::string text;
+};
+
+struct CheckResult {
+  // load_chart, rope_mbl, rigging_swl, slack_rope, clearance, load_tilt, actuator_range; `move`
+  // when the quasi-static path of a move could not be followed.
+  std::string kind;
+  std::string subject;  // qualified name of what is checked ("crane.main_hook")
+  // At the end of the step (the equilibrium the step reaches):
+  double value = 0.0;  // SI: kg for load charts and rigging, N, m, rad
+  double limit = 0.0;  // same unit as value
+  // False when the check fails at the end of the step or anywhere along its move.
+  bool ok = true;
+  double utilisation = 0.0;  // value / limit where that means something, else 0
+  std::string other;         // clearance: the body it is nearest to
+  std::string text;          // one line for people
+  // Along the move: the worst instant of every sub-step (and the end). Not set for the first
+  // step (the set-up, which has no move) or for sweep points.
+  bool along_move = false;
+  CheckInstant worst;
+};
+
+// DAF of the offshore rule (GL Noble Denton 0027/ND rev. 11.2) for a static hook load in kg:
+// 1 + 0.25 sqrt(100 t / SHL) up to 100 t (SHL taken as at least 3 t), 1.25 to 300 t, 1.20 to
+// 1000 t, 1.15 to 2500 t, 1.10 above.
+double OffshoreDaf(double static_hook_load_kg);
+
+// SWL (kg) at a radius (m), linear between chart points and, for sea-state charts, between wave
+// heights (clamped to the chart's range of Hs). `inside` tells whether the radius lies within the
+// chart; outside it the SWL is 0.
+double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside);
+
+// A hook's radius, m: its horizontal distance (vessel axes) from its crane's base point.
+double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int hook);
+
+// Bending reduction of a grommet's capacity over a pin, 0027/ND 7: 1 - 0.5 / sqrt(D / d).
+double BendingEfficiency(double pin_diameter, double rope_diameter);
+
+// The design basis of a time-domain run (simulate.h): the dynamics that the DAF stands for (the
+// load's and the crane's motion, snatch on the ropes, the vessel's motion when the scene gives
+// it) are computed, so the DAF is 1 and the basis says so. The weight contingency and the skew
+// load factor stay: the run knows neither the weight's uncertainty nor the slings' length
+// tolerance.
+inline constexpr const char* kTimeDomainDafBasis = "time domain";
+std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts);
+
+// Every (kind, subject) StepChecker::Check can give for the scene, in the order it gives them:
+// what a check may be listed under before any state is known (simulate's CSV columns). A check
+// of an inactive rope is not given at that instant; a hanging body whose every standing body is
+// linked to it has no clearance check.
+std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& model);
+
+class StepChecker {
+ public:
+  explicit StepChecker(const SceneModel& model);
+  // Every check at one instant, with the lifts' design basis: a statics equilibrium
+  // (StateOf(result)) or a sample of the time domain (simulate.h, which passes its lifts with a
+  // DAF of 1: the time domain computes the dynamics the DAF stands for).
+  std::vector<CheckResult> Check(const SceneState& state,
+                                 const std::vector<LiftBasis>& lifts) const;
+
+ private:
+  // The checks of Check(), by kind, at the state s with its rope paths; each appends to out.
+  void CheckLoadCharts(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                       const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                       std::vector<CheckResult>& out) const;
+  void CheckRopes(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                  const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                  std::vector<CheckResult>& out) const;
+  void CheckRiggingItems(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                         const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                         std::vector<CheckResult>& out) const;
+  void CheckClearances(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                       const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                       std::vector<CheckResult>& out) const;
+  void CheckLoadTilt(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                     const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                     std::vector<CheckResult>& out) const;
+  void CheckActuatorRanges(const SceneState& s, const std::vector<LiftBasis>& lifts,
+                           const std::vector<RopePath>& paths, const Eigen::Vector3d& up,
+                           std::vector<CheckResult>& out) const;
+
+  const SceneModel& model_;
+  Kinematics kin_;
+  ClearanceQuery clearance_;
+};
+
+}  // namespace liftplan
