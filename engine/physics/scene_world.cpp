@@ -33,11 +33,14 @@ SceneWorld::Impl::~Impl() {
 }
 
 SceneWorld::SceneWorld(const SceneModel& model, const Configuration& initial,
-                       double time_step_sec) {
-  if (!(std::isfinite(time_step_sec) && time_step_sec > 0)) {
+                       const WorldSettings& settings) {
+  if (!(std::isfinite(settings.time_step_sec) && settings.time_step_sec > 0)) {
     Refuse("time step must be > 0 s");
   }
-  impl_ = std::make_unique<Impl>(model, time_step_sec);
+  if (!(std::isfinite(settings.support_friction) && settings.support_friction >= 0)) {
+    Refuse("support friction must be >= 0");
+  }
+  impl_ = std::make_unique<Impl>(model, settings);
   Impl& w = *impl_;
   const SceneModel& m = w.model;
   const size_t n = m.bodies.size();

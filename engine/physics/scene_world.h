@@ -126,13 +126,22 @@
 
 namespace liftplan {
 
+// The time domain's settings, one unit per field.
+struct WorldSettings {
+  double time_step_sec = 1e-3;  // s, > 0
+  // Coulomb friction coefficient of the support planes (statics.h kSupportFriction), >= 0.
+  double support_friction = kSupportFriction;
+};
+
 class SceneWorld {
  public:
   // Builds the world at `initial` (Kinematics::Initial() or a configuration from statics).
   // Winch payouts <= 0 are taken from the geometry (the rope just taut); cylinder lengths <= 0
   // from the distance of their two vertices. The model is copied. Throws std::invalid_argument,
-  // naming the body, rope or actuator, for what is not supported yet (see above).
-  SceneWorld(const SceneModel& model, const Configuration& initial, double time_step_sec = 1e-3);
+  // naming the body, rope or actuator, for what is not supported yet (see above), and for
+  // settings out of their ranges.
+  SceneWorld(const SceneModel& model, const Configuration& initial,
+             const WorldSettings& settings = WorldSettings{});
   ~SceneWorld();
   SceneWorld(const SceneWorld&) = delete;
   SceneWorld& operator=(const SceneWorld&) = delete;

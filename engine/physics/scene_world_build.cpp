@@ -522,9 +522,9 @@ void SceneWorld::Impl::BuildSupports() {
     }
     SupportState s;
     s.body = bi;
-    s.rows = std::make_unique<SupportRows>(MultiOf(bi), LinkOf(bi),
-                                           multis[bodies[b].multi].IslandObject(),
-                                           static_cast<int>(sup.vertices.size()), sup.stiffness);
+    s.rows = std::make_unique<SupportRows>(
+        MultiOf(bi), LinkOf(bi), multis[bodies[b].multi].IslandObject(),
+        static_cast<int>(sup.vertices.size()), sup.stiffness, support_friction);
     s.rows->SetPlane(true, sup.height);
     s.rows->finalizeMultiDof();
     SupportVertices(bi, scratch_vertices);

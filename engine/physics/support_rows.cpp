@@ -9,11 +9,12 @@
 namespace liftplan {
 
 SupportRows::SupportRows(btMultiBody* body, int link, const btCollisionObject* island,
-                         int vertex_count, double stiffness)
+                         int vertex_count, double stiffness, double friction)
     : btMultiBodyConstraint(body, nullptr, link, -1, /*numRows=*/3 * vertex_count,
                             /*isUnilateral=*/true, MAX_MULTIBODY_CONSTRAINT_TYPE),
       island_(island),
       stiffness_(stiffness),
+      friction_(friction),
       vertices_(static_cast<size_t>(vertex_count)),
       force_(static_cast<size_t>(vertex_count), btVector3(0, 0, 0)) {
   m_maxAppliedImpulse = BT_LARGE_FLOAT;
@@ -120,7 +121,7 @@ void SupportRows::createConstraintRows(btMultiBodyConstraintArray& rows,
     }
     for (int i = 0; i < 2; ++i) {
       v.limit[i] = 0.0;
-      const double limit = kFriction * v.bound_normal * h;
+      const double limit = friction_ * v.bound_normal * h;
       const btVector3 n = i == 0 ? btVector3(1, 0, 0) : btVector3(0, 1, 0);
       if (present_ && v.anchored && limit > 0.0 &&
           add(r + 1 + i, v.p_W, n, v.anchor_W[i] - v.p_W[i], -limit, limit)) {

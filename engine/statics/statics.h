@@ -27,6 +27,11 @@
 
 namespace liftplan {
 
+// Coulomb friction coefficient of the support planes, steel on timber or a steel grillage: the
+// one default that statics (StaticsSettings) and the time domain (WorldSettings,
+// engine/physics/scene_world.h) both start from.
+inline constexpr double kSupportFriction = 0.3;
+
 // Solver settings with their defaults (StaticsSettings{} is what `solve` uses).
 struct StaticsSettings {
   // Convergence: generalized forces below this fraction of the total weight (N; moments N*m per
@@ -44,7 +49,7 @@ struct StaticsSettings {
   // Coulomb friction coefficient of the support planes: a vertex sticks where it stands while
   // its stick spring needs less than mu times its normal force, and slides beyond. Infinity:
   // it always sticks.
-  double support_friction = 0.3;
+  double support_friction = kSupportFriction;
   // A vertex that lands during a solve is held sideways by this fraction of the support's
   // stiffness, below where it hung when the solve began.
   double landing_stick_ratio = 1e-3;

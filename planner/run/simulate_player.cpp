@@ -417,7 +417,7 @@ struct SimulatePlayer::Impl {
         Stop();
         return;
       }
-      world = std::make_unique<SceneWorld>(model, plan->configuration(), o.dt_sec);
+      world = std::make_unique<SceneWorld>(model, plan->configuration(), WorldSettings{o.dt_sec});
     } catch (const std::invalid_argument& e) {
       outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
       Stop();

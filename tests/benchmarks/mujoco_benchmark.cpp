@@ -53,7 +53,7 @@ std::unique_ptr<SideBySide> Build(std::string& error) {
     return nullptr;
   }
   const StaticsResult& statics = steps.back().statics;
-  s->world = std::make_unique<SceneWorld>(s->model, plan.configuration(), 1e-3);
+  s->world = std::make_unique<SceneWorld>(s->model, plan.configuration(), WorldSettings{1e-3});
   // The tuggers at the step's tension, as in statics and in the MuJoCo model.
   for (size_t r = 0; r < s->model.ropes.size(); ++r) {
     if (s->model.ropes[r].kind != Rope::Kind::kTugger) continue;

@@ -44,7 +44,7 @@ void BM_SinglePendulum(benchmark::State& state) {
   Configuration c = kin.Initial();
   c.translation[load] =
       model.vessel.vertices.at(0).p_B + l0 * Eigen::Vector3d(std::sin(theta), 0, -std::cos(theta));
-  SceneWorld world(model, c, 1e-3);
+  SceneWorld world(model, c, WorldSettings{1e-3});
   Run(state, world, load);
 }
 BENCHMARK(BM_SinglePendulum);
@@ -62,7 +62,7 @@ void BM_FourRopeLoad(benchmark::State& state) {
   const Kinematics kin(model);
   Configuration c = kin.Initial();
   c.translation[box] = Eigen::Vector3d(0.2, 0, -1.0);
-  SceneWorld world(model, c, 1e-3);
+  SceneWorld world(model, c, WorldSettings{1e-3});
   Run(state, world, box);
 }
 BENCHMARK(BM_FourRopeLoad);

@@ -34,7 +34,7 @@ void RunScene(benchmark::State& state, const std::string& name, const std::strin
     state.SkipWithError("the plan step did not converge");
     return;
   }
-  SceneWorld world(model, plan.configuration(), 1e-3);
+  SceneWorld world(model, plan.configuration(), WorldSettings{1e-3});
   std::vector<int> winches;
   std::vector<double> payout;
   for (size_t a = 0; a < model.actuators.size(); ++a) {

@@ -59,7 +59,7 @@ void BM_FpsoWorldThreeHours(benchmark::State& state) {
   }
   const int64_t steps = static_cast<int64_t>(state.range(0));
   for (auto _ : state) {
-    SceneWorld world(moving, plan.configuration(), 1e-3);
+    SceneWorld world(moving, plan.configuration(), WorldSettings{1e-3});
     for (int64_t n = 0; n < steps; ++n) world.Step();
     if (!world.Failure().empty()) state.SkipWithError(world.Failure().c_str());
     benchmark::DoNotOptimize(world.RopeLineTension(0));

@@ -121,12 +121,17 @@ struct SceneWorld::Impl {
     double tugger_tension = 0;
   };
 
-  Impl(const SceneModel& m, double h) : model(m), kin(model), time_step(h) {}
+  Impl(const SceneModel& m, const WorldSettings& settings)
+      : model(m),
+        kin(model),
+        time_step(settings.time_step_sec),
+        support_friction(settings.support_friction) {}
   ~Impl();
 
   SceneModel model;
   Kinematics kin;
   double time_step;
+  double support_friction;  // mu of every support plane
   int64_t step_count = 0;
 
   btDefaultCollisionConfiguration collision_config;

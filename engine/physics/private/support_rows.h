@@ -38,13 +38,12 @@ namespace liftplan {
 class SupportRows : public btMultiBodyConstraint {
  public:
   static constexpr double kNormalDamping = 0.05;  // fraction of critical, normal and sideways
-  static constexpr double kFriction = 0.3;        // mu: steel on timber or a steel grillage
   static constexpr double kReach = 1.0;           // m above the plane within which rows exist
 
   // The vertices of one body on one link (-1: base) of `body`; `island` a collider of that
-  // multibody (for Bullet's island tag). stiffness: N/m per vertex.
+  // multibody (for Bullet's island tag). stiffness: N/m per vertex; friction: mu.
   SupportRows(btMultiBody* body, int link, const btCollisionObject* island, int vertex_count,
-              double stiffness);
+              double stiffness, double friction);
 
   // The plane: z = height (vessel frame), or none (present false: no rows, no anchors).
   void SetPlane(bool present, double height);
@@ -87,6 +86,7 @@ class SupportRows : public btMultiBodyConstraint {
   };
   const btCollisionObject* island_;
   double stiffness_;
+  double friction_;  // mu
   bool present_ = false;
   double height_ = 0;
   std::vector<Vertex> vertices_;

@@ -72,7 +72,7 @@ std::unique_ptr<Hanging> MakeHanging(const HangingSpec& s) {
   const Kinematics kin(m);
   Configuration c = kin.Initial();
   c.translation[h->load] = h->top + s.p_TB;
-  h->world = std::make_unique<SceneWorld>(m, c, kH);
+  h->world = std::make_unique<SceneWorld>(m, c, WorldSettings{kH});
   h->world->SetBodyVelocity(h->load, s.v_WB, Vec3::Zero());
   return h;
 }
@@ -230,7 +230,7 @@ TEST(RopePartsOfLine, FourPartsStretchUnderAQuarterOfTheLoad) {
   const int hook = m.FindBody("gantry.hook");
   const int rope = m.FindRope("gantry.tackle");
   ASSERT_EQ(m.ropes[rope].parts, 4);
-  SceneWorld world(m, kin.Initial(), 0.01);
+  SceneWorld world(m, kin.Initial(), WorldSettings{0.01});
   const double l_start = world.RopeLength(rope);
   EXPECT_DOUBLE_EQ(world.RopeUnstretchedLength(rope), l_start);  // unstretched at the start
   world.SetSettlingDamping(2.0);
@@ -261,7 +261,7 @@ TEST(RopeHeave, TensionFollowsThePeriodicSolutionThroughTheCycle) {
   const Kinematics kin(m);
   Configuration c = kin.Initial();
   c.translation[0] = Vec3(0, 0, 30.0 - l_static);  // static at t = 0 (the point is 30 m up)
-  SceneWorld world(m, c, kH);
+  SceneWorld world(m, c, WorldSettings{kH});
   // On the periodic solution: relative to the vessel, A w (r - 1) upward at t = 0.
   world.SetBodyVelocity(0, Vec3(0, 0, amplitude * omega * (ratio - 1)), Vec3::Zero());
   double peak = 0, low = 1e30, max_err = 0;
@@ -371,7 +371,7 @@ struct FourRopeBox {
     Configuration c = kin.Initial();
     c.ball[box] = R_BP.transpose();  // R_VP = R_VB R_BP = I
     c.translation[box] = offset;
-    world = std::make_unique<SceneWorld>(model, c, kH);
+    world = std::make_unique<SceneWorld>(model, c, WorldSettings{kH});
   }
 };
 
@@ -455,19 +455,22 @@ TEST(RopeApi, RefusesBadInputAndReadsZeroBeforeTheFirstStep) {
   const int load = m.FindBody("load"), rope = m.FindRope("sling");
   Configuration c = kin.Initial();
   c.translation[load] = m.vessel.vertices.at(0).p_B - Vec3(0, 0, 20);  // just taut
-  ExpectRefusal([&] { SceneWorld w(m, c, 0.0); }, "SceneWorld: time step must be > 0 s");
-  ExpectRefusal([&] { SceneWorld w(m, c, -1e-3); }, "SceneWorld: time step must be > 0 s");
-  ExpectRefusal([&] { SceneWorld w(m, Configuration{}, kH); },
+  ExpectRefusal([&] { SceneWorld w(m, c, WorldSettings{0.0}); },
+                "SceneWorld: time step must be > 0 s");
+  ExpectRefusal([&] { SceneWorld w(m, c, WorldSettings{-1e-3}); },
+                "SceneWorld: time step must be > 0 s");
+  ExpectRefusal([&] { SceneWorld w(m, Configuration{}, WorldSettings{kH}); },
                 "SceneWorld: the configuration does not match the model");
   SceneModel no_ea = m;
   no_ea.ropes[rope].ea = 0;
-  ExpectRefusal([&] { SceneWorld w(no_ea, c, kH); }, "SceneWorld: rope 'sling': EA must be > 0");
+  ExpectRefusal([&] { SceneWorld w(no_ea, c, WorldSettings{kH}); },
+                "SceneWorld: rope 'sling': EA must be > 0");
   SceneModel on_vessel = m;
   on_vessel.ropes[rope].path.back() = on_vessel.ropes[rope].path.front();
-  ExpectRefusal([&] { SceneWorld w(on_vessel, c, kH); },
+  ExpectRefusal([&] { SceneWorld w(on_vessel, c, WorldSettings{kH}); },
                 "SceneWorld: rope 'sling': both ends and every sheave are on the vessel");
 
-  SceneWorld world(m, c, kH);
+  SceneWorld world(m, c, WorldSettings{kH});
   ExpectRefusal([&] { world.RopeLineTension(3); }, "SceneWorld: unknown rope");
   ExpectRefusal([&] { world.RopeLength(-1); }, "SceneWorld: unknown rope");
   ExpectRefusal([&] { world.BodyPose(7); }, "SceneWorld: unknown body");

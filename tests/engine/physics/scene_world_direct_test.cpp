@@ -50,7 +50,7 @@ HangingLift MakeHangingLift() {
 }
 
 std::unique_ptr<SceneWorld> MakeWorld(const HangingLift& lift, bool direct) {
-  auto world = std::make_unique<SceneWorld>(lift.model, lift.config, 1e-3);
+  auto world = std::make_unique<SceneWorld>(lift.model, lift.config, WorldSettings{1e-3});
   world->SetDirectSolve(direct);
   for (size_t r = 0; r < lift.model.ropes.size(); ++r) {
     if (lift.model.ropes[r].kind == Rope::Kind::kTugger) {
@@ -177,7 +177,7 @@ TEST(SceneWorldDirect, AWorldWithSupportsKeepsBulletsSolver) {
   const SceneModel m = Compile(kScenes + "sheer_leg_platform.yaml");
   StaticPlan plan(m);
   plan.Run(0);
-  SceneWorld world(m, plan.configuration(), 1e-3);
+  SceneWorld world(m, plan.configuration(), WorldSettings{1e-3});
   for (int n = 0; n < 20; ++n) world.Step();
   EXPECT_EQ(world.DirectSteps(), 0);
   EXPECT_EQ(world.Failure(), "");

@@ -15,7 +15,7 @@ const std::string kScene = std::string(LIFTPLAN_SOURCE_DIR) + "/scenes/e4_simple
 
 TEST(SceneWorldFailure, FiniteStepsReportNothing) {
   const SceneModel m = Compile(kScene);
-  SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
+  SceneWorld world(m, Kinematics(m).Initial(), WorldSettings{1e-3});
   for (int i = 0; i < 100; ++i) world.Step();
   EXPECT_EQ(world.Failure(), "");
   EXPECT_EQ(world.step_count(), 100);
@@ -27,7 +27,7 @@ TEST(SceneWorldFailure, ANonFiniteStateIsReportedAndFreezesTheWorld) {
   const SceneModel m = Compile(kScene);
   const int hook = m.FindBody("crane.main_hook");
   ASSERT_GE(hook, 0);
-  SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
+  SceneWorld world(m, Kinematics(m).Initial(), WorldSettings{1e-3});
   world.Step();
   ASSERT_EQ(world.Failure(), "");
   world.SetBodyVelocity(hook, Eigen::Vector3d::Zero(), Eigen::Vector3d(1e300, 1e300, 0));

@@ -56,7 +56,7 @@ TEST(SceneWorldMotionRoll, QuasiStaticRollLeansTheRopeByTheRollAngle) {
   const double roll = 5.0 * kDeg;
   const Configuration c = HangBelow(m, load, top, -Eigen::Vector3d::UnitZ());
 
-  SceneWorld world(m, c, 0.02);
+  SceneWorld world(m, c, WorldSettings{0.02});
   double largest_lag = 0;  // lean minus roll during the ramp, undamped
   while (world.time_sec() < 60.0 - 1e-9) {
     world.Step();
@@ -76,7 +76,7 @@ TEST(SceneWorldMotionRoll, QuasiStaticRollLeansTheRopeByTheRollAngle) {
   SceneModel heeled = m;
   heeled.vessel.has_motion = false;
   heeled.vessel.heel = -roll;
-  SceneWorld still(heeled, c, 0.02);
+  SceneWorld still(heeled, c, WorldSettings{0.02});
   still.SetSettlingDamping(1.0);
   while (still.time_sec() < 60.0 - 1e-9) still.Step();
   const double apart = (still.BodyPose(load).p - world.BodyPose(load).p).norm();
@@ -108,7 +108,7 @@ TEST(SceneWorldMotionYaw, ConstantYawRateGivesTheConicalPendulum) {
   const Rope& rope = m.ropes[0];
   const Configuration c = HangBelow(m, load, top, -Eigen::Vector3d::UnitZ());
 
-  SceneWorld world(m, c, 0.02);
+  SceneWorld world(m, c, WorldSettings{0.02});
   world.SetSettlingDamping(1.0);  // relative to the vessel: no force in the steady state
   // 30 s of ramp, then 120 s at 0.5 rad/s: the Coriolis load slows the settling (a relative speed
   // of 4e-4 m/s is left after 50 s, 2e-8 m/s after 120 s).
@@ -154,7 +154,7 @@ TEST(SceneWorldMotionYaw, PendulumOnTheYawAxisKeepsItsPlaneInTheMeanAxes) {
   const Configuration c =
       HangBelow(m, load, top, Eigen::Vector3d(std::sin(6 * kDeg), 0, -std::cos(6 * kDeg)));
 
-  SceneWorld world(m, c, 0.002);
+  SceneWorld world(m, c, WorldSettings{0.002});
   // At rest in the mean axes: relative to the vessel, -w x r.
   const Eigen::Vector3d r0 = world.BodyPose(load).p;
   world.SetBodyVelocity(load, -Eigen::Vector3d(0, 0, omega).cross(r0), Eigen::Vector3d::Zero());
@@ -222,7 +222,7 @@ TEST(SceneWorldMotionSixDof, FreeFlightIsInertialInTheMeanAxes) {
   const int load = m.FindBody("load");
   const Body& body = m.bodies[load];
   const Eigen::Vector3d g_M(0, 0, -m.gravity);
-  SceneWorld world(m, Kinematics(m).Initial(), 1e-3);
+  SceneWorld world(m, Kinematics(m).Initial(), WorldSettings{1e-3});
   world.SetRopeActive(0, false);
   world.SetBodyVelocity(load, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 

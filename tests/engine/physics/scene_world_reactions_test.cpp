@@ -27,7 +27,7 @@ double Relative(const Eigen::Vector3d& value, const Eigen::Vector3d& reference) 
 TEST(SceneWorldReactions, FixedAndPinnedToTheVesselCarryWeightAndMoment) {
   const SceneModel m = Compile(kData + "engine/engine_fixed_bracket.yaml");
   const Kinematics kin(m);
-  SceneWorld world(m, kin.Initial(), 1e-3);
+  SceneWorld world(m, kin.Initial(), WorldSettings{1e-3});
   for (int i = 0; i < 200; ++i) world.Step();
   const int box = m.FindBody("box");
   const int ball = m.FindBody("ball");
@@ -65,7 +65,7 @@ TEST(SceneWorldReactions, SheerLegPinsDrivesAndBaseMatchStatics) {
   ASSERT_TRUE(steps.back().statics.converged);
   const StaticsResult& st = steps.back().statics;
 
-  SceneWorld world(m, plan.configuration(), 1e-3);
+  SceneWorld world(m, plan.configuration(), WorldSettings{1e-3});
   for (const PlanStep::TuggerTension& t : m.plan[1].tuggers) {
     world.SetTuggerTension(t.rope, t.tension);  // the lift-off step's tugger tensions hold
   }

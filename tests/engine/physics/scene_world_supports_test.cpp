@@ -30,7 +30,7 @@ void RunFor(SceneWorld& world, double seconds) {
 TEST(SceneWorldSupports, BoxOnFourSupportsSplitsItsWeightByTheLeverRule) {
   const SceneModel m = Compile(kData + "supports/supports_box.yaml");
   const Kinematics kin(m);
-  SceneWorld world(m, kin.Initial(), kH);
+  SceneWorld world(m, kin.Initial(), WorldSettings{kH});
   const int box = m.FindBody("box");
   world.SetTuggerTension(m.FindRope("pull"), 0.0);
   world.SetSettlingDamping(1.0);
@@ -71,7 +71,7 @@ TEST(SceneWorldSupports, LoweredByAWinchUntilTheWireIsSlackThenLiftedOff) {
   const int winch = m.FindActuator("gantry.winch");
   const int rope = m.FindRope("gantry.hoist");
   const double W = m.bodies[box].mass * m.gravity;
-  SceneWorld world(m, kin.Initial(), kH);
+  SceneWorld world(m, kin.Initial(), WorldSettings{kH});
   world.SetSettlingDamping(1.0);
   RunFor(world, 20.0);  // hanging 0.2 m above the deck (0.3 m less the wire's stretch), settled
   EXPECT_EQ(world.SupportReaction(box), 0.0);
@@ -127,7 +127,7 @@ TEST(SceneWorldSupports, APullBelowMuNHoldsAndAboveSlides) {
   const int box = m.FindBody("box");
   const int tugger = m.FindRope("pull");
   const double W = m.bodies[box].mass * m.gravity;
-  SceneWorld world(m, kin.Initial(), kH);
+  SceneWorld world(m, kin.Initial(), WorldSettings{kH});
   world.SetTuggerTension(tugger, 0.0);
   world.SetSettlingDamping(1.0);
   RunFor(world, 2.0);
@@ -160,12 +160,44 @@ TEST(SceneWorldSupports, APullBelowMuNHoldsAndAboveSlides) {
   EXPECT_TRUE(world.SupportLanded(box));
 }
 
+// 3b. The friction coefficient is the world's setting (WorldSettings::support_friction, by
+// default statics' own kSupportFriction): on mu = 0.1 the pull of 0.2 W that held above slides
+// the box at a net 0.1 g, the distance of 0.4 W on mu 0.3; a negative mu is refused.
+TEST(SceneWorldSupports, TheSupportFrictionIsTheWorldsSetting) {
+  const SceneModel m = Compile(kData + "supports/supports_box.yaml");
+  const Kinematics kin(m);
+  const int box = m.FindBody("box");
+  const int tugger = m.FindRope("pull");
+  const double W = m.bodies[box].mass * m.gravity;
+  EXPECT_EQ(WorldSettings{}.support_friction, StaticsSettings{}.support_friction);
+  SceneWorld world(m, kin.Initial(), WorldSettings{kH, 0.1});
+  world.SetTuggerTension(tugger, 0.0);
+  world.SetSettlingDamping(1.0);
+  RunFor(world, 2.0);
+  const double x0 = world.BodyPose(box).p.x();
+  world.SetSettlingDamping(0.0);
+  world.SetTuggerTension(tugger, 0.2 * W);
+  RunFor(world, 2.0);
+  const double slid = world.BodyPose(box).p.x() - x0;
+  std::printf("[measured] mu 0.1, pull 0.2 W: slid %.3f m in 2 s (0.1 g t^2 / 2 = %.3f m)\n", slid,
+              0.5 * 0.1 * m.gravity * 4.0);
+  EXPECT_GT(slid, 1.5);
+  EXPECT_LT(slid, 0.5 * 0.1 * m.gravity * 4.0 * 1.01);
+  EXPECT_TRUE(world.SupportLanded(box));
+  try {
+    SceneWorld refused(m, kin.Initial(), WorldSettings{kH, -0.1});
+    ADD_FAILURE() << "a negative friction coefficient was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "SceneWorld: support friction must be >= 0");
+  }
+}
+
 // 4. The plane moves and goes: a plan step's `supports: {load: h}` and `none`.
 TEST(SceneWorldSupports, ThePlaneIsSetAndRemoved) {
   const SceneModel m = Compile(kData + "supports/supports_box.yaml");
   const Kinematics kin(m);
   const int box = m.FindBody("box");
-  SceneWorld world(m, kin.Initial(), kH);
+  SceneWorld world(m, kin.Initial(), WorldSettings{kH});
   world.SetTuggerTension(m.FindRope("pull"), 0.0);
   EXPECT_EQ(world.SupportHeight(box), 0.0);
   world.SetSettlingDamping(1.0);

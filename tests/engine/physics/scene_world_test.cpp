@@ -88,7 +88,7 @@ TEST(SceneWorldFpso, SwingFrequenciesMatchThePaper) {
     const double rest = config.translation[hook].y();
     const double y0 = 0.3;  // m, a transverse swing of 0.3-0.4 deg
     config.translation[hook].y() += y0;
-    SceneWorld world(m, config, 0.01);
+    SceneWorld world(m, config, WorldSettings{0.01});
     std::vector<double> t, y;
     std::vector<double> crossings;
     while (crossings.size() < 5 && world.time_sec() < 60.0) {
@@ -122,7 +122,7 @@ TEST(SceneWorldReeving, PartsOfLineShareTheLoadAndDivideThePayout) {
   const double weight = m.bodies[hook].mass * m.gravity;
   Configuration config = kin.Initial();
   HangHook(m, kin, config, rope, hook, 10.0, weight);
-  SceneWorld world(m, config, 0.01);
+  SceneWorld world(m, config, WorldSettings{0.01});
   world.SetSettlingDamping(2.0);
   for (int i = 0; i < 300; ++i) world.Step();
   const double line = world.RopeLineTension(rope);
@@ -160,7 +160,7 @@ TEST(SceneWorldReeving, AnAccelerationLimitGivesATrapezoidalHoist) {
   Configuration config = kin.Initial();
   HangHook(m, kin, config, rope, hook, 10.0, weight);
   const double h = 1e-3;
-  SceneWorld world(m, config, h);
+  SceneWorld world(m, config, WorldSettings{h});
   world.SetSettlingDamping(2.0);
   for (int i = 0; i < 2000; ++i) world.Step();
   world.SetSettlingDamping(0.0);
@@ -240,7 +240,7 @@ TEST(SceneWorldKnuckleBoom, LastSheaveSwitchesWithoutJumps) {
     c.actuator[winch] = path.length / (1.0 + weight / rope.ea);
   }
 
-  SceneWorld world(m, ends[0], 0.01);
+  SceneWorld world(m, ends[0], WorldSettings{0.01});
   world.SetSettlingDamping(0.3);
   EXPECT_EQ(world.RopeTouched(rope_index)[nose], true) << "high outreach: over the nose";
   const double z_start = world.BodyPose(hook).p.z();
@@ -304,7 +304,7 @@ TEST(SceneWorldE4, SettlesToTheWeightOfHookAndLoad) {
   const double weight = (m.bodies[hook].mass + m.bodies[load].mass) * m.gravity;
   Configuration config = kin.Initial();
   HangHook(m, kin, config, rope, hook, 20.0, weight);
-  SceneWorld world(m, config, 0.01);
+  SceneWorld world(m, config, WorldSettings{0.01});
   world.SetSettlingDamping(1.0);
   for (int i = 0; i < 3000; ++i) world.Step();
   const double tension = world.RopeLineTension(rope);
@@ -338,7 +338,7 @@ struct Heave {
     const Kinematics kin(model);
     Configuration c = kin.Initial();
     c.translation[0] = Eigen::Vector3d(0, 0, 30.0 - LStatic());  // static at t = 0
-    auto world = std::make_unique<SceneWorld>(model, c, 1e-3);
+    auto world = std::make_unique<SceneWorld>(model, c, WorldSettings{1e-3});
     // On the periodic solution z = -L_s + A r sin(w t): relative to the vessel, A w (r - 1).
     world->SetBodyVelocity(0, Eigen::Vector3d(0, 0, amplitude * omega * (R() - 1.0)),
                            Eigen::Vector3d::Zero());
@@ -407,7 +407,7 @@ TEST(SceneWorldDeterminism, TwoRunsAreBitIdentical) {
   const SceneModel m = Compile(kScenes + "fpso_crane.yaml");
   const Kinematics kin(m);
   const auto run = [&]() {
-    SceneWorld world(m, kin.Initial(), 0.01);
+    SceneWorld world(m, kin.Initial(), WorldSettings{0.01});
     world.SetActuatorTarget(m.FindActuator("crane.slew_gear"), 0.2);
     world.SetActuatorTarget(m.FindActuator("crane.hoist_winch"),
                             world.ActuatorValue(m.FindActuator("crane.hoist_winch")) - 1.0);

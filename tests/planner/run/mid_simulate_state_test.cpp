@@ -24,7 +24,7 @@ TEST(MidSimulateState, IsCheckedAndRenderedLikeAStaticsEquilibrium) {
   StaticPlan plan(model);
   const StepResult first = plan.RunStep(0);
   ASSERT_TRUE(first.statics.converged);
-  SceneWorld world(model, plan.configuration(), 1e-3);
+  SceneWorld world(model, plan.configuration(), WorldSettings{1e-3});
   const StepResult second = plan.RunStep(1);
   ASSERT_TRUE(second.statics.converged);
   // The second step's move, half done: every actuator on its way to the step's value.

@@ -225,7 +225,7 @@ TEST(SimulateBaseReaction, FollowsTheSlewingGearInMotion) {
   const SceneModel m = Compile(kData + "simulate/simulate_e4_slew.yaml");
   StaticPlan plan(m);
   ASSERT_TRUE(plan.RunStep(0).statics.converged);
-  SceneWorld world(m, plan.configuration(), 0.01);
+  SceneWorld world(m, plan.configuration(), WorldSettings{0.01});
   const int gear = m.FindActuator("crane.slew_gear");
   const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   world.SetActuatorTarget(gear, world.ActuatorValue(gear) + 2.0 * kPi / 180.0);  // 4 s
