@@ -335,7 +335,7 @@ void WriteReport(const SceneModel& model, const std::string& out_dir, std::ostre
   // In a sea state, the plan in time as well (report_waves.h): a run that cannot be made is no
   // report; failed checks are in it.
   WavesRun waves;
-  const int waves_code = RunReportWaves(model, waves, outcome.stream());
+  const int waves_code = RunReportWaves(model, steps, waves, outcome.stream());
   if (waves_code != kExitOk && waves_code != kExitCheckFailed) {
     return fail("the plan in the sea state (simulate) stopped",
                 waves_code == kExitNotConverged ? Fault::kNoEquilibrium : Fault::kBadInput);

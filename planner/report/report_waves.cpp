@@ -82,10 +82,12 @@ ReducedSeries ReduceForPlot(const std::vector<double>& t, const std::vector<std:
   return out;
 }
 
-int RunReportWaves(const SceneModel& model, WavesRun& run, std::ostream& err) {
+int RunReportWaves(const SceneModel& model, const std::vector<StepResult>& statics, WavesRun& run,
+                   std::ostream& err) {
   run = WavesRun{};
   if (!model.environment.present) return 0;
   SimulateOptions options;
+  options.statics_plan = &statics;
   run.code = SimulatePlan(model, options, run.steps, nullptr, err);
   run.ran = true;
   return run.code;

@@ -24,9 +24,11 @@ struct WavesRun {
 };
 
 // Runs the plan in the scene's sea state with simulate's defaults (1 ms step) when the scene has
-// an environment; its errors and failed checks go to `err` as `simulate` prints them. Returns
-// SimulatePlan's exit code (0 without an environment).
-int RunReportWaves(const SceneModel& model, WavesRun& run, std::ostream& err);
+// an environment, from the report's own statics of every step (`statics`, StaticPlan::Run of
+// the whole plan: no step is solved twice); its errors and failed checks go to `err` as
+// `simulate` prints them. Returns SimulatePlan's exit code (0 without an environment).
+int RunReportWaves(const SceneModel& model, const std::vector<StepResult>& statics, WavesRun& run,
+                   std::ostream& err);
 
 // The worst failed check of the time domain (the highest utilisation), as the banner says it:
 // "failed check KIND of SUBJECT in the sea state (...): TEXT; step N 'NAME', at t = T s into the

@@ -102,6 +102,10 @@ struct SimulateOptions {
   double move_max_sec = 24 * 3600.0;    // s: a move not done by then is an error (exit 3)
   bool synchronised_moves = true;       // the actuators' targets move together (see above)
   bool speed_at_dynamic_load = false;   // speed tables read at the instant's load (see above)
+  // The plan's statics already solved on the scene's model (StaticPlan::Run of every step, as
+  // the report has it), or null: each step's statics is then solved as the run reaches it. It
+  // must outlive the run; a run from it solves no step again (StaticPlan::StepsSolved).
+  const std::vector<StepResult>* statics_plan = nullptr;
 };
 
 struct SimulatedStep {

@@ -409,15 +409,22 @@ struct SimulatePlayer::Impl {
       return;
     }
     const int sample_every = static_cast<int>(std::max(1.0, std::round(o.sample_sec / o.dt_sec)));
-    plan = std::make_unique<StaticPlan>(model);
+    if (o.statics_plan != nullptr && o.statics_plan->size() != model.plan.size()) {
+      outcome.Error(Fault::kBadInput, "simulate: the statics plan given has " +
+                                          std::to_string(o.statics_plan->size()) +
+                                          " steps, the scene " + std::to_string(model.plan.size()));
+      Stop();
+      return;
+    }
+    if (o.statics_plan == nullptr) plan = std::make_unique<StaticPlan>(model);
     try {
-      first = plan->RunStep(0);
+      first = StaticsOf(0);
       if (!first.statics.converged) {
         ReportStaticsFailure(first, outcome);
         Stop();
         return;
       }
-      world = std::make_unique<SceneWorld>(model, plan->configuration(), WorldSettings{o.dt_sec});
+      world = std::make_unique<SceneWorld>(model, first.configuration, WorldSettings{o.dt_sec});
     } catch (const std::invalid_argument& e) {
       outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
       Stop();
@@ -435,6 +442,12 @@ struct SimulatePlayer::Impl {
 
   void Stop() { stage = Stage::kDone; }
 
+  // Step k's statics: from the statics plan given, or solved now on top of the steps before.
+  StepResult StaticsOf(size_t k) {
+    if (o.statics_plan != nullptr) return (*o.statics_plan)[k];
+    return plan->RunStep(static_cast<int>(k));
+  }
+
   int64_t WholeSteps(double sec) const {
     return static_cast<int64_t>(std::llround(sec / o.dt_sec));
   }
@@ -446,7 +459,7 @@ struct SimulatePlayer::Impl {
     s = SimulatedStep{};
     s.name = plan_step.name;
     try {
-      s.statics = i == 0 ? first : plan->RunStep(static_cast<int>(i));
+      s.statics = i == 0 ? first : StaticsOf(i);
     } catch (const std::invalid_argument& e) {
       outcome.Error(Fault::kBadInput, std::string("simulate: ") + e.what());
       Stop();

@@ -1,12 +1,18 @@
 #include "planner/run/static_plan.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <utility>
 
 #include "planner/run/step_inputs.h"
 
 namespace liftplan {
+namespace {
+
+std::atomic<int64_t> steps_solved{0};  // StaticPlan::StepsSolved
+
+}  // namespace
 
 std::string NoEquilibriumText(const StepResult& step, const std::string& what) {
   std::string text = "step '" + step.name + "': " + what + ": " + step.statics.failure;
@@ -167,8 +173,12 @@ StepResult StaticPlan::RunStep(int index) {
   last_ = r.statics;
   loads_ = r.statics.actuator_load;
   last_name_ = step.name;
+  r.configuration = config_;
+  steps_solved.fetch_add(1, std::memory_order_relaxed);
   return r;
 }
+
+int64_t StaticPlan::StepsSolved() { return steps_solved.load(std::memory_order_relaxed); }
 
 StepResult StaticPlan::SolveWith(const StaticsTarget& extra) {
   return SolveWith(std::vector<StaticsTarget>{extra});

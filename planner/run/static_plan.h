@@ -2,6 +2,7 @@
 // and tugger tensions, then the equilibrium, warm-started from the step before.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct StepResult {
   // The solved instants of the move, from its start to the step's end (empty like
   // move_instants): what the report plots against time.
   std::vector<MoveSample> path;
+  // The configuration where the step ended (its equilibrium when it converged): the warm start
+  // of the next step, and where the time domain starts from the first step.
+  Configuration configuration;
 };
 
 // The one account of a step without an equilibrium, for every command that meets one:
@@ -51,6 +55,10 @@ class StaticPlan {
   // Applies one more step, `index` into SceneModel::plan, on top of the state so far and solves
   // it (Run(k) is RunStep(0), ..., RunStep(k)). Throws std::invalid_argument as Run() does.
   StepResult RunStep(int index);
+
+  // How many plan steps RunStep has solved in this process, by every StaticPlan: what a test
+  // reads to see that a command solves each step once.
+  static int64_t StepsSolved();
 
   // The configuration of the last equilibrium found (the scene's initial one before any step).
   const Configuration& configuration() const { return config_; }

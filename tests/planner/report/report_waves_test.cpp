@@ -138,12 +138,17 @@ TEST(ReportWaves, TheFpsoLiftInWavesIsNoGoByTheTimeDomainAlone) {
   EXPECT_GT(tip, 3.0 * load) << tip << " " << load;
 }
 
+// The statics of each step is solved once, for the report's tables and views and the time
+// domain alike (StaticPlan::StepsSolved counts every RunStep of this process).
 TEST(ReportWaves, APassingSeaStateIsGoAndNamesTheSeaState) {
   const SceneModel model = Compile(kData + "/waves/waves_regular_heave.yaml");
   TempFolder tmp("liftplan_report_waves");
   const fs::path out = tmp.path() / "report";
   std::ostringstream progress, err;
+  const int64_t solved_before = StaticPlan::StepsSolved();
   ASSERT_EQ(WriteReport(model, out.string(), progress, err), kExitOk) << err.str();
+  ASSERT_FALSE(model.plan.empty());  // solved twice, once for the report and once in time, before
+  EXPECT_EQ(StaticPlan::StepsSolved() - solved_before, static_cast<int64_t>(model.plan.size()));
   const std::string html = ReadFile(out / "index.html");
   EXPECT_NE(Banner(html).find(">GO<"), std::string::npos) << Banner(html);
   EXPECT_NE(html.find("<td>Sea state (time domain)</td><td>regular wave H "), std::string::npos);
@@ -156,7 +161,7 @@ TEST(ReportWaves, ACalmSceneHasNoTimeDomain) {
   WavesRun run;
   std::ostringstream err;
   const SceneModel model = Compile(kScenes + "/e4_simple_crane.yaml");
-  EXPECT_EQ(RunReportWaves(model, run, err), 0);
+  EXPECT_EQ(RunReportWaves(model, {}, run, err), 0);
   EXPECT_FALSE(run.ran);
   EXPECT_EQ(WavesHtml(model, run), "");
   EXPECT_EQ(WavesCharts(model, run), "");

@@ -427,6 +427,39 @@ TEST(SimulateJson, AFailedRunPrintsTheStepsItRanAndSaysWhy) {
   EXPECT_EQ(json["steps"][0]["name"].as<std::string>(), "lift");
 }
 
+// A run from the plan's statics already solved (the report's) is the run that solves them
+// itself, to the bit (same text, same CSV), and solves no step; a statics plan of another
+// length is refused.
+TEST(SimulateFromStatics, TheGivenStaticsPlanIsTheOneTheRunWouldSolve) {
+  const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
+  ASSERT_GE(m.plan.size(), 2u);
+  std::ostringstream csv[2], err;
+  std::vector<SimulatedStep> own, given;
+  const int64_t before_own = StaticPlan::StepsSolved();
+  ASSERT_EQ(SimulatePlan(m, Fast(), own, &csv[0], err), kExitOk) << err.str();
+  EXPECT_EQ(StaticPlan::StepsSolved() - before_own, static_cast<int64_t>(m.plan.size()));
+
+  StaticPlan plan(m);
+  const std::vector<StepResult> statics = plan.Run(static_cast<int>(m.plan.size()) - 1);
+  SimulateOptions o = Fast();
+  o.statics_plan = &statics;
+  const int64_t before_given = StaticPlan::StepsSolved();
+  ASSERT_EQ(SimulatePlan(m, o, given, &csv[1], err), kExitOk) << err.str();
+  EXPECT_EQ(StaticPlan::StepsSolved(), before_given);
+  EXPECT_EQ(SimulateText(m, o, given), SimulateText(m, Fast(), own));
+  EXPECT_EQ(csv[1].str(), csv[0].str());
+
+  const std::vector<StepResult> short_plan(statics.begin(), statics.end() - 1);
+  o.statics_plan = &short_plan;
+  std::vector<SimulatedStep> refused;
+  std::ostringstream refused_err;
+  EXPECT_EQ(SimulatePlan(m, o, refused, nullptr, refused_err), kExitBadInput);
+  EXPECT_EQ(refused_err.str(), "liftplan: error: simulate: the statics plan given has " +
+                                   std::to_string(m.plan.size() - 1) + " steps, the scene " +
+                                   std::to_string(m.plan.size()) + "\n");
+  EXPECT_TRUE(refused.empty());
+}
+
 // Errors: an unwritable CSV and an unsupported model are bad input, and leave no file.
 TEST(SimulateErrors, UnwritableCsvIsBadInput) {
   const SceneModel m = Compile(kData + "simulate/simulate_e4_lower.yaml");
