@@ -17,6 +17,9 @@ vessel:
 cranes:
   crane:
     base: [0 m, 0 m, 0 m]
+    # The paper gives no load chart: the crane is checked by its ropes (MBL, safety factor 4)
+    # and the loads it reports, not by a chart.
+    load_chart_waiver: "E4 paper case (OMAE2014-23499 Annex A): no chart given; rope MBL only"
     bodies:
       column:                          # 10 m, 50 t, COG 5 m
         mass: 50 t

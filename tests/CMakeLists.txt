@@ -34,6 +34,7 @@ add_executable(liftplan_tests
   planner/operability/operability_test.cpp
   planner/output/output_files_test.cpp
   planner/report/check_marks_test.cpp
+  planner/checks/chart_verified_test.cpp
   planner/checks/hook_load_test.cpp
   planner/run/planner_test.cpp
   planner/checks/path_checks_test.cpp

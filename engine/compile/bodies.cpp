@@ -43,6 +43,7 @@ void Compiler::DeclareCranes(const DocNode* n) {
     DeclareRopes(r.Get("ropes"), crane, context);
     r.Get("controllers");  // read after every body and actuator is known
     r.Get("load_charts");
+    r.Get("load_chart_waiver");  // read with the charts, which it must leave a hook without
     r.Finish();
   }
 }

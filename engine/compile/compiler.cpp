@@ -126,6 +126,7 @@ std::optional<SceneModel> Compiler::Run(const DocNode& root) {
   for (size_t i = 0; i < crane_nodes_.size(); ++i) {
     ReadControllers(static_cast<int>(i));
     ReadLoadCharts(static_cast<int>(i));
+    ReadLoadChartWaiver(static_cast<int>(i));
   }
   ReadPlan(plan);
   if (!diag_.HasErrors()) CheckPlanInForce();

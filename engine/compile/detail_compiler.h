@@ -314,6 +314,7 @@ class Compiler {
                              const DocNode* sheave);
 
   void ReadLoadCharts(int crane);
+  void ReadLoadChartWaiver(int crane);  // after ReadLoadCharts
 
   bool ReadChartRow(const DocNode* n, const std::string& what, size_t count,
                     std::vector<double>& row);

@@ -6,6 +6,37 @@
 namespace liftplan {
 namespace detail {
 
+// `load_chart_waiver: REASON`: the crane's capacity accepted without a chart for the hooks that
+// have none. Refused where every hook has a chart (it would waive nothing) and when empty.
+void Compiler::ReadLoadChartWaiver(int crane) {
+  const DocNode* node =
+      crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("load_chart_waiver") : nullptr;
+  if (node == nullptr) return;
+  Crane& c = model_.cranes[crane];
+  const std::string what = "crane " + Quote(c.name) + ": load_chart_waiver";
+  std::string reason;
+  if (!ReadString(node, what, reason)) return;
+  if (reason.find_first_not_of(" \t") == std::string::npos) {
+    Error(node->loc, what +
+                         ": expected the reason the crane's capacity is accepted without a "
+                         "load chart, found an empty text");
+    return;
+  }
+  bool uncharted = false;
+  for (int hook : c.hooks) {
+    bool charted = false;
+    for (const LoadChart& chart : model_.load_charts) charted = charted || chart.hook == hook;
+    uncharted = uncharted || !charted;
+  }
+  if (!uncharted) {
+    Error(node->loc, what +
+                         ": every hook of the crane has a load chart: nothing to waive; "
+                         "remove the waiver");
+    return;
+  }
+  c.load_chart_waiver = reason;
+}
+
 void Compiler::ReadLoadCharts(int crane) {
   const DocNode* node =
       crane_nodes_[crane]->IsMap() ? crane_nodes_[crane]->Find("load_charts") : nullptr;

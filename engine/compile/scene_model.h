@@ -206,6 +206,10 @@ struct Crane {
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  // m, vessel frame: where base reactions act
   std::vector<int> bodies;                         // crane parts and hooks, in file order
   std::vector<int> hooks;
+  // Why the crane's capacity is accepted without a load chart for some of its hooks (the scene's
+  // `load_chart_waiver`), or empty: a hook that carries load and has no chart then leaves the
+  // plan NOT VERIFIED (planner/checks/checks.h).
+  std::string load_chart_waiver;
   SourceLoc loc;
 };
 

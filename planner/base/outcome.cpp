@@ -45,6 +45,11 @@ void Outcome::CheckFailed(const std::string& text) {
   Note(Fault::kCheckFailed);
 }
 
+void Outcome::NotVerified(const std::string& text) {
+  err_ << "liftplan: not verified: " << text << "\n";
+  Note(Fault::kCheckFailed);
+}
+
 void Outcome::Differs(const std::string& expectation, const std::string& text) {
   err_ << "liftplan: differs from " << expectation << ": " << text << "\n";
   Note(Fault::kCheckFailed);

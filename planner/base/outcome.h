@@ -44,6 +44,9 @@ class Outcome {
   void Refuse(const Diagnostics& diagnostics);
   // "liftplan: check failed: TEXT".
   void CheckFailed(const std::string& text);
+  // "liftplan: not verified: TEXT": a check the plan needs could not be made (exit 1 as a
+  // failed check: the plan is not GO).
+  void NotVerified(const std::string& text);
   // "liftplan: differs from EXPECTATION: TEXT" (a regression expectation that failed).
   void Differs(const std::string& expectation, const std::string& text);
   // "liftplan: warning: TEXT", each text once per run.

@@ -73,10 +73,23 @@ std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts) {
   return lifts;
 }
 
+std::vector<int> UnchartedHooks(const SceneModel& m) {
+  std::vector<int> out;
+  for (const Crane& crane : m.cranes) {
+    for (int hook : crane.hooks) {
+      const bool charted = std::any_of(m.load_charts.begin(), m.load_charts.end(),
+                                       [&](const LoadChart& c) { return c.hook == hook; });
+      if (!charted) out.push_back(hook);
+    }
+  }
+  return out;
+}
+
 std::vector<std::pair<std::string, std::string>> CheckKeys(const SceneModel& m) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const LoadChart& chart : m.load_charts)
     out.push_back({"load_chart", m.bodies[chart.hook].name});
+  for (int hook : UnchartedHooks(m)) out.push_back({"load_chart", m.bodies[hook].name});
   for (const Rope& rope : m.ropes) {
     const bool sling = rope.kind == Rope::Kind::kSling || rope.kind == Rope::Kind::kGrommet;
     if (rope.mbl > 0.0) out.push_back({"rope_mbl", rope.name});
@@ -152,6 +165,35 @@ void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBas
              (inside ? ", SWL " + FormatMass(swl) + ": " + Percent(c.utilisation)
                      : ", outside the load chart (" + FormatLength(chart.radius.front()) + " to " +
                            FormatLength(chart.radius.back()) + ")");
+    out.push_back(c);
+  }
+  // A hook without a chart: its load is stated, and unless it carries none the crane's
+  // capacity is not verified (or, with the crane's waiver, accepted for the reason it gives).
+  for (int h : UnchartedHooks(model_)) {
+    const Body& hook = model_.bodies[h];
+    const std::string& waiver = model_.cranes[hook.crane].load_chart_waiver;
+    const LiftBasis* lift = lift_of(LiftOfBody(lifts, h));
+    const double contingency = lift != nullptr ? lift->contingency_ratio : 1.0;
+    const double daf = lift != nullptr ? lift->daf : 1.0;
+    const double shl = HookLoadOf(model_, s, paths, h, up).load_kg;
+    CheckResult c;
+    c.kind = "load_chart";
+    c.subject = hook.name;
+    c.value = daf * shl * contingency;
+    c.verified = !(shl > 0.0);
+    c.ok = c.verified || !waiver.empty();
+    c.text = "dynamic hook load " + FormatMass(c.value) + " (" + FormatMass(shl) +
+             Factors(contingency, daf, 1.0) + ") at radius " +
+             FormatLength(HookRadius(model_, s.poses, h)) + ": no load chart for this hook";
+    if (c.verified) {
+      c.text += ", and no load on it";
+    } else if (!waiver.empty()) {
+      c.text += "; capacity accepted by the crane's load_chart_waiver: " + waiver;
+    } else {
+      c.text +=
+          ": the crane's capacity is NOT VERIFIED (give the hook a load chart, or state "
+          "why none is needed as the crane's load_chart_waiver)";
+    }
     out.push_back(c);
   }
 }

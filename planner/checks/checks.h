@@ -40,6 +40,11 @@ struct CheckResult {
   double limit = 0.0;  // same unit as value
   // False when the check fails at the end of the step or anywhere along its move.
   bool ok = true;
+  // False when there was no limit to check against: a hook that carries load without a load
+  // chart. Without its crane's load_chart_waiver that is not ok either, and a plan whose only
+  // failed checks are unverified ones is NOT VERIFIED rather than NO-GO; with the waiver it is
+  // ok, and the report lists the waiver.
+  bool verified = true;
   double utilisation = 0.0;  // value / limit where that means something, else 0
   std::string other;         // clearance: the body it is nearest to
   std::string text;          // one line for people
@@ -72,6 +77,9 @@ double BendingEfficiency(double pin_diameter, double rope_diameter);
 // tolerance.
 inline constexpr const char* kTimeDomainDafBasis = "time domain";
 std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts);
+
+// The hooks of every crane, in crane and hook order, that have no load chart.
+std::vector<int> UnchartedHooks(const SceneModel& model);
 
 // Every (kind, subject) StepChecker::Check can give for the scene, in the order it gives them:
 // what a check may be listed under before any state is known (simulate's CSV columns). A check

@@ -48,8 +48,8 @@ constexpr const char* kUsageTail =
     "  -h, --help        this help; 'liftplan COMMAND --help' for one command\n"
     "  --version         print the version\n"
     "\n"
-    "exit codes: 0 success, 1 a limit check failed, 2 bad input (nothing written),\n"
-    "            3 the solver did not converge\n";
+    "exit codes: 0 success, 1 a limit check failed or could not be made (NOT VERIFIED),\n"
+    "            2 bad input (nothing written), 3 the solver did not converge\n";
 
 constexpr const char* kCheckUsage =
     "usage: liftplan check SCENE [--set PATH=VALUE]... [--json]\n"

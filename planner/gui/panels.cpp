@@ -376,7 +376,7 @@ void GuiWindow::ChecksPanel() {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.72f, 1.0f));
       }
       ImGui::TableNextColumn();
-      ImGui::Text("%s %s", c.ok ? "ok  " : "FAIL", c.kind.c_str());
+      ImGui::Text("%s %s", c.ok ? "ok  " : c.verified ? "FAIL" : "N/V ", c.kind.c_str());
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(c.subject.c_str());
       ImGui::TableNextColumn();

@@ -123,26 +123,6 @@ std::vector<std::string> StepWarnings(const SceneModel& m, const StepResult& ste
       out.push_back("rope '" + m.ropes[r].name + "' is slack");
     }
   }
-  // Capacity that nothing checks: a crane without a load chart, or a hook without one on a
-  // crane that has charts for its other hooks.
-  for (size_t k = 0; k < m.cranes.size(); ++k) {
-    if (m.cranes[k].hooks.empty()) continue;
-    const auto charted = [&](int hook) {
-      return std::any_of(m.load_charts.begin(), m.load_charts.end(),
-                         [&](const LoadChart& c) { return c.hook == hook; });
-    };
-    const bool any = std::any_of(m.cranes[k].hooks.begin(), m.cranes[k].hooks.end(), charted);
-    if (!any) {
-      out.push_back("crane '" + m.cranes[k].name + "': no load chart: crane capacity not checked");
-      continue;
-    }
-    for (int hook : m.cranes[k].hooks) {
-      if (!charted(hook)) {
-        out.push_back("hook '" + m.bodies[hook].name +
-                      "': no load chart: crane capacity not checked");
-      }
-    }
-  }
   return out;
 }
 
@@ -310,6 +290,7 @@ void WriteStepJson(const SceneModel& m, const StepResult& step, JsonWriter& w) {
     w.Key("value").Number(c.value);
     w.Key("limit").Number(c.limit);
     w.Key("ok").Bool(c.ok);
+    if (!c.verified) w.Key("verified").Bool(false);
     w.Key("utilisation").Number(c.utilisation);
     if (!c.other.empty()) w.Key("other").String(c.other);
     w.Key("text").String(c.text);
@@ -426,7 +407,11 @@ std::string StepText(const SceneModel& m, int index, const StepResult& step) {
     o << "  checked at " << step.move_instants << " instants along the move\n";
   }
   for (const CheckResult& c : step.checks) {
-    o << "  " << (c.ok ? "ok    " : "FAIL  ") << Pad(c.kind, 15) << Pad(c.subject, width) << c.text;
+    o << "  "
+      << (c.ok         ? "ok    "
+          : c.verified ? "FAIL  "
+                       : "N/V   ")
+      << Pad(c.kind, 15) << Pad(c.subject, width) << c.text;
     if (c.along_move && c.worst.fraction < 1.0 && c.worst.text != c.text) {
       o << "; worst " << When(c.worst) << ": " << c.worst.text;
     }
@@ -440,10 +425,15 @@ void ReportFailedChecks(const std::vector<StepResult>& steps, Outcome& outcome) 
   for (const StepResult& step : steps) {
     for (const CheckResult& c : step.checks) {
       if (c.ok) continue;
-      outcome.CheckFailed("step '" + step.name + "': " + c.kind + " " + c.subject + ": " +
-                          (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
-                               ? When(c.worst) + ": " + c.worst.text
-                               : c.text));
+      const std::string text = "step '" + step.name + "': " + c.kind + " " + c.subject + ": " +
+                               (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
+                                    ? When(c.worst) + ": " + c.worst.text
+                                    : c.text);
+      if (c.verified) {
+        outcome.CheckFailed(text);
+      } else {
+        outcome.NotVerified(text);
+      }
     }
   }
 }

@@ -162,6 +162,7 @@ void SimulatedStepJson(const SceneModel& m, const SimulatedStep& s, JsonWriter& 
     w.Key("kind").String(c.kind);
     w.Key("subject").String(c.subject);
     w.Key("ok").Bool(c.ok);
+    if (!c.verified) w.Key("verified").Bool(false);
     w.Key("value").Number(c.value);
     w.Key("limit").Number(c.limit);
     w.Key("utilisation").Number(c.utilisation);

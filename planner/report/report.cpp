@@ -85,6 +85,7 @@ td.sign { height: 48px; }
 .banner { font-size: 17px; padding: 12px 16px; margin: 16px 0; border-radius: 4px; color: #fff; }
 .banner.go { background: #0a6b2d; }
 .banner.nogo { background: #b3120e; }
+.banner.unverified { background: #b35c00; }
 .banner .verdict { font-size: 26px; font-weight: bold; margin-right: 12px; }
 tr.total td { background: #f4f6f8; }
 .views { display: flex; flex-wrap: wrap; gap: 8px; }
@@ -259,7 +260,9 @@ std::string ReportHtml(const SceneModel& m, const std::vector<StepResult>& steps
       for (const CheckResult& c : steps[i].checks) {
         o << "<tr>" << Td(EscapeXml(c.kind)) << Td(EscapeXml(c.subject)) << Td(EscapeXml(c.text))
           << Td(c.utilisation > 0.0 ? Fixed(100.0 * c.utilisation, 0) + " %" : "-", true)
-          << Td(c.ok ? "<span class=\"ok\">pass</span>" : "<span class=\"fail\">FAIL</span>")
+          << Td(c.ok         ? "<span class=\"ok\">pass</span>"
+                : c.verified ? "<span class=\"fail\">FAIL</span>"
+                             : "<span class=\"fail\">NOT VERIFIED</span>")
           << "</tr>\n";
       }
       o << "</table>\n";

@@ -229,6 +229,19 @@ std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepRes
                   FormatAngle(m.vessel.heel) + " / " + FormatAngle(m.vessel.trim),
                   "static inclination of the scene"});
   rows.push_back(ChartSeaStateRow(m));
+  for (size_t k = 0; k < m.cranes.size(); ++k) {
+    const Crane& crane = m.cranes[k];
+    if (crane.load_chart_waiver.empty()) continue;
+    std::string hooks;
+    for (int h : UnchartedHooks(m)) {
+      if (m.bodies[h].crane != static_cast<int>(k)) continue;
+      hooks += (hooks.empty() ? "" : ", ") + m.bodies[h].name;
+    }
+    rows.push_back({"Capacity without a load chart, crane " + crane.name,
+                    "waived for " + hooks + ": " + crane.load_chart_waiver,
+                    "load_chart_waiver in the scene (the hook loads are not checked against a "
+                    "chart)"});
+  }
   if (!steps.empty()) {
     for (size_t i = 0; i < steps.front().lifts.size(); ++i) {
       const LiftBasis& l = steps.front().lifts[i];
@@ -243,7 +256,7 @@ std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepRes
 Governing FindGoverning(const std::vector<StepResult>& steps) {
   Governing g;
   double best = -1.0;
-  bool best_failed = false;
+  int best_failed = 0;
   for (size_t i = 0; i < steps.size(); ++i) {
     if (!steps[i].statics.converged) {
       g = Governing{};
@@ -272,8 +285,10 @@ Governing FindGoverning(const std::vector<StepResult>& steps) {
       }
       for (const Candidate& k : cands) {
         const double sev = Severity(c.kind, k.value, k.limit, k.utilisation);
-        const bool failed = !k.ok;
-        const bool better = (failed && !best_failed) || (failed == best_failed && sev > best);
+        // A check that failed governs over one that could not be made, which governs over
+        // every check that passed.
+        const int failed = k.ok ? 0 : c.verified ? 2 : 1;
+        const bool better = failed > best_failed || (failed == best_failed && sev > best);
         if (!better) continue;
         best = sev;
         best_failed = failed;
@@ -294,9 +309,14 @@ Governing FindGoverning(const std::vector<StepResult>& steps) {
     }
   }
   // A check that failed only along the move makes CheckResult::ok false too.
+  bool verified_failure = false;
   for (const StepResult& s : steps) {
-    for (const CheckResult& c : s.checks) g.go = g.go && c.ok;
+    for (const CheckResult& c : s.checks) {
+      g.go = g.go && c.ok;
+      verified_failure = verified_failure || (!c.ok && c.verified);
+    }
   }
+  g.not_verified = !g.go && !verified_failure;
   return g;
 }
 
@@ -305,7 +325,9 @@ std::string GoverningDetail(const std::vector<StepResult>& steps, const Governin
   const std::string where =
       "step " + std::to_string(g.step + 1) + " '" + steps[static_cast<size_t>(g.step)].name + "'";
   if (g.kind == "equilibrium") return where + " has " + g.text;
-  std::string out = g.go ? "governing check " : "failed check ";
+  std::string out = g.go             ? "governing check "
+                    : g.not_verified ? "unverified check "
+                                     : "failed check ";
   out += g.kind + " of " + g.subject + ": " + g.text + "; " + where;
   if (g.at_instant) {
     out += ", at t = " + FormatFixed(g.time, 1) + " s into the move (" +
@@ -317,7 +339,10 @@ std::string GoverningDetail(const std::vector<StepResult>& steps, const Governin
 }
 
 std::string GoverningSentence(const std::vector<StepResult>& steps, const Governing& g) {
-  return std::string(g.go ? "GO" : "NO-GO") + ": " + GoverningDetail(steps, g);
+  return std::string(g.go             ? "GO"
+                     : g.not_verified ? "NOT VERIFIED"
+                                      : "NO-GO") +
+         ": " + GoverningDetail(steps, g);
 }
 
 std::vector<LiftWeights> WeightTable(const SceneModel& m, const std::vector<LiftBasis>& lifts) {

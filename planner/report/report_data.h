@@ -45,6 +45,9 @@ std::vector<BasisRow> DesignBasis(const SceneModel& model, const std::vector<Ste
 struct Governing {
   bool found = false;  // a check exists (or a step had no equilibrium)
   bool go = true;
+  // Not go, and every check that is not ok could not be made (CheckResult::verified false):
+  // the verdict is NOT VERIFIED rather than NO-GO.
+  bool not_verified = false;
   int step = -1;  // index into steps
   std::string kind;
   std::string subject;

@@ -41,7 +41,11 @@ std::string CoverSheetHtml(const SceneModel& m, const std::vector<StepResult>& s
   std::string waves_failure;
   const bool waves_failed = in_waves && WavesFailure(m, *waves, waves_failure);
   const bool go = g.go && !waves_failed;
-  const std::string detail = !g.go || !waves_failed ? GoverningDetail(steps, g) : waves_failure;
+  // NOT VERIFIED when what is not ok is only what could not be checked; a check that failed,
+  // in statics or in the sea state, makes it NO-GO and governs the banner.
+  const bool not_verified = !go && g.not_verified && !waves_failed;
+  const bool statics_governs = !waves_failed || (!g.go && !g.not_verified);
+  const std::string detail = statics_governs ? GoverningDetail(steps, g) : waves_failure;
   o << "<section id=\"cover\">\n<table class=\"cover\">\n";
   o << "<tr><th>Scene file</th><td id=\"scene-file\">" << EscapeXml(m.file) << "</td></tr>\n";
   o << "<tr><th>SHA-256 of the scene file</th><td id=\"scene-sha256\"><code>"
@@ -75,8 +79,15 @@ std::string CoverSheetHtml(const SceneModel& m, const std::vector<StepResult>& s
     << "</td></tr>\n";
   o << "<tr><th>Prepared / checked / approved</th><td class=\"sign\">&nbsp;</td></tr>\n";
   o << "</table>\n";
-  o << "<div id=\"banner\" class=\"banner " << (go ? "go" : "nogo") << "\"><span class=\"verdict\">"
-    << (go ? "GO" : "NO-GO") << "</span> " << EscapeXml(detail) << "</div>\n";
+  o << "<div id=\"banner\" class=\"banner "
+    << (go             ? "go"
+        : not_verified ? "unverified"
+                       : "nogo")
+    << "\"><span class=\"verdict\">"
+    << (go             ? "GO"
+        : not_verified ? "NOT VERIFIED"
+                       : "NO-GO")
+    << "</span> " << EscapeXml(detail) << "</div>\n";
   o << "<h2>Design basis</h2>\n<table id=\"design-basis\">\n<tr>" << Th("Item") << Th("Value")
     << Th("Basis") << "</tr>\n";
   std::vector<BasisRow> basis = DesignBasis(m, steps);

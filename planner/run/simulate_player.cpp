@@ -319,9 +319,14 @@ void ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, Outcome& out
   for (const SimulatedStep& s : steps) {
     for (const CheckResult& c : s.checks) {
       if (c.ok) continue;
-      outcome.CheckFailed("simulate: step '" + s.name + "': " + c.kind + " " + c.subject +
-                          " at t = " + FormatFixed(s.start_sec + c.worst.time, 3) +
-                          " s: " + c.worst.text);
+      const std::string text = "simulate: step '" + s.name + "': " + c.kind + " " + c.subject +
+                               " at t = " + FormatFixed(s.start_sec + c.worst.time, 3) +
+                               " s: " + c.worst.text;
+      if (c.verified) {
+        outcome.CheckFailed(text);
+      } else {
+        outcome.NotVerified(text);
+      }
     }
   }
 }

@@ -8,6 +8,7 @@ checks: {max_tilt: 10 deg}
 cranes:
   aft: &crane
     base: [-18 m, 0 m, 0 m]
+    load_chart_waiver: "test fixture of tandem statics: the cranes' capacity is not what it tests"
     bodies:
       post:
         mass: 100 t

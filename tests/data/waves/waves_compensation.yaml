@@ -14,6 +14,7 @@ environment:
 cranes:
   crane:
     base: [0 m, 0 m, 3 m]
+    load_chart_waiver: "test fixture of the time domain in waves: the crane's capacity is not what it tests"
     bodies:
       jib:
         offset: [0 m, 0 m, 3 m]

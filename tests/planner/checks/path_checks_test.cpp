@@ -298,20 +298,5 @@ TEST(StepText, HookHeightsArePrintedAboveTheDeck) {
       << r.out;
 }
 
-// A crane without a load chart is said so on every step.
-TEST(Warnings, ACraneWithoutALoadChartIsNamedOnEveryStep) {
-  const SceneModel m = Compile(kScenes + "/e4_simple_crane.yaml");
-  StaticPlan plan(m);
-  for (const StepResult& s : plan.Run(static_cast<int>(m.plan.size()) - 1)) {
-    const std::vector<std::string> w = StepWarnings(m, s);
-    EXPECT_NE(
-        std::find(w.begin(), w.end(), "crane 'crane': no load chart: crane capacity not checked"),
-        w.end())
-        << s.name;
-  }
-  const CliRun charted = Cli({"solve", kScenes + "/fpso_crane.yaml"});
-  EXPECT_EQ(charted.out.find("no load chart"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace liftplan
