@@ -112,7 +112,10 @@ cranes:
         parts: 8
         ea: 2.3e8 N
         weight: 17 kg/m
-        mbl: 3.2 MN
+        # An 8-strand compacted rope of grade 1960 (MBL about 0.45 d^2 R = 3.6 MN): hoisting
+        # through 8 parts and the lead sheave at 0.98 each, the line at the winch carries 9 %
+        # more than the static share, which a 3.2 MN rope does not carry at safety factor 5.
+        mbl: 3.6 MN
         diameter: 64 mm
       main_tackle_sb:
         <<: *main_tackle

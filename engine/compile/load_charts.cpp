@@ -158,6 +158,19 @@ void Compiler::ReadChecks(const DocNode* n) {
   factor("rope_safety_factor", c.rope_safety_factor);
   factor("sling_safety_factor", c.sling_safety_factor);
   factor("tugger_safety_factor", c.tugger_safety_factor);
+  if (const DocNode* x = r.Get("sheave_efficiency")) {
+    double v = 0.0;
+    if (ReadQuantity(x, Dimension::kDimensionless, r.What("sheave_efficiency"), v)) {
+      if (!(v >= 0.5 && v <= 1.0)) {
+        Error(x->loc, r.What("sheave_efficiency") +
+                          ": expected an efficiency per sheave from 0.5 to 1 such as '0.98', got " +
+                          Quote(x->scalar));
+      } else {
+        c.sheave_efficiency = v;
+        c.sheave_efficiency_stated = true;
+      }
+    }
+  }
   if (const DocNode* x = r.Get("clearance")) {
     c.clearance_stated = ReadNonNegative(x, Dimension::kLength, r.What("clearance"), c.clearance);
   }

@@ -373,6 +373,13 @@ struct CheckSettings {
   // Sling length tolerance for the computed skew load factor, m; 0: 2 sling diameters
   // (0027/ND 5.6.12).
   double sling_length_tolerance = 0.0;
+  // Efficiency of one sheave of a running rope (one that leaves a winch): hoisting, each part of
+  // an n-part tackle carries 1/e times the one before it and each lead sheave between the tackle
+  // and the winch divides by e again, so the line at the winch carries n T (1 - e) / (1 - e^n)
+  // / e^s of the n parts' frictionless tension T each. 0.98: roller-bearing sheaves; 1: no
+  // friction.
+  double sheave_efficiency = 0.98;
+  bool sheave_efficiency_stated = false;
 };
 
 // Words for people: "crane part", "spreader bar"; "winch", "slewing gear"; "sling", "tugger".

@@ -73,6 +73,28 @@ std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts) {
   return lifts;
 }
 
+SheaveFriction SheaveFrictionOf(const SceneModel& m, int rope, const RopeState& state) {
+  SheaveFriction out;
+  const Rope& r = m.ropes[static_cast<size_t>(rope)];
+  const double e = m.checks.sheave_efficiency;
+  const bool running = r.kind == Rope::Kind::kRope && !r.path.empty() &&
+                       (r.path.front().kind == RopePoint::Kind::kWinch ||
+                        r.path.back().kind == RopePoint::Kind::kWinch);
+  if (!running || e >= 1.0) return out;
+  for (size_t i = 0; i < r.path.size(); ++i) {
+    const bool touched = i < state.touched.size() && state.touched[i];
+    if (r.path[i].kind == RopePoint::Kind::kSheave && touched) ++out.lead_sheaves;
+  }
+  const int n = std::max(1, r.parts);
+  const double tackle = n == 1 ? 1.0 : n * (1.0 - e) / (1.0 - std::pow(e, n));
+  out.factor = tackle / std::pow(e, out.lead_sheaves);
+  if (out.factor == 1.0) return out;
+  out.text = " x sheaves " + FormatFixed(out.factor, 3) + " (" + std::to_string(n) +
+             (n == 1 ? " part, " : " parts, ") + std::to_string(out.lead_sheaves) +
+             (out.lead_sheaves == 1 ? " sheave" : " sheaves") + " at " + FormatFixed(e, 2) + ")";
+  return out;
+}
+
 std::vector<int> UnchartedHooks(const SceneModel& m) {
   std::vector<int> out;
   for (const Crane& crane : m.cranes) {
@@ -219,10 +241,11 @@ void StepChecker::CheckRopes(const SceneState& s, const std::vector<LiftBasis>& 
     const double daf = lift != nullptr ? lift->daf : 1.0;
     const double skew = lift != nullptr && sling ? lift->skew : 1.0;
     const double factor = contingency * daf * skew;
-    const std::string factors =
-        rope.kind == Rope::Kind::kTugger
-            ? std::string(" (constant-tension winch)")
-            : " (" + FormatForce(rs.line_tension) + Factors(contingency, daf, skew) + ")";
+    const SheaveFriction friction = SheaveFrictionOf(model_, static_cast<int>(r), rs);
+    const std::string factors = rope.kind == Rope::Kind::kTugger
+                                    ? std::string(" (constant-tension winch)")
+                                    : " (" + FormatForce(rs.line_tension) +
+                                          Factors(contingency, daf, skew) + friction.text + ")";
     if (rope.mbl > 0.0) {
       const double sf = rope.kind == Rope::Kind::kRope     ? settings.rope_safety_factor
                         : rope.kind == Rope::Kind::kTugger ? settings.tugger_safety_factor
@@ -230,7 +253,7 @@ void StepChecker::CheckRopes(const SceneState& s, const std::vector<LiftBasis>& 
       CheckResult c;
       c.kind = "rope_mbl";
       c.subject = rope.name;
-      c.value = rs.line_tension * factor;
+      c.value = rs.line_tension * factor * friction.factor;
       c.limit = rope.mbl / sf;
       c.utilisation = c.value / c.limit;
       c.ok = c.value <= c.limit;

@@ -78,6 +78,16 @@ double BendingEfficiency(double pin_diameter, double rope_diameter);
 inline constexpr const char* kTimeDomainDafBasis = "time domain";
 std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts);
 
+// The friction of a running rope's sheaves while it hoists (CheckSettings::sheave_efficiency):
+// the line at the winch carries `factor` times the frictionless tension of one part. 1 (and no
+// text) for slings, grommets, tuggers and ropes that leave no winch.
+struct SheaveFriction {
+  double factor = 1.0;
+  int lead_sheaves = 0;  // sheaves the rope touches between its tackle (or its hook) and winch
+  std::string text;      // " x sheaves 1.072 (8 parts, 2 sheaves at 0.98)", or empty
+};
+SheaveFriction SheaveFrictionOf(const SceneModel& model, int rope, const RopeState& state);
+
 // The hooks of every crane, in crane and hook order, that have no load chart.
 std::vector<int> UnchartedHooks(const SceneModel& model);
 

@@ -83,6 +83,7 @@ void WriteDesignBasisJson(const SceneModel& m, JsonWriter& w) {
   w.Key("rope_safety_factor").Number(c.rope_safety_factor);
   w.Key("sling_safety_factor").Number(c.sling_safety_factor);
   w.Key("tugger_safety_factor").Number(c.tugger_safety_factor);
+  w.Key("sheave_efficiency").Number(c.sheave_efficiency);
   w.Key("hs").Number(c.hs);
   w.EndObject();
 }
@@ -100,7 +101,9 @@ std::string DesignBasisText(const SceneModel& m) {
          (c.daf_offshore ? std::string("offshore rule (0027/ND 5.5)") : FormatFixed(c.daf, 2)) +
          ", safety factors rope " + FormatFixed(c.rope_safety_factor, 2) + ", sling " +
          FormatFixed(c.sling_safety_factor, 2) + ", tugger " +
-         FormatFixed(c.tugger_safety_factor, 2) + "\n" +
+         FormatFixed(c.tugger_safety_factor, 2) + ", sheave efficiency " +
+         FormatFixed(c.sheave_efficiency, 2) + (c.sheave_efficiency_stated ? " (stated)" : "") +
+         "\n" +
          (m.environment.present
               ? "  in calm water: the environment's sea state acts in simulate only; statics "
                 "take the DAF above\n"

@@ -219,6 +219,12 @@ std::vector<BasisRow> DesignBasis(const SceneModel& m, const std::vector<StepRes
                   FormatFixed(c.rope_safety_factor, 2), "scene checks (default 5.00)"});
   rows.push_back({"Safety factor, slings and grommets", FormatFixed(c.sling_safety_factor, 2),
                   "scene checks (default 2.25, 0027/ND 5.7)"});
+  rows.push_back({"Sheave efficiency, running ropes (hoisting)",
+                  FormatFixed(c.sheave_efficiency, 2) + " per sheave",
+                  c.sheave_efficiency_stated
+                      ? std::string("stated in the scene")
+                      : std::string("default, roller-bearing sheaves; the line at the winch "
+                                    "carries n T (1 - e) / (1 - e^n) / e^s")});
   rows.push_back({"Safety factor, tugger lines", FormatFixed(c.tugger_safety_factor, 2),
                   "scene checks (default 3.00)"});
   rows.push_back({"Clearance, hanging to standing bodies", FormatLength(c.clearance),

@@ -147,14 +147,21 @@ TEST(LiftBasis, TheDafFollowsTheWholeLiftOnEveryHook) {
   EXPECT_DOUBLE_EQ(steps.back().lifts[0].daf, 1.15);
   // Hoist tackles and slings are checked at their dynamic tension: contingency x DAF, and the
   // slings of this indeterminate four-sling lift also x the skew load factor (at least 1.25).
+  // The main tackle hoists through 8 parts and one lead sheave at 0.98 each: its line at the
+  // winch carries 8 (1 - 0.98) / (1 - 0.98^8) / 0.98 = 1.0940 times one part's share.
   const StepResult& hoist = steps[2];
   ASSERT_EQ(hoist.name, "hoist-to-clearance");
   const double ratio = lift.contingency_ratio;
+  const double sheaves = 8 * 0.02 / (1 - std::pow(0.98, 8)) / 0.98;
+  EXPECT_NEAR(sheaves, 1.0940, 1e-4);
   for (const char* rope : {"sheer_leg.main_tackle_ps", "sling_main_ps"}) {
     const CheckResult* c = FindCheck(hoist, "rope_mbl", rope);
     ASSERT_NE(c, nullptr) << rope;
-    const double skew = std::string(rope).rfind("sling", 0) == 0 ? hoist.lifts[0].skew : 1.0;
-    EXPECT_NEAR(c->value, hoist.statics.ropes[m.FindRope(rope)].line_tension * ratio * 1.15 * skew,
+    const bool sling = std::string(rope).rfind("sling", 0) == 0;
+    const double skew = sling ? hoist.lifts[0].skew : 1.0;
+    EXPECT_NEAR(c->value,
+                hoist.statics.ropes[m.FindRope(rope)].line_tension * ratio * 1.15 * skew *
+                    (sling ? 1.0 : sheaves),
                 1e-6 * c->value)
         << rope;
   }

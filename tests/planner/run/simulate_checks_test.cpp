@@ -133,14 +133,17 @@ TEST(SimulateChecks, ATransientOverTheMblFailsTheStepAtItsInstant) {
   const CheckResult* lower = Find(steps[1].checks, "rope_mbl", "crane.hoist");
   ASSERT_TRUE(lift && lower);
   EXPECT_TRUE(lift->ok) << lift->worst.text;
-  // The end of 'lower' passes, settled at the statics tension (no DAF in the time domain).
+  // The end of 'lower' passes, settled at the statics tension (no DAF in the time domain) over
+  // the jib tip's sheave at 0.98.
   EXPECT_LT(lower->value, lower->limit);
-  EXPECT_NEAR(lower->value, steps[1].statics.statics.ropes[hoist].line_tension * contingency,
+  EXPECT_NEAR(lower->value, steps[1].statics.statics.ropes[hoist].line_tension * contingency / 0.98,
               5e-3 * lower->value);
-  // The worst instant fails: the largest tension of the step, times the contingency, exactly.
+  // The worst instant fails: the largest tension of the step, times the contingency and the
+  // sheave's friction, to round-off.
   EXPECT_FALSE(lower->ok);
   EXPECT_FALSE(lower->worst.ok);
-  EXPECT_EQ(lower->worst.value, steps[1].max_rope_tension[hoist] * contingency);
+  EXPECT_NEAR(lower->worst.value, steps[1].max_rope_tension[hoist] * contingency / 0.98,
+              1e-12 * lower->worst.value);
   EXPECT_GT(lower->worst.value, lower->limit);
   EXPECT_EQ(lower->worst.limit, 1.9e6);
   // After the winch starts or stops: within the move or just after it.
