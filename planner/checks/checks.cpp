@@ -142,7 +142,9 @@ StepChecker::StepChecker(const SceneModel& model) : model_(model), kin_(model), 
 
 double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int hook) {
   const Eigen::Vector3d d = poses[hook].p - model.cranes[model.bodies[hook].crane].base;
-  return std::hypot(d.x(), d.y());
+  const Eigen::Vector3d up = -GravityInVessel(model).normalized();
+  const Eigen::Vector3d h = d - d.dot(up) * up;  // level vessel: (d.x, d.y, 0) exactly
+  return std::hypot(std::hypot(h.x(), h.y()), h.z());
 }
 
 // Load charts: the static hook load is what hangs below the hook (the crane's pull on it along

@@ -64,7 +64,9 @@ double OffshoreDaf(double static_hook_load_kg);
 // chart; outside it the SWL is 0.
 double ChartSwl(const LoadChart& chart, double radius, double hs, bool& inside);
 
-// A hook's radius, m: its horizontal distance (vessel axes) from its crane's base point.
+// A hook's radius, m: its earth-horizontal distance from its crane's base point (the outreach
+// the chart is read at: on a heeled or trimmed vessel the hook hangs plumb, so its outreach is
+// measured across the earth's vertical through the base point, not in the deck plane).
 double HookRadius(const SceneModel& model, const std::vector<Pose>& poses, int hook);
 
 // Bending reduction of a grommet's capacity over a pin, 0027/ND 7: 1 - 0.5 / sqrt(D / d).

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "engine/model/kinematics.h"
 #include "planner/checks/checks.h"
 #include "planner/report/report_data.h"
 #include "planner/run/static_plan.h"
@@ -203,6 +206,38 @@ TEST(ChartWaiver, AHookThatCarriesNothingNeedsNoChart) {
   EXPECT_TRUE(c->ok);
   EXPECT_NE(c->text.find("no load chart for this hook, and no load on it"), std::string::npos)
       << c->text;
+}
+
+// On a heeled vessel the hook hangs plumb: the chart is read at its earth-horizontal outreach
+// from the crane's base point, |d x up|, not at its distance in the deck plane.
+TEST(ChartRadius, IsTheEarthHorizontalOutreachOnAHeeledVessel) {
+  for (const char* heel : {"0 deg", "3 deg"}) {
+    const SceneModel m =
+        Compile(kScenes + "/fpso_crane.yaml", {std::string("vessel.heel=") + heel});
+    StaticPlan plan(m);
+    const std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
+    ASSERT_EQ(steps.size(), m.plan.size());
+    const LoadChart& chart = m.load_charts.at(0);
+    const Eigen::Vector3d up = -GravityInVessel(m).normalized();
+    for (const StepResult& s : steps) {
+      const Eigen::Vector3d d =
+          s.statics.poses[chart.hook].p - m.cranes[m.bodies[chart.hook].crane].base;
+      const double outreach = d.cross(up).norm();
+      const double deck = std::hypot(d.x(), d.y());
+      EXPECT_NEAR(HookRadius(m, s.statics.poses, chart.hook), outreach, 1e-12 * outreach);
+      if (std::string(heel) == "0 deg") {
+        EXPECT_EQ(HookRadius(m, s.statics.poses, chart.hook), deck);
+      } else {
+        // 3 deg of heel moves the outreach by the hook's height over the base times sin 3 deg
+        // across the ship, some decimetres here.
+        EXPECT_GT(std::abs(outreach - deck), 0.05) << s.name;
+      }
+      const CheckResult* c = Find(s.checks, "load_chart", m.bodies[chart.hook].name);
+      ASSERT_NE(c, nullptr);
+      bool inside = false;
+      EXPECT_EQ(c->limit, ChartSwl(chart, HookRadius(m, s.statics.poses, chart.hook), 0.0, inside));
+    }
+  }
 }
 
 }  // namespace
