@@ -1,5 +1,8 @@
 // Load charts and the `checks:` settings.
+#include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
 
 #include "engine/compile/detail_compiler.h"
 
@@ -78,6 +81,21 @@ void Compiler::ReadLoadCharts(int crane) {
       } else {
         Error(b->loc, r.What("basis") + ": expected 'in_air' or 'sea_state', found " +
                           (b->IsScalar() ? Quote(b->scalar) : b->Describe()));
+      }
+    }
+    for (const auto& [key, out] : {std::pair<const char*, double*>{"max_heel", &chart.max_heel},
+                                   std::pair<const char*, double*>{"max_trim", &chart.max_trim}}) {
+      const DocNode* a = r.Get(key);
+      if (a == nullptr) continue;
+      double angle = std::numeric_limits<double>::quiet_NaN();  // stays NaN when refused
+      ReadAngleWithin(a, r.What(key), 90.0, angle);
+      if (angle >= 0.0) {
+        *out = angle;
+      } else if (!std::isnan(angle)) {
+        Error(a->loc, r.What(key) +
+                          ": expected an inclination of zero or more such as '2 deg', "
+                          "got " +
+                          Quote(a->scalar));
       }
     }
     if (const DocNode* b = r.Get("includes_hook_block")) {

@@ -198,6 +198,10 @@ struct LoadChart {
   std::vector<double> radius;            // m, increasing
   std::vector<double> hs;                // m, increasing; empty: one curve, in air / harbour
   std::vector<std::vector<double>> swl;  // kg, [hs row][radius]
+  // The static inclinations the chart holds for (the crane maker's list and trim allowance),
+  // rad; < 0: not stated, and then the chart is for a level crane.
+  double max_heel = -1.0;
+  double max_trim = -1.0;
   SourceLoc loc;
 };
 

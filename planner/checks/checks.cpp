@@ -73,6 +73,28 @@ std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts) {
   return lifts;
 }
 
+std::string ChartValidity(const SceneModel& m, const LoadChart& chart, bool loaded,
+                          CheckResult& c) {
+  const double heel = std::abs(m.vessel.heel), trim = std::abs(m.vessel.trim);
+  if ((heel == 0.0 && trim == 0.0) || !loaded) return {};
+  const std::string at = "heel " + FormatAngle(heel) + ", trim " + FormatAngle(trim);
+  if (chart.max_heel < 0.0 || chart.max_trim < 0.0) {
+    // A check that fails on the chart as it is stays failed; one that passes is not verified.
+    c.verified = !c.ok;
+    c.ok = false;
+    return "; the vessel's " + at +
+           ": the chart states no list and trim it holds for (max_heel, max_trim), so it is "
+           "NOT VERIFIED for an inclined crane";
+  }
+  const std::string allowance =
+      "the chart's heel " + FormatAngle(chart.max_heel) + ", trim " + FormatAngle(chart.max_trim);
+  if (heel > chart.max_heel || trim > chart.max_trim) {
+    c.ok = false;
+    return "; the vessel's " + at + " is beyond " + allowance;
+  }
+  return "; the vessel's " + at + " within " + allowance;
+}
+
 SheaveFriction SheaveFrictionOf(const SceneModel& m, int rope, const RopeState& state) {
   SheaveFriction out;
   const Rope& r = m.ropes[static_cast<size_t>(rope)];
@@ -176,6 +198,7 @@ void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBas
     c.limit = swl;
     c.utilisation = swl > 0.0 ? c.value / swl : 0.0;
     c.ok = inside && c.value <= swl;
+    const std::string validity = ChartValidity(model_, chart, shl > 0.0, c);
     c.text = std::string(in_air ? "dynamic hook load " : "hook load ") + FormatMass(c.value) +
              " (" + FormatMass(shl) + Factors(contingency, daf, 1.0) +
              (block > 0.0 ? " + hook block " + FormatMass(block) : std::string()) +
@@ -188,7 +211,8 @@ void StepChecker::CheckLoadCharts(const SceneState& s, const std::vector<LiftBas
              ") at radius " + FormatLength(radius) +
              (inside ? ", SWL " + FormatMass(swl) + ": " + Percent(c.utilisation)
                      : ", outside the load chart (" + FormatLength(chart.radius.front()) + " to " +
-                           FormatLength(chart.radius.back()) + ")");
+                           FormatLength(chart.radius.back()) + ")") +
+             validity;
     out.push_back(c);
   }
   // A hook without a chart: its load is stated, and unless it carries none the crane's

@@ -80,6 +80,14 @@ double BendingEfficiency(double pin_diameter, double rope_diameter);
 inline constexpr const char* kTimeDomainDafBasis = "time domain";
 std::vector<LiftBasis> TimeDomainBasis(std::vector<LiftBasis> lifts);
 
+// A load chart read on an inclined vessel (the scene's static heel and trim) for a hook that
+// carries load (`loaded`): nothing on a level vessel or for an empty hook; beyond the chart's
+// max_heel or max_trim the check fails; a chart that states neither is for a level crane, and its
+// check is then not verified (unless it fails on the chart as it is, which it still does). Sets
+// c.ok and c.verified, and returns the words for the check's text.
+std::string ChartValidity(const SceneModel& model, const LoadChart& chart, bool loaded,
+                          CheckResult& c);
+
 // The friction of a running rope's sheaves while it hoists (CheckSettings::sheave_efficiency):
 // the line at the winch carries `factor` times the frictionless tension of one part. 1 (and no
 // text) for slings, grommets, tuggers and ropes that leave no winch.

@@ -240,5 +240,65 @@ TEST(ChartRadius, IsTheEarthHorizontalOutreachOnAHeeledVessel) {
   }
 }
 
+// A chart read on an inclined vessel holds only within the list and trim it states: without
+// them it is for a level crane (not verified), beyond them its check fails, within them it is
+// read as on a level vessel. A check that fails on the chart as it is stays a failure.
+TEST(ChartValidity, TheChartHoldsOnlyWithinTheHeelAndTrimItStates) {
+  const auto run = [](const std::vector<std::string>& sets) {
+    const SceneModel m = Compile(kScenes + "/fpso_crane.yaml", sets);
+    StaticPlan plan(m);
+    std::vector<StepResult> steps = plan.Run(static_cast<int>(m.plan.size()) - 1);
+    EXPECT_EQ(steps.size(), m.plan.size());
+    return steps;
+  };
+  const std::string chart = "cranes.crane.load_charts.hook.";
+  const std::vector<StepResult> level = run({});
+  ASSERT_GE(level.size(), 2u);
+  const CheckResult* at_level = Find(level[1].checks, "load_chart", "crane.hook");
+  ASSERT_NE(at_level, nullptr);
+  EXPECT_TRUE(at_level->ok && at_level->verified);
+  EXPECT_EQ(at_level->text.find("heel"), std::string::npos);
+
+  const std::vector<StepResult> unstated = run({"vessel.heel=1 deg"});
+  const CheckResult* c = Find(unstated[1].checks, "load_chart", "crane.hook");
+  ASSERT_NE(c, nullptr);
+  EXPECT_LT(c->utilisation, 1.0);
+  EXPECT_FALSE(c->ok);
+  EXPECT_FALSE(c->verified);
+  EXPECT_NE(c->text.find("; the vessel's heel 1.0 deg, trim 0.0 deg: the chart states no list and "
+                         "trim it holds for (max_heel, max_trim), so it is NOT VERIFIED"),
+            std::string::npos)
+      << c->text;
+  // At the chart's last radius (45 m) the first step's hook leaves the chart when the vessel
+  // heels 1 deg: a failure, whatever the chart's validity.
+  const CheckResult* edge = Find(unstated[0].checks, "load_chart", "crane.hook");
+  ASSERT_NE(edge, nullptr);
+  EXPECT_FALSE(edge->ok);
+  EXPECT_TRUE(edge->verified) << edge->text;
+
+  const std::vector<StepResult> within =
+      run({"vessel.heel=1 deg", chart + "max_heel=2 deg", chart + "max_trim=1 deg"});
+  c = Find(within[1].checks, "load_chart", "crane.hook");
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->ok && c->verified) << c->text;
+  EXPECT_NE(c->text.find("within the chart's heel 2.0 deg, trim 1.0 deg"), std::string::npos);
+
+  const std::vector<StepResult> beyond =
+      run({"vessel.heel=1 deg", chart + "max_heel=0.5 deg", chart + "max_trim=1 deg"});
+  c = Find(beyond[1].checks, "load_chart", "crane.hook");
+  ASSERT_NE(c, nullptr);
+  EXPECT_FALSE(c->ok);
+  EXPECT_TRUE(c->verified);
+  EXPECT_NE(c->text.find("is beyond the chart's heel 0.5 deg, trim 1.0 deg"), std::string::npos);
+
+  const CliRun refused =
+      Cli({"check", kScenes + "/fpso_crane.yaml", "--set", chart + "max_trim=-1 deg"});
+  EXPECT_EQ(refused.code, kExitBadInput);
+  EXPECT_NE(refused.err.find("crane 'crane', load chart 'hook': max_trim: expected an "
+                             "inclination of zero or more such as '2 deg', got '-1 deg'"),
+            std::string::npos)
+      << refused.err;
+}
+
 }  // namespace
 }  // namespace liftplan

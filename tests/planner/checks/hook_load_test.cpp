@@ -102,8 +102,8 @@ cranes:
       below_a: {type: hook_below_tip, hook: hook, sheave: {sheave: tip_a, on: jib}, actuator: winch_a}
       below_b: {type: hook_below_tip, hook: hook_b, sheave: {sheave: tip_b, on: jib}, actuator: winch_b}
     load_charts:
-      hook: {radius: [5 m, 40 m], swl: [52.5 t, 52.5 t]}
-      hook_b: {radius: [5 m, 40 m], swl: [52.5 t, 52.5 t]}
+      hook: {radius: [5 m, 40 m], swl: [52.5 t, 52.5 t], max_heel: 5 deg, max_trim: 2 deg}
+      hook_b: {radius: [5 m, 40 m], swl: [52.5 t, 52.5 t], max_heel: 5 deg, max_trim: 2 deg}
 loads:
   box:
     parent: vessel
