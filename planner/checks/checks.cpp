@@ -117,6 +117,14 @@ SheaveFriction SheaveFrictionOf(const SceneModel& m, int rope, const RopeState& 
   return out;
 }
 
+void ReportNotOk(const CheckResult& c, const std::string& text, Outcome& outcome) {
+  if (c.verified) {
+    outcome.CheckFailed(text);
+  } else {
+    outcome.NotVerified(text);
+  }
+}
+
 std::vector<int> UnchartedHooks(const SceneModel& m) {
   std::vector<int> out;
   for (const Crane& crane : m.cranes) {

@@ -14,6 +14,7 @@
 #include "engine/physics/clearance.h"
 #include "engine/statics/scene_state.h"
 #include "engine/statics/statics.h"
+#include "planner/base/outcome.h"
 #include "planner/checks/lifts.h"
 
 namespace liftplan {
@@ -97,6 +98,10 @@ struct SheaveFriction {
   std::string text;      // " x sheaves 1.072 (8 parts, 2 sheaves at 0.98)", or empty
 };
 SheaveFriction SheaveFrictionOf(const SceneModel& model, int rope, const RopeState& state);
+
+// A check that is not ok, through `outcome` as TEXT: "check failed" when it failed, "not
+// verified" when it could not be made (CheckResult::verified).
+void ReportNotOk(const CheckResult& c, const std::string& text, Outcome& outcome);
 
 // The hooks of every crane, in crane and hook order, that have no load chart.
 std::vector<int> UnchartedHooks(const SceneModel& model);

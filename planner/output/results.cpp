@@ -432,11 +432,7 @@ void ReportFailedChecks(const std::vector<StepResult>& steps, Outcome& outcome) 
                                (c.along_move && !c.worst.ok && c.worst.fraction < 1.0
                                     ? When(c.worst) + ": " + c.worst.text
                                     : c.text);
-      if (c.verified) {
-        outcome.CheckFailed(text);
-      } else {
-        outcome.NotVerified(text);
-      }
+      ReportNotOk(c, text, outcome);
     }
   }
 }

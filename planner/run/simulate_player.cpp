@@ -322,11 +322,7 @@ void ReportSimulatedChecks(const std::vector<SimulatedStep>& steps, Outcome& out
       const std::string text = "simulate: step '" + s.name + "': " + c.kind + " " + c.subject +
                                " at t = " + FormatFixed(s.start_sec + c.worst.time, 3) +
                                " s: " + c.worst.text;
-      if (c.verified) {
-        outcome.CheckFailed(text);
-      } else {
-        outcome.NotVerified(text);
-      }
+      ReportNotOk(c, text, outcome);
     }
   }
 }
